@@ -1,0 +1,61 @@
+# Sources are grouped by layer; a folder per layer keeps the architecture visible:
+# core (no GL) -> gl (context, loader, RAII objects) -> render -> export.
+file(GLOB TERRAIN_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB TERRAIN_GL_SOURCES CONFIGURE_DEPENDS src/gl/*.cpp)
+file(GLOB TERRAIN_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+file(GLOB TERRAIN_EXPORT_SOURCES CONFIGURE_DEPENDS src/export/*.cpp)
+file(GLOB TERRAIN_PUBLIC_HEADERS CONFIGURE_DEPENDS include/terrain/*.hpp)
+
+# Shaders are real files in shaders/, embedded into the library at build time.
+file(GLOB TERRAIN_SHADER_FILES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+    ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(TERRAIN_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedShaders.cpp)
+add_custom_command(
+    OUTPUT ${TERRAIN_EMBEDDED_SHADERS}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${TERRAIN_EMBEDDED_SHADERS} "-DINPUTS=${TERRAIN_SHADER_FILES}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+    DEPENDS ${TERRAIN_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+    COMMENT "Embedding ${CMAKE_CURRENT_LIST_DIR}/../shaders"
+    VERBATIM)
+
+# The call-through macros for the GL function table are generated from the one list of entry points.
+set(TERRAIN_GL_LIST ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/GlFunctionList.inc)
+set(TERRAIN_GL_MACROS ${CMAKE_CURRENT_BINARY_DIR}/generated/gl/GlCallMacros.inc)
+add_custom_command(
+    OUTPUT ${TERRAIN_GL_MACROS}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${TERRAIN_GL_LIST} -DOUTPUT=${TERRAIN_GL_MACROS}
+            -P ${PROJECT_SOURCE_DIR}/cmake/GenerateGlMacros.cmake
+    DEPENDS ${TERRAIN_GL_LIST} ${PROJECT_SOURCE_DIR}/cmake/GenerateGlMacros.cmake
+    VERBATIM)
+
+add_library(terrain STATIC
+    ${TERRAIN_CORE_SOURCES} ${TERRAIN_GL_SOURCES} ${TERRAIN_RENDER_SOURCES} ${TERRAIN_EXPORT_SOURCES}
+    ${TERRAIN_PUBLIC_HEADERS} ${TERRAIN_EMBEDDED_SHADERS} ${TERRAIN_GL_MACROS})
+add_library(terrain::terrain ALIAS terrain)
+set_target_properties(terrain PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+target_include_directories(terrain
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(terrain
+    PUBLIC glm::glm
+    PRIVATE $<BUILD_INTERFACE:terrain_warnings> PkgConfig::OpenImageIO nlohmann_json::nlohmann_json
+            TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(terrain PRIVATE
+    TERRAIN_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+    $<$<BOOL:${TERRAIN_HAVE_EGL}>:TERRAIN_HAVE_EGL=1>
+    $<$<BOOL:${TERRAIN_HAVE_OSMESA}>:TERRAIN_HAVE_OSMESA=1>
+    $<$<BOOL:${TERRAIN_HAVE_GLFW}>:TERRAIN_HAVE_GLFW=1>
+    $<$<CONFIG:Debug>:TERRAIN_GL_DEBUG=1>)
+# Only the window-system libraries are linked; GL entry points come from get-proc-address.
+if(TERRAIN_HAVE_EGL)
+    target_link_libraries(terrain PRIVATE OpenGL::EGL)
+endif()
+if(TERRAIN_HAVE_OSMESA)
+    target_link_libraries(terrain PRIVATE PkgConfig::OSMesa)
+endif()
+if(TERRAIN_HAVE_GLFW)
+    target_link_libraries(terrain PRIVATE glfw)
+    target_compile_definitions(terrain PRIVATE GLFW_INCLUDE_NONE)
+endif()

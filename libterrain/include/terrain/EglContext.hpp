@@ -1,0 +1,36 @@
+#pragma once
+
+#include <terrain/ContextDesc.hpp>
+#include <terrain/GlContext.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+// Which EGL platform to open. Auto prefers a hardware GPU device (EGL_EXT_device_enumeration, the
+// usual path on the NVIDIA driver) and otherwise Mesa's surfaceless platform (llvmpipe or a Mesa
+// GPU driver). The environment variable TERRAIN_EGL_PLATFORM=device|surfaceless overrides Auto.
+enum class EglPlatform { Auto, Device, Surfaceless };
+
+// Headless OpenGL 3.3 core through EGL, rendering into an off-screen default framebuffer.
+class EglContext final : public GlContext {
+public:
+    explicit EglContext(const ContextDesc& desc = {}, EglPlatform platform = EglPlatform::Auto);
+    ~EglContext() override;
+
+    Backend backend() const override { return Backend::Egl; }
+    ProcAddress getProcAddress(const char* name) const override;
+    Extent framebufferSize() const override;
+    std::uint32_t defaultFramebuffer() const override;
+    void swapBuffers() override;
+    void resize(Extent size) override;
+    // The platform actually opened (Device or Surfaceless).
+    EglPlatform platform() const;
+
+private:
+    void makeCurrentImpl() override;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

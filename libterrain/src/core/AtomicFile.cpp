@@ -1,0 +1,66 @@
+#include "core/AtomicFile.hpp"
+
+#include <terrain/Error.hpp>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace terrain {
+
+AtomicFile::AtomicFile(const std::filesystem::path& destination) : m_destination(destination) {
+    std::error_code ec;
+    const std::string name = destination.string();
+    if (destination.empty() || destination.filename().empty()) {
+        throw Error("output '" + name + "': not a file name");
+    }
+    if (std::filesystem::is_directory(destination, ec)) {
+        throw Error("output '" + name + "': is a directory; give a file name");
+    }
+    const std::filesystem::path folder =
+        destination.has_parent_path() ? destination.parent_path() : std::filesystem::path(".");
+    if (!std::filesystem::is_directory(folder, ec)) {
+        throw Error("output '" + name + "': folder '" + folder.string() + "' does not exist");
+    }
+    if (::access(folder.c_str(), W_OK) != 0) {
+        throw Error("output '" + name + "': folder '" + folder.string() +
+                    "' is not writable: " + std::strerror(errno));
+    }
+    // The extension stays last so writers that choose a format by extension still do.
+    static std::atomic<unsigned> counter{0};
+    const std::string unique = ".tmp-" + std::to_string(::getpid()) + "-" +
+                               std::to_string(counter.fetch_add(1));
+    m_temporary = folder / ("." + destination.stem().string() + unique +
+                            destination.extension().string());
+}
+
+AtomicFile::~AtomicFile() {
+    if (!m_committed) {
+        std::error_code ec;
+        std::filesystem::remove(m_temporary, ec);
+    }
+}
+
+void AtomicFile::commit() {
+    const std::string name = m_destination.string();
+    const int fd = ::open(m_temporary.c_str(), O_RDONLY);
+    if (fd < 0) {
+        throw Error("output '" + name + "': temporary file vanished: " + std::strerror(errno));
+    }
+    const bool synced = ::fsync(fd) == 0;
+    const int syncErrno = errno;
+    ::close(fd);
+    if (!synced) {
+        throw Error("output '" + name + "': flushing to disk failed: " + std::strerror(syncErrno));
+    }
+    std::error_code ec;
+    std::filesystem::rename(m_temporary, m_destination, ec);
+    if (ec) {
+        throw Error("output '" + name + "': cannot replace the file: " + ec.message());
+    }
+    m_committed = true;
+}
+
+} // namespace terrain

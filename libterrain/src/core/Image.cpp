@@ -1,0 +1,239 @@
+#include <terrain/Error.hpp>
+#include <terrain/Image.hpp>
+
+#include "core/AtomicFile.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+namespace terrain {
+namespace {
+
+OIIO::TypeDesc toOiio(PixelType type) {
+    switch (type) {
+    case PixelType::U8:
+        return OIIO::TypeDesc::UINT8;
+    case PixelType::U16:
+        return OIIO::TypeDesc::UINT16;
+    case PixelType::F32:
+        return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::UINT8;
+}
+
+// Integer files keep their depth; everything else (half, float, 32-bit int, signed) is read as float.
+PixelType fromOiio(OIIO::TypeDesc format) {
+    if (format == OIIO::TypeDesc::UINT8) {
+        return PixelType::U8;
+    }
+    if (format == OIIO::TypeDesc::UINT16) {
+        return PixelType::U16;
+    }
+    return PixelType::F32;
+}
+
+std::string describeOiioError(const std::string& message) {
+    return message.empty() ? std::string("unknown OpenImageIO error") : message;
+}
+
+template <class T>
+std::span<T> typedView(std::span<std::byte> bytes) {
+    return {reinterpret_cast<T*>(bytes.data()), bytes.size() / sizeof(T)};
+}
+template <class T>
+std::span<const T> typedView(std::span<const std::byte> bytes) {
+    return {reinterpret_cast<const T*>(bytes.data()), bytes.size() / sizeof(T)};
+}
+
+} // namespace
+
+const char* toString(PixelType type) {
+    switch (type) {
+    case PixelType::U8:
+        return "8-bit";
+    case PixelType::U16:
+        return "16-bit";
+    case PixelType::F32:
+        return "float";
+    }
+    return "unknown";
+}
+
+Image::Image(int width, int height, int channels, PixelType type)
+    : m_width(width)
+    , m_height(height)
+    , m_channels(channels)
+    , m_type(type) {
+    if (width < 0 || height < 0) {
+        throw Error("Image: size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " is negative");
+    }
+    if (channels < 1 || channels > 4) {
+        throw Error("Image: " + std::to_string(channels) + " channels requested; 1 to 4 are supported");
+    }
+    m_data.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels) *
+                  bytesPerChannel(type));
+}
+
+Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& options) {
+    const std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        throw Error("image '" + name + "': file does not exist");
+    }
+    if (std::filesystem::is_directory(path, ec)) {
+        throw Error("image '" + name + "': is a directory, not an image file");
+    }
+    if (std::filesystem::file_size(path, ec) == 0 && !ec) {
+        throw Error("image '" + name + "': file is empty (0 bytes)");
+    }
+    // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change colours.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(name, &config);
+    if (!input) {
+        throw Error("image '" + name + "': cannot be read as an image: " +
+                    describeOiioError(OIIO::geterror()));
+    }
+    const OIIO::ImageSpec& spec = input->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+        throw Error("image '" + name + "': header gives an empty image (" +
+                    std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+                    std::to_string(spec.nchannels) + " channels)");
+    }
+    const int channels = std::min(spec.nchannels, 4);
+    const PixelType type = fromOiio(spec.format);
+    const double bytes = double(spec.width) * double(spec.height) * double(channels) *
+                         double(bytesPerChannel(type));
+    if (bytes > double(options.maxBytes)) {
+        throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
+                    std::to_string(spec.height) + " would need " +
+                    std::to_string(std::uint64_t(bytes / (1 << 20))) +
+                    " MiB, over the limit of " + std::to_string(options.maxBytes >> 20) +
+                    " MiB (ImageLoadOptions::maxBytes)");
+    }
+    Image image(spec.width, spec.height, channels, type);
+    if (!input->read_image(0, 0, 0, channels, toOiio(type), image.m_data.data())) {
+        throw Error("image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
+                    describeOiioError(input->geterror()));
+    }
+    input->close();
+    return image;
+}
+
+void Image::save(const std::filesystem::path& path) const {
+    const std::string name = path.string();
+    if (empty()) {
+        throw Error("image '" + name + "': cannot save an empty image");
+    }
+    auto output = OIIO::ImageOutput::create(name);
+    if (!output) {
+        throw Error("image '" + name + "': no writer for this file extension: " +
+                    describeOiioError(OIIO::geterror()));
+    }
+    AtomicFile file(path);
+    OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
+    spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are not premultiplied
+    if (!output->open(file.temporaryPath().string(), spec)) {
+        throw Error("image '" + name + "': cannot be written: " +
+                    describeOiioError(output->geterror()));
+    }
+    if (!output->write_image(toOiio(m_type), m_data.data())) {
+        const std::string why = output->geterror();
+        output->close();
+        throw Error("image '" + name + "': writing failed: " + describeOiioError(why));
+    }
+    if (!output->close()) {
+        throw Error("image '" + name + "': writing failed: " +
+                    describeOiioError(output->geterror()));
+    }
+    file.commit();
+}
+
+std::span<std::uint8_t> Image::u8() {
+    if (m_type != PixelType::U8) {
+        throw Error("Image::u8: image holds " + std::string(toString(m_type)) + " pixels");
+    }
+    return typedView<std::uint8_t>(bytes());
+}
+std::span<const std::uint8_t> Image::u8() const {
+    return const_cast<Image*>(this)->u8();
+}
+std::span<std::uint16_t> Image::u16() {
+    if (m_type != PixelType::U16) {
+        throw Error("Image::u16: image holds " + std::string(toString(m_type)) + " pixels");
+    }
+    return typedView<std::uint16_t>(bytes());
+}
+std::span<const std::uint16_t> Image::u16() const {
+    return const_cast<Image*>(this)->u16();
+}
+std::span<float> Image::f32() {
+    if (m_type != PixelType::F32) {
+        throw Error("Image::f32: image holds " + std::string(toString(m_type)) + " pixels");
+    }
+    return typedView<float>(bytes());
+}
+std::span<const float> Image::f32() const {
+    return const_cast<Image*>(this)->f32();
+}
+
+float Image::normalized(int x, int y, int c) const {
+    const std::size_t i = (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) *
+                              std::size_t(m_channels) +
+                          std::size_t(c);
+    switch (m_type) {
+    case PixelType::U8:
+        return float(std::to_integer<std::uint8_t>(m_data[i])) / 255.0f;
+    case PixelType::U16: {
+        std::uint16_t v;
+        std::memcpy(&v, m_data.data() + i * 2, 2);
+        return float(v) / 65535.0f;
+    }
+    case PixelType::F32: {
+        float v;
+        std::memcpy(&v, m_data.data() + i * 4, 4);
+        return v;
+    }
+    }
+    return 0.0f;
+}
+
+Image Image::flippedVertically() const {
+    Image out(m_width, m_height, m_channels, m_type);
+    const std::size_t row = std::size_t(m_width) * std::size_t(m_channels) * bytesPerChannel(m_type);
+    for (int y = 0; y < m_height; ++y) {
+        std::memcpy(out.m_data.data() + std::size_t(m_height - 1 - y) * row,
+                    m_data.data() + std::size_t(y) * row, row);
+    }
+    return out;
+}
+
+Image Image::converted(PixelType type) const {
+    Image out(m_width, m_height, m_channels, type);
+    const std::size_t count = std::size_t(m_width) * std::size_t(m_height) * std::size_t(m_channels);
+    for (std::size_t i = 0; i < count; ++i) {
+        const int c = int(i % std::size_t(m_channels));
+        const std::size_t p = i / std::size_t(m_channels);
+        const float v = normalized(int(p % std::size_t(m_width)), int(p / std::size_t(m_width)), c);
+        switch (type) {
+        case PixelType::U8:
+            out.m_data[i] = std::byte(std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f));
+            break;
+        case PixelType::U16: {
+            const auto q = std::uint16_t(std::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f);
+            std::memcpy(out.m_data.data() + i * 2, &q, 2);
+            break;
+        }
+        case PixelType::F32:
+            std::memcpy(out.m_data.data() + i * 4, &v, 4);
+            break;
+        }
+    }
+    return out;
+}
+
+} // namespace terrain

@@ -1,0 +1,340 @@
+#include <terrain/EglContext.hpp>
+#include <terrain/Error.hpp>
+
+#include "gl/Gl.hpp"
+#include "gl/OffscreenTarget.hpp"
+
+#ifdef TERRAIN_HAVE_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace terrain {
+namespace {
+
+std::string eglErrorName(EGLint code) {
+    switch (code) {
+    case EGL_SUCCESS:
+        return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+        return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+        return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+        return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+        return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+        return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+        return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+        return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+        return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+        return "EGL_BAD_PARAMETER";
+    default:
+        return "EGL error " + std::to_string(code);
+    }
+}
+
+bool hasExtension(const char* list, const char* name) {
+    if (list == nullptr) {
+        return false;
+    }
+    const std::string all = std::string(" ") + list + " ";
+    return all.find(std::string(" ") + name + " ") != std::string::npos;
+}
+
+// eglTerminate ends a display for every context on it, so displays are reference-counted and
+// terminated only when the last EglContext on them goes.
+std::mutex g_displayMutex;
+std::map<EGLDisplay, int> g_displayUsers;
+
+void retainDisplay(EGLDisplay display) {
+    std::lock_guard lock(g_displayMutex);
+    ++g_displayUsers[display];
+}
+
+void releaseDisplay(EGLDisplay display) {
+    std::lock_guard lock(g_displayMutex);
+    if (--g_displayUsers[display] == 0) {
+        g_displayUsers.erase(display);
+        eglTerminate(display);
+    }
+}
+
+struct OpenedDisplay {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EglPlatform platform = EglPlatform::Surfaceless;
+};
+
+bool initialise(EGLDisplay display, std::string& why) {
+    if (display == EGL_NO_DISPLAY) {
+        why = "no display (" + eglErrorName(eglGetError()) + ")";
+        return false;
+    }
+    EGLint major = 0;
+    EGLint minor = 0;
+    if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
+        why = "eglInitialize failed (" + eglErrorName(eglGetError()) + ")";
+        return false;
+    }
+    return true;
+}
+
+// A GPU device when one is there (requireHardware), else any device.
+bool openDevice(bool requireHardware, OpenedDisplay& out, std::string& why) {
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (!hasExtension(client, "EGL_EXT_platform_device") ||
+        (!hasExtension(client, "EGL_EXT_device_enumeration") && !hasExtension(client, "EGL_EXT_device_base"))) {
+        why = "the EGL library has no device platform (EGL_EXT_platform_device)";
+        return false;
+    }
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto queryDeviceString =
+        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    if (queryDevices == nullptr || queryDeviceString == nullptr) {
+        why = "eglQueryDevicesEXT is missing";
+        return false;
+    }
+    EGLDeviceEXT devices[16];
+    EGLint count = 0;
+    if (queryDevices(16, devices, &count) != EGL_TRUE || count == 0) {
+        why = "no EGL devices found";
+        return false;
+    }
+    std::string reasons;
+    for (EGLint i = 0; i < count; ++i) {
+        const char* extensions = queryDeviceString(devices[i], EGL_EXTENSIONS);
+        if (requireHardware && hasExtension(extensions, "EGL_MESA_device_software")) {
+            reasons += " device " + std::to_string(i) + " is software;";
+            continue;
+        }
+        EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        std::string failure;
+        if (initialise(display, failure)) {
+            out = {display, EglPlatform::Device};
+            return true;
+        }
+        reasons += " device " + std::to_string(i) + ": " + failure + ";";
+    }
+    why = "no usable " + std::string(requireHardware ? "hardware " : "") + "EGL device:" + reasons;
+    return false;
+}
+
+bool openSurfaceless(OpenedDisplay& out, std::string& why) {
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (!hasExtension(client, "EGL_MESA_platform_surfaceless")) {
+        why = "the EGL library has no surfaceless platform (EGL_MESA_platform_surfaceless)";
+        return false;
+    }
+    EGLDisplay display =
+        eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (!initialise(display, why)) {
+        why = "surfaceless platform: " + why;
+        return false;
+    }
+    out = {display, EglPlatform::Surfaceless};
+    return true;
+}
+
+EglPlatform platformFromEnvironment(EglPlatform requested) {
+    if (requested != EglPlatform::Auto) {
+        return requested;
+    }
+    const char* value = std::getenv("TERRAIN_EGL_PLATFORM");
+    if (value == nullptr || *value == '\0') {
+        return EglPlatform::Auto;
+    }
+    const std::string text(value);
+    if (text == "device") {
+        return EglPlatform::Device;
+    }
+    if (text == "surfaceless") {
+        return EglPlatform::Surfaceless;
+    }
+    throw Error("TERRAIN_EGL_PLATFORM='" + text + "' is unknown; use device or surfaceless");
+}
+
+OpenedDisplay openDisplay(EglPlatform requested) {
+    OpenedDisplay opened;
+    std::string deviceWhy;
+    std::string surfacelessWhy;
+    switch (platformFromEnvironment(requested)) {
+    case EglPlatform::Device:
+        if (openDevice(false, opened, deviceWhy)) {
+            return opened;
+        }
+        throw Error("EGL: " + deviceWhy);
+    case EglPlatform::Surfaceless:
+        if (openSurfaceless(opened, surfacelessWhy)) {
+            return opened;
+        }
+        throw Error("EGL: " + surfacelessWhy);
+    case EglPlatform::Auto:
+        // A GPU device first (the NVIDIA path), then Mesa's surfaceless platform, then any device.
+        if (openDevice(true, opened, deviceWhy) || openSurfaceless(opened, surfacelessWhy) ||
+            openDevice(false, opened, deviceWhy)) {
+            return opened;
+        }
+        throw Error("EGL: " + deviceWhy + "; " + surfacelessWhy);
+    }
+    throw Error("EGL: unknown platform");
+}
+
+} // namespace
+
+struct EglContext::Impl {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    EglPlatform platform = EglPlatform::Surfaceless;
+    gl::OffscreenTarget target;
+};
+
+EglContext::EglContext(const ContextDesc& desc, EglPlatform platform) : m_impl(std::make_unique<Impl>()) {
+    gl::checkTargetSize({desc.width, desc.height}, "EGL context");
+    const OpenedDisplay opened = openDisplay(platform);
+    m_impl->display = opened.display;
+    m_impl->platform = opened.platform;
+    retainDisplay(m_impl->display);
+    try {
+        const char* extensions = eglQueryString(m_impl->display, EGL_EXTENSIONS);
+        if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) {
+            throw Error("EGL: the display cannot make a context current without a surface "
+                        "(EGL_KHR_surfaceless_context missing)");
+        }
+        if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
+            throw Error("EGL: desktop OpenGL is not available (eglBindAPI: " +
+                        eglErrorName(eglGetError()) + ")");
+        }
+        const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                           EGL_OPENGL_BIT,   EGL_RED_SIZE,    8,
+                                           EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE,
+                                           8,                EGL_ALPHA_SIZE,  8,
+                                           EGL_DEPTH_SIZE,   24,              EGL_NONE};
+        EGLConfig config = nullptr;
+        EGLint configCount = 0;
+        if (eglChooseConfig(m_impl->display, configAttributes, &config, 1, &configCount) != EGL_TRUE ||
+            configCount == 0) {
+            if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
+                throw Error("EGL: no RGBA8 + depth 24 OpenGL config (" +
+                            eglErrorName(eglGetError()) + ")");
+            }
+            config = EGL_NO_CONFIG_KHR;
+        }
+        const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_MINOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                            EGL_CONTEXT_OPENGL_DEBUG,
+                                            desc.debug ? EGL_TRUE : EGL_FALSE,
+                                            EGL_NONE};
+        m_impl->context = eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
+        if (m_impl->context == EGL_NO_CONTEXT) {
+            throw Error("EGL: cannot create an OpenGL 3.3 core context (" +
+                        eglErrorName(eglGetError()) + ")");
+        }
+        makeCurrentImpl();
+        finishCreation(desc.debug);
+        m_impl->target = gl::OffscreenTarget({desc.width, desc.height});
+    } catch (...) {
+        releaseCurrentTable();
+        if (m_impl->context != EGL_NO_CONTEXT) {
+            eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            eglDestroyContext(m_impl->display, m_impl->context);
+        }
+        releaseDisplay(m_impl->display);
+        throw;
+    }
+}
+
+EglContext::~EglContext() {
+    try {
+        makeCurrent();
+        m_impl->target.reset();
+    } catch (const Error&) {
+        // The context is gone with the display; its objects go with it.
+    }
+    releaseCurrentTable();
+    eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(m_impl->display, m_impl->context);
+    releaseDisplay(m_impl->display);
+}
+
+void EglContext::makeCurrentImpl() {
+    // EGL skips eglMakeCurrent for a context it believes current, but OSMesa (another Mesa
+    // front-end on the same dispatch) may have taken the thread since: unbind first then.
+    if (!wasLastCurrent() && eglGetCurrentContext() == m_impl->context) {
+        eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    if (eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_impl->context) != EGL_TRUE) {
+        throw Error("EGL: eglMakeCurrent failed (" + eglErrorName(eglGetError()) + ")");
+    }
+}
+
+GlContext::ProcAddress EglContext::getProcAddress(const char* name) const {
+    return eglGetProcAddress(name);
+}
+
+Extent EglContext::framebufferSize() const {
+    return m_impl->target.size();
+}
+
+std::uint32_t EglContext::defaultFramebuffer() const {
+    return m_impl->target.framebuffer();
+}
+
+void EglContext::swapBuffers() {
+    glFlush();
+}
+
+void EglContext::resize(Extent size) {
+    gl::checkTargetSize(size, "EGL context resize");
+    makeCurrent();
+    m_impl->target = gl::OffscreenTarget(size);
+}
+
+EglPlatform EglContext::platform() const {
+    return m_impl->platform;
+}
+
+} // namespace terrain
+
+#else // !TERRAIN_HAVE_EGL
+
+namespace terrain {
+
+struct EglContext::Impl {};
+
+EglContext::EglContext(const ContextDesc&, EglPlatform) {
+    throw Error("EGL: libterrain was built without EGL (install libegl-dev and rebuild)");
+}
+EglContext::~EglContext() = default;
+void EglContext::makeCurrentImpl() {}
+GlContext::ProcAddress EglContext::getProcAddress(const char*) const {
+    return nullptr;
+}
+Extent EglContext::framebufferSize() const {
+    return {};
+}
+std::uint32_t EglContext::defaultFramebuffer() const {
+    return 0;
+}
+void EglContext::swapBuffers() {}
+void EglContext::resize(Extent) {}
+EglPlatform EglContext::platform() const {
+    return EglPlatform::Auto;
+}
+
+} // namespace terrain
+
+#endif

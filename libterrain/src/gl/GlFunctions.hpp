@@ -1,0 +1,40 @@
+#pragma once
+
+// The library's own GL function table. Only this header and gl/Gl.hpp include a GL header, and
+// neither is public. GL_GLEXT_PROTOTYPES stays undefined so no GL symbol is ever linked directly:
+// one build serves EGL, OSMesa and GLFW, each loading the table through its get-proc-address.
+#include <GL/glcorearb.h>
+
+#include <string>
+#include <vector>
+
+namespace terrain::gl {
+
+struct Functions {
+#define TERRAIN_GL_FN(Type, name) Type name = nullptr;
+#define TERRAIN_GL_FN_OPTIONAL(Type, name) Type name = nullptr;
+#include "gl/GlFunctionList.inc"
+#undef TERRAIN_GL_FN
+#undef TERRAIN_GL_FN_OPTIONAL
+
+    int majorVersion = 0;
+    int minorVersion = 0;
+    bool hasDebugOutput = false; // KHR_debug / GL 4.3 entry points resolved
+};
+
+
+// Fills `table` through `load`; returns the names of required entry points that did not resolve.
+std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const char*, void*))(),
+                                       void* user);
+
+// Names of every required and optional entry point, in table order (for tests and diagnostics).
+const std::vector<const char*>& requiredFunctionNames();
+// Whether the named entry (e.g. "glGenBuffers") is non-null in `table`.
+bool isLoaded(const Functions& table, const char* name);
+
+namespace detail {
+// The table of the context current on this thread; set by GlContext::makeCurrent().
+extern thread_local const Functions* t_current;
+} // namespace detail
+
+} // namespace terrain::gl

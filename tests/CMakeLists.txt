@@ -1,0 +1,55 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers shared by the test programs (golden-image comparison, GL test fixture).
+file(GLOB TERRAIN_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
+add_library(terrain_test_support STATIC ${TERRAIN_TEST_SUPPORT})
+target_include_directories(terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/libterrain/src ${PROJECT_BINARY_DIR}/libterrain/generated)
+target_link_libraries(terrain_test_support PUBLIC terrain GTest::gtest terrain_warnings)
+target_compile_definitions(terrain_test_support PUBLIC
+    TERRAIN_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    TERRAIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+    TERRAIN_SEED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/seed/assets"
+    TERRAIN_PROJECT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(terrain_test_support terrain)
+
+# CPU tests: no GL context needed.
+file(GLOB TERRAIN_CPU_TESTS CONFIGURE_DEPENDS cpu/*.cpp)
+add_executable(terrain_cpu_tests ${TERRAIN_CPU_TESTS})
+target_link_libraries(terrain_cpu_tests PRIVATE terrain_test_support GTest::gtest_main)
+add_test(NAME cpu COMMAND terrain_cpu_tests --gtest_brief=1)
+set_tests_properties(cpu PROPERTIES LABELS "cpu")
+
+# GL tests: the same program runs once per headless back-end. TERRAIN_REQUIRE_BACKENDS=1 (set by
+# CI) turns a missing back-end into a failure instead of a skip.
+file(GLOB TERRAIN_GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
+add_executable(terrain_gl_tests ${TERRAIN_GL_TESTS})
+target_link_libraries(terrain_gl_tests PRIVATE terrain_test_support GTest::gtest_main)
+foreach(backend egl osmesa)
+    add_test(NAME gl-${backend} COMMAND terrain_gl_tests --gtest_brief=1)
+    set_tests_properties(gl-${backend} PROPERTIES LABELS "gl-${backend}"
+        ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")
+endforeach()
+
+# A window under a virtual X server (GLFW back-end), when xvfb-run is installed.
+find_program(XVFB_RUN xvfb-run)
+file(GLOB TERRAIN_WINDOW_TESTS CONFIGURE_DEPENDS window/*.cpp)
+if(TERRAIN_HAVE_GLFW AND TERRAIN_WINDOW_TESTS)
+    add_executable(terrain_window_tests ${TERRAIN_WINDOW_TESTS})
+    target_link_libraries(terrain_window_tests PRIVATE terrain_test_support GTest::gtest_main)
+    if(XVFB_RUN)
+        add_test(NAME gl-glfw COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                 $<TARGET_FILE:terrain_window_tests> --gtest_brief=1)
+        set_tests_properties(gl-glfw PROPERTIES LABELS "gl-glfw")
+    endif()
+endif()
+
+# The installed package works for another CMake project (and through pkg-config).
+add_test(NAME install-consume
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-consume
+            -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunInstallConsume.cmake)
+set_tests_properties(install-consume PROPERTIES LABELS "install" TIMEOUT 600)

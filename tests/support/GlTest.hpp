@@ -1,0 +1,31 @@
+#pragma once
+
+#include <terrain/GlContext.hpp>
+#include <terrain/HeadlessContext.hpp>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace terrain::test {
+
+// A fixture with a headless context on the back-end named by TERRAIN_GL_BACKEND (egl or osmesa;
+// ctest runs the GL tests once per back-end). A back-end that is absent skips the test with the
+// reason, unless TERRAIN_REQUIRE_BACKENDS=1 (CI) makes that a failure.
+class GlTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+
+    // Creates another context on the same back-end (e.g. a second size or a second scene).
+    std::unique_ptr<GlContext> makeContext(int width, int height) const;
+    // "egl" or "osmesa": names output files so the back-ends' renders sit side by side.
+    std::string tag() const;
+
+    std::unique_ptr<GlContext> context;
+    int width = 128;
+    int height = 96;
+};
+
+} // namespace terrain::test
