@@ -142,6 +142,7 @@ GlfwContext::GlfwContext(const ContextDesc& desc) : m_impl(std::make_unique<Impl
     glfwWindowHint(GLFW_RESIZABLE, desc.resizable ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_STENCIL_BITS, 8);
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
     m_impl->window = glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
     if (m_impl->window == nullptr) {
         const std::string why = t_lastGlfwError;

@@ -21,7 +21,9 @@ OffscreenTarget::OffscreenTarget(Extent size) : m_size(size) {
                     std::to_string(size.height) + " exceeds the driver's limit of " +
                     std::to_string(maxSize));
     }
-    m_colour = Renderbuffer::create(GL_RGBA8, size.width, size.height);
+    // sRGB storage: renderers enable GL_FRAMEBUFFER_SRGB and shade in linear light (as a window
+    // created sRGB-capable does); readPixels returns the encoded bytes.
+    m_colour = Renderbuffer::create(GL_SRGB8_ALPHA8, size.width, size.height);
     m_depth = Renderbuffer::create(GL_DEPTH24_STENCIL8, size.width, size.height);
     m_framebuffer = Framebuffer::create();
     m_framebuffer.attach(GL_COLOR_ATTACHMENT0, m_colour);

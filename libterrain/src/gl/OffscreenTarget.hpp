@@ -7,7 +7,7 @@
 
 namespace terrain::gl {
 
-// The default framebuffer of a headless context: RGBA8 colour and 24/8 depth-stencil storage.
+// The default framebuffer of a headless context: sRGB RGBA8 colour and 24/8 depth-stencil storage.
 class OffscreenTarget {
 public:
     OffscreenTarget() = default;

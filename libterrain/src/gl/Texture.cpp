@@ -126,6 +126,16 @@ Texture Texture::createCube(const std::array<const Image*, 6>& faces, bool srgb)
     return texture;
 }
 
+Texture Texture::createCubeStorage(int size, GLenum internalFormat) {
+    Texture texture(generate(GL_TEXTURE_CUBE_MAP), GL_TEXTURE_CUBE_MAP, size, size);
+    for (GLenum face = 0; face < 6; ++face) {
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GLint(internalFormat), size, size, 0,
+                     GL_RGBA, GL_FLOAT, nullptr);
+    }
+    applyOptions(GL_TEXTURE_CUBE_MAP, {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+    return texture;
+}
+
 void Texture::bind(GLuint unit) const {
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(m_target, id());

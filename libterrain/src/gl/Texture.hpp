@@ -36,6 +36,9 @@ public:
     // Cube map from six faces in GL order +X, -X, +Y, -Y, +Z, -Z; all faces square and equal.
     static Texture createCube(const std::array<const Image*, 6>& faces, bool srgb);
 
+    // Uninitialised cube map storage of `size`^2 per face, e.g. GL_RGBA16F for a baked sky.
+    static Texture createCubeStorage(int size, GLenum internalFormat);
+
     GLenum target() const { return m_target; }
     int width() const { return m_width; }
     int height() const { return m_height; }

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <terrain/GlContext.hpp>
+#include <terrain/SkyboxDesc.hpp>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+namespace gl {
+class Texture;
+}
+
+// Distance fog as a surface shader sees it (WeatherSystem drives it; off by default).
+struct FogState {
+    bool enabled = false;
+    glm::vec3 colour{0.8f, 0.8f, 0.85f};
+    float start = 20.0f; // world units from the eye where fog begins
+    float end = 60.0f;   // where it is total
+    float skyBlend = 0.6f; // how far the sky is washed toward the fog colour (reference 0.6)
+};
+
+// The sky as a cube map, drawn last with its depth forced to the far plane (z = w, GL_LEQUAL)
+// and the view's translation removed, so it always sits behind everything.
+class Skybox {
+public:
+    // Loads faces or a panorama, or bakes the procedural sky with its sun toward `toSun`.
+    // Throws Error naming the file or field. The context must be current.
+    Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun);
+    ~Skybox();
+    Skybox(const Skybox&) = delete;
+    Skybox& operator=(const Skybox&) = delete;
+
+    // Moves the procedural sun (re-bakes the cube map; no-op for image skies).
+    void setSunDirection(glm::vec3 toSun);
+    // Draws into the bound framebuffer. Never throws.
+    void draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog) const;
+
+    bool isProcedural() const;
+    const SkyboxDesc& desc() const;
+    // The cube map (for reflections in water).
+    const gl::Texture& cubeMap() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

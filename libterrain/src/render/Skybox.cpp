@@ -1,0 +1,236 @@
+#include <terrain/Error.hpp>
+#include <terrain/Skybox.hpp>
+
+#include "gl/Buffer.hpp"
+#include "gl/Framebuffer.hpp"
+#include "gl/Program.hpp"
+#include "gl/Texture.hpp"
+#include "gl/VertexArray.hpp"
+#include "render/GlStateGuard.hpp"
+
+#include <glm/gtc/constants.hpp>
+
+#include <array>
+#include <cmath>
+#include <optional>
+
+namespace terrain {
+
+SkyboxDesc SkyboxDesc::referenceFaces(const std::filesystem::path& folder) {
+    SkyboxDesc desc;
+    desc.faces = {folder / "SkyBox1.bmp", folder / "SkyBox3.bmp", folder / "SkyBox4.bmp",
+                  folder / "SkyBox4.bmp", folder / "SkyBox0.bmp", folder / "SkyBox2.bmp"};
+    return desc;
+}
+
+void SkyboxDesc::validate() const {
+    if (bakedFaceSize < 1 || bakedFaceSize > 8192) {
+        throw Error("skybox.bakedFaceSize must be in 1..8192, got " + std::to_string(bakedFaceSize));
+    }
+    if (!(sunAngularRadius > 0.0f && sunAngularRadius < 1.5f)) {
+        throw Error("skybox.sunAngularRadius must be in (0, 1.5) radians, got " +
+                    std::to_string(sunAngularRadius));
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!(scaleRatio[i] > 0.0f)) {
+            throw Error("skybox.scaleRatio components must be > 0");
+        }
+    }
+    int given = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+        given += faces[i].empty() ? 0 : 1;
+        if (faces[i].empty() && i != 3 && given > 0) {
+            throw Error("skybox.faces[" + std::to_string(i) +
+                        "] is empty; only the bottom face (-Y, index 3) may be left out");
+        }
+    }
+    if (given > 0 && faces[0].empty()) {
+        throw Error("skybox.faces[0] is empty; only the bottom face (-Y, index 3) may be left out");
+    }
+}
+
+namespace {
+
+// A unit cube as 36 vertices (the sky is seen from inside; culling is off while drawing it).
+std::array<float, 108> cubeVertices() {
+    std::array<float, 108> v{};
+    static constexpr int kFaces[6][4][3] = {
+        {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},     {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}},
+        {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},     {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}},
+        {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},     {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
+    };
+    static constexpr int kCorners[6] = {0, 1, 2, 0, 2, 3};
+    std::size_t n = 0;
+    for (const auto& face : kFaces) {
+        for (int corner : kCorners) {
+            for (int axis = 0; axis < 3; ++axis) {
+                v[n++] = float(face[corner][axis]);
+            }
+        }
+    }
+    return v;
+}
+
+// The bottom face when none is given: the mean colour of the side faces' lowest rows.
+Image fillBottom(const std::array<Image, 6>& faces) {
+    const Image& like = faces[0];
+    std::array<double, 4> sum{};
+    int samples = 0;
+    for (int f : {0, 1, 4, 5}) {
+        const Image& face = faces[std::size_t(f)];
+        for (int x = 0; x < face.width(); ++x) {
+            for (int c = 0; c < face.channels(); ++c) {
+                sum[std::size_t(c)] += face.normalized(x, face.height() - 1, c);
+            }
+            ++samples;
+        }
+    }
+    Image flat(like.width(), like.height(), like.channels(), PixelType::F32);
+    auto p = flat.f32();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p[i] = float(sum[i % std::size_t(like.channels())] / samples);
+    }
+    return flat.converted(like.pixelType());
+}
+
+} // namespace
+
+struct Skybox::Impl {
+    SkyboxDesc desc;
+    bool procedural = false;
+    gl::Texture cube;
+    gl::Texture panorama;
+    gl::Program drawProgram;
+    gl::Program bakeProgram;
+    gl::Buffer vertices;
+    gl::VertexArray vao;
+    gl::VertexArray emptyVao; // for the fullscreen triangle
+
+    void bake(glm::vec3 toSun) {
+        detail::GlStateGuard guard;
+        const gl::Framebuffer framebuffer = gl::Framebuffer::create();
+        glViewport(0, 0, desc.bakedFaceSize, desc.bakedFaceSize);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_FRAMEBUFFER_SRGB);
+        bakeProgram.use();
+        if (procedural) {
+            // The cube is drawn stretched by scaleRatio but sampled by its unstretched position,
+            // so the sun is baked where the stretched cube shows it along toSun.
+            bakeProgram.set("uToSun", glm::normalize(toSun / desc.scaleRatio));
+            bakeProgram.set("uZenith", desc.zenithColour);
+            bakeProgram.set("uHorizon", desc.horizonColour);
+            bakeProgram.set("uGround", desc.groundColour);
+            bakeProgram.set("uSunColour", desc.sunColour);
+            bakeProgram.set("uSunCos", std::cos(desc.sunAngularRadius));
+        } else {
+            bakeProgram.set("uPanorama", 0);
+            panorama.bind(0);
+        }
+        emptyVao.bind();
+        for (int face = 0; face < 6; ++face) {
+            framebuffer.bind();
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                   GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), cube.id(), 0);
+            bakeProgram.set("uFace", face);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    }
+};
+
+Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
+    : m_impl(std::make_unique<Impl>()) {
+    desc.validate();
+    context.makeCurrent();
+    Impl& s = *m_impl;
+    s.desc = desc;
+    const bool haveFaces = !desc.faces[0].empty();
+    if (haveFaces) {
+        std::array<Image, 6> faces;
+        for (std::size_t i = 0; i < 6; ++i) {
+            if (!desc.faces[i].empty()) {
+                faces[i] = Image::load(desc.faces[i]);
+            }
+        }
+        if (faces[3].empty()) {
+            faces[3] = fillBottom(faces);
+        }
+        for (std::size_t i = 0; i < 6; ++i) {
+            if (faces[i].width() != faces[0].width() || faces[i].height() != faces[0].height() ||
+                faces[i].width() != faces[i].height()) {
+                throw Error("skybox face '" + desc.faces[i].string() + "': " +
+                            std::to_string(faces[i].width()) + "x" + std::to_string(faces[i].height()) +
+                            " does not match face '" + desc.faces[0].string() + "' (" +
+                            std::to_string(faces[0].width()) + "x" + std::to_string(faces[0].height()) +
+                            "); all faces must be square and the same size");
+            }
+            if (faces[i].channels() != faces[0].channels() || faces[i].pixelType() != faces[0].pixelType()) {
+                faces[i] = faces[i].converted(faces[0].pixelType());
+            }
+        }
+        s.cube = gl::Texture::createCube({&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]},
+                                         faces[0].pixelType() == PixelType::U8);
+    } else {
+        s.cube = gl::Texture::createCubeStorage(desc.bakedFaceSize, GL_RGBA16F);
+        s.procedural = desc.panorama.empty();
+        if (!s.procedural) {
+            s.panorama = gl::Texture::create2D(Image::load(desc.panorama),
+                                               {.srgb = true, .mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+        }
+        s.bakeProgram = gl::Program::fromFiles("fullscreen.vert",
+                                               s.procedural ? "sky_procedural.frag" : "sky_panorama.frag");
+        s.emptyVao = gl::VertexArray::create();
+        s.bake(toSun);
+    }
+    s.drawProgram = gl::Program::fromFiles("skybox.vert", "skybox.frag");
+    const auto cube = cubeVertices();
+    s.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(cube.data(), cube.size()));
+    s.vao = gl::VertexArray::create();
+    s.vao.floatAttribute(0, 3, 3 * sizeof(float), 0);
+}
+
+Skybox::~Skybox() = default;
+
+void Skybox::setSunDirection(glm::vec3 toSun) {
+    if (m_impl->procedural) {
+        m_impl->bake(toSun);
+    }
+}
+
+void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog) const {
+    const Impl& s = *m_impl;
+    GLint depthFunc = GL_LESS;
+    glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL); // the sky's depth is exactly 1.0: pass where nothing was drawn
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    s.drawProgram.use();
+    s.drawProgram.set("uViewRotation", glm::mat4(glm::mat3(view)));
+    s.drawProgram.set("uProjection", projection);
+    s.drawProgram.set("uScaleRatio", s.desc.scaleRatio);
+    s.drawProgram.set("uSky", 0);
+    s.drawProgram.set("uFogEnabled", fog.enabled ? 1 : 0);
+    s.drawProgram.set("uFogColour", fog.colour);
+    s.drawProgram.set("uFogSkyBlend", fog.skyBlend);
+    s.cube.bind(0);
+    s.vao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 36);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GLenum(depthFunc));
+}
+
+bool Skybox::isProcedural() const {
+    return m_impl->procedural;
+}
+
+const SkyboxDesc& Skybox::desc() const {
+    return m_impl->desc;
+}
+
+const gl::Texture& Skybox::cubeMap() const {
+    return m_impl->cube;
+}
+
+} // namespace terrain

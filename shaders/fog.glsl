@@ -1,0 +1,23 @@
+// Linear distance fog (the reference's start/end) with an optional exponential height term.
+// Returns the fog amount: 0 = no fog, 1 = only fog.
+uniform int uFogEnabled;
+uniform vec3 uFogColour;
+uniform float uFogStart;
+uniform float uFogEnd;
+uniform float uFogHeightDensity; // 0 = no height fog
+uniform float uFogHeightFalloff;
+
+float fogAmount(float distanceToEye, float worldHeight) {
+    if (uFogEnabled == 0) {
+        return 0.0;
+    }
+    float linear = clamp((distanceToEye - uFogStart) / max(uFogEnd - uFogStart, 1e-4), 0.0, 1.0);
+    float height = uFogHeightDensity > 0.0
+                       ? 1.0 - exp(-uFogHeightDensity * distanceToEye * exp(-uFogHeightFalloff * max(worldHeight, 0.0)))
+                       : 0.0;
+    return max(linear, height);
+}
+
+vec3 applyFog(vec3 colour, float distanceToEye, float worldHeight) {
+    return mix(colour, uFogColour, fogAmount(distanceToEye, worldHeight));
+}
