@@ -42,6 +42,9 @@ public:
     // Resizes the default framebuffer (headless) or the window. Throws Error on a size < 1.
     virtual void resize(Extent size) = 0;
 
+    // Waits until every GL command issued so far has completed (glFinish), for frame timing.
+    void finish();
+
     // The default framebuffer's colour as an 8-bit RGBA image, top row first.
     Image readPixels();
 

@@ -98,6 +98,11 @@ void GlContext::finishCreation(bool debugOutput) {
     }
 }
 
+void GlContext::finish() {
+    makeCurrent();
+    glFinish();
+}
+
 Image GlContext::readPixels() {
     makeCurrent();
     const Extent size = framebufferSize();
