@@ -1,4 +1,5 @@
 #include "core/FastSinCos.hpp"
+#include "support/GerstnerTestWaves.hpp"
 
 #include <terrain/Error.hpp>
 #include <terrain/GerstnerWaves.hpp>
@@ -16,23 +17,8 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-// A deterministic, varied set: spread directions (golden angle), wavelengths 8..45, steepness
-// 0.3..1, every other wave deep-water, and sum of k A = 0.6 so the surface never folds.
 GerstnerWaves makeWaves(int count) {
-    GerstnerWaves set;
-    for (int i = 0; i < count; ++i) {
-        const float angle = 0.7f + 2.39996f * float(i);
-        const float wavelength = 8.0f + 37.0f * std::fmod(0.618034f * float(i + 1), 1.0f);
-        const float k = 2.0f * kPi / wavelength;
-        set.waves.push_back({.direction = {std::cos(angle), std::sin(angle)},
-                             .wavelength = wavelength,
-                             .amplitude = 0.6f / (k * float(count)),
-                             .steepness = 0.3f + 0.7f * std::fmod(0.377f * float(i + 1), 1.0f),
-                             .angularFrequency = 0.5f + 0.25f * float(i),
-                             .deepWater = (i % 2) == 1,
-                             .phase = 0.5f * float(i)});
-    }
-    return set;
+    return makeTestWaves(count);
 }
 
 struct GridArrays {
@@ -353,7 +339,7 @@ TEST(GerstnerWavesTest, FastSinCosIsWithinOneMillionthOfStd) {
         check(x);
     }
     EXPECT_LT(worst, 1e-6);
-    RecordProperty("worstAbsError", std::to_string(worst));
+    RecordProperty("worstAbsError", testing::PrintToString(worst));
 }
 
 } // namespace
