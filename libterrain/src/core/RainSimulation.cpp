@@ -24,6 +24,18 @@ constexpr int kImpactBisections = 16;
 // Key that separates the prewarm draw from the spawn draws of the same drop.
 constexpr std::uint64_t kPrewarmKey = ~std::uint64_t(0);
 
+// Subtracts dt from `count` lives and returns how many reached zero. Called with the constant
+// kBlock for full blocks: a constant trip count is what GCC's -O2 cost model needs to vectorise.
+inline int ageLives(float* __restrict life, std::size_t count, float dt) {
+    int dead = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const float l = life[i] - dt;
+        life[i] = l;
+        dead += l <= 0.0f ? 1 : 0;
+    }
+    return dead;
+}
+
 } // namespace
 
 RainSimulation::RainSimulation(const RainDesc& desc, const glm::vec3& cameraPosition,
@@ -75,12 +87,8 @@ void RainSimulation::update(float dt, const glm::vec3& cameraPosition) {
 
     for (std::size_t base = 0; base < n; base += kBlock) {
         const std::size_t end = std::min(base + kBlock, n);
-        int dead = 0;
-        for (std::size_t i = base; i < end; ++i) {
-            const float l = life[i] - dt;
-            life[i] = l;
-            dead += l <= 0.0f ? 1 : 0;
-        }
+        const int dead = end - base == kBlock ? ageLives(life + base, kBlock, dt)
+                                              : ageLives(life + base, end - base, dt);
         if (dead == 0) {
             continue;
         }
