@@ -1,6 +1,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/Image.hpp>
+#include <terrain/IslandGenerator.hpp>
 
 #include <glm/geometric.hpp>
 
@@ -203,7 +204,8 @@ TEST_F(HeightfieldTest, NonFiniteSamplesNameTheFirstBadSample) {
 
 TEST_F(HeightfieldTest, TooSmallAndTooLargeAreErrors) {
     expectError([] { Heightfield::fromImage(Image(), {}, "blank"); }, {"blank", "0x0", "empty"});
-    expectError([] { Heightfield::fromSamples(0, 0, {}, {}, "nothing"); }, {"nothing", "empty"});
+    expectError([] { Heightfield::fromSamples(0, 0, std::span<const float>(), {}, "nothing"); },
+                {"nothing", "empty"});
     Image one(1, 1, 1, PixelType::U8);
     one.save(dir / "one.png");
     expectError([&] { Heightfield::load(dir / "one.png"); }, {"one.png", "1x1", "at least 2"});
@@ -220,7 +222,9 @@ TEST_F(HeightfieldTest, TooSmallAndTooLargeAreErrors) {
     EXPECT_NO_THROW(
         Heightfield::fromImage(Image(64, 64, 1, PixelType::U8), {.maxBytes = 64 * 64 * 4}));
     // The default limit refuses a claimed 65536^2 field before allocating 16 GiB.
-    expectError([] { Heightfield::fromSamples(65536, 65536, {}, {}, "huge"); }, {"huge", "limit"});
+    expectError(
+        [] { Heightfield::fromSamples(65536, 65536, std::span<const float>(), {}, "huge"); },
+        {"huge", "limit"});
     expectError([] { Heightfield::fromSamples(3, 3, std::vector<float>(8), {}, "short"); },
                 {"short", "8 samples", "9"});
 }
@@ -319,6 +323,49 @@ TEST_F(HeightfieldTest, NormalsOfATiltedPlane) {
     EXPECT_NEAR(q.z, expected.z, 1e-5f);
     const glm::vec3 outside = field.normalAt(-5.0f, 50.0f);
     EXPECT_NEAR(outside.y, expected.y, 1e-5f);
+}
+
+TEST_F(HeightfieldTest, GeneratedIslandMatchesTheReferenceExtents) {
+    const Heightfield island = generateIsland();
+    EXPECT_EQ(island.width(), 257);
+    EXPECT_EQ(island.height(), 257);
+    EXPECT_NEAR(island.horizontalScale(), 0.05f, 1e-7f);
+    EXPECT_NEAR(island.worldWidth(), 12.8f, 1e-4f);
+    EXPECT_FLOAT_EQ(island.minHeight(), -2.4f);
+    EXPECT_FLOAT_EQ(island.maxHeight(), 2.6f);
+    // An island: the border is sea floor, some land is above the water level (-1.0), and a good
+    // part of the field is under water.
+    int under = 0;
+    for (float h : island.heights()) {
+        under += h < -1.0f ? 1 : 0;
+    }
+    const double underShare = double(under) / double(island.heights().size());
+    EXPECT_GT(underShare, 0.2);
+    EXPECT_LT(underShare, 0.8);
+    for (int k = 0; k < 257; ++k) {
+        EXPECT_LT(island.sample(0, k), -1.0f);
+        EXPECT_LT(island.sample(256, k), -1.0f);
+        EXPECT_LT(island.sample(k, 0), -1.0f);
+    }
+    EXPECT_GT(island.heightAt(6.4f, 6.4f), -1.0f);
+}
+
+TEST_F(HeightfieldTest, GeneratedIslandIsSeededAndThreadIndependent) {
+    const IslandDesc desc{.seed = 42, .width = 97, .height = 61, .threads = 1};
+    const Heightfield a = generateIsland(desc);
+    IslandDesc parallel = desc;
+    parallel.threads = 4;
+    const Heightfield b = generateIsland(parallel);
+    ASSERT_EQ(a.heights().size(), b.heights().size());
+    EXPECT_TRUE(std::equal(a.heights().begin(), a.heights().end(), b.heights().begin()));
+    IslandDesc other = desc;
+    other.seed = 43;
+    const Heightfield c = generateIsland(other);
+    EXPECT_FALSE(std::equal(a.heights().begin(), a.heights().end(), c.heights().begin()));
+    EXPECT_EQ(a.width(), 97);
+    EXPECT_EQ(a.height(), 61);
+    EXPECT_THROW(generateIsland({.width = 1}), Error);
+    expectError([] { generateIsland({.ridgeWeight = 2.0f}); }, {"IslandDesc.ridgeWeight"});
 }
 
 } // namespace

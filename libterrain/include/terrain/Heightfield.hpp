@@ -45,6 +45,10 @@ public:
     static Heightfield fromSamples(int width, int height, std::span<const float> samples,
                                    const HeightfieldDesc& desc = {},
                                    std::string_view sourceName = "memory");
+    // The same, taking ownership of the samples: no copy, which matters at 8k x 8k and above.
+    static Heightfield fromSamples(int width, int height, std::vector<float>&& samples,
+                                   const HeightfieldDesc& desc = {},
+                                   std::string_view sourceName = "memory");
 
     // Samples per row, i.e. number of columns j (>= 2; 0 when empty).
     int width() const { return m_width; }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace terrain {
 
@@ -205,30 +206,52 @@ Heightfield Heightfield::fromSamples(int width, int height, std::span<const floa
                                      const HeightfieldDesc& desc, std::string_view sourceName) {
     desc.validate();
     checkSize(width, height, desc.maxBytes, sourceName);
+    return fromSamples(width, height, std::vector<float>(samples.begin(), samples.end()), desc,
+                       sourceName);
+}
+
+Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&& samples,
+                                     const HeightfieldDesc& desc, std::string_view sourceName) {
+    desc.validate();
+    checkSize(width, height, desc.maxBytes, sourceName);
     const std::size_t count = std::size_t(width) * std::size_t(height);
     if (samples.size() != count) {
         throw Error("heightfield " + quoted(sourceName) + ": " + std::to_string(samples.size()) +
                     " samples given for size " + sizeText(width, height) + ", which needs " +
                     std::to_string(count));
     }
-    float rawMin = 0.0f;
-    float rawMax = 0.0f;
-    std::vector<float> raw =
-        firstChannelChecked(samples, count, 1, width, sourceName, rawMin, rawMax);
+    float rawMin = std::numeric_limits<float>::max();
+    float rawMax = std::numeric_limits<float>::lowest();
+    for (std::size_t k = 0; k < count; ++k) {
+        const float v = samples[k];
+        if (!std::isfinite(v)) {
+            throwNonFinite(sourceName, k, width, v);
+        }
+        rawMin = std::min(rawMin, v);
+        rawMax = std::max(rawMax, v);
+    }
     const Mapping m = resolveMapping(desc, PixelType::F32, rawMin, rawMax);
-    return build(width, height, std::move(raw), resolvedHorizontalScale(desc), m.scale, m.offset,
-                 PixelType::F32);
+    return build(width, height, std::move(samples), resolvedHorizontalScale(desc), m.scale,
+                 m.offset, PixelType::F32);
 }
 
 glm::vec3 Heightfield::normal(int i, int j) const {
-    const float s = m_horizontalScale;
-    const int jl = j > 0 ? j - 1 : j;
-    const int jr = j < m_width - 1 ? j + 1 : j;
+    // The arithmetic is exactly detail::writeVertexRows', so mesh normals equal these bit for bit.
+    const float invDx1 = 1.0f / m_horizontalScale;
     const int iu = i > 0 ? i - 1 : i;
     const int id = i < m_height - 1 ? i + 1 : i;
-    const float dx = (sample(i, jr) - sample(i, jl)) / (float(jr - jl) * s);
-    const float dz = (sample(id, j) - sample(iu, j)) / (float(id - iu) * s);
-    return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
+    const float invDz = 1.0f / (float(id - iu) * m_horizontalScale);
+    float dx = 0.0f;
+    if (j == 0) {
+        dx = (sample(i, 1) - sample(i, 0)) * invDx1;
+    } else if (j == m_width - 1) {
+        dx = (sample(i, j) - sample(i, j - 1)) * invDx1;
+    } else {
+        dx = (sample(i, j + 1) - sample(i, j - 1)) * (0.5f * invDx1);
+    }
+    const float dz = (sample(id, j) - sample(iu, j)) * invDz;
+    const float inv = 1.0f / std::sqrt(dx * dx + dz * dz + 1.0f);
+    return {-dx * inv, inv, -dz * inv};
 }
 
 namespace {

@@ -1,0 +1,109 @@
+#include <terrain/Error.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/TerrainMesh.hpp>
+
+#include "core/MeshKernels.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace terrain {
+
+void TerrainMeshDesc::validate() const {
+    auto check = [](bool ok, const char* field, const std::string& what) {
+        if (!ok) {
+            throw Error(std::string("TerrainMeshDesc.") + field + ": " + what);
+        }
+    };
+    check(firstRow >= 0, "firstRow", std::to_string(firstRow) + " must not be negative");
+    check(firstColumn >= 0, "firstColumn", std::to_string(firstColumn) + " must not be negative");
+    check(rows == 0 || rows >= 2, "rows",
+          std::to_string(rows) + " is invalid; use at least 2 sample rows, or 0 for the rest");
+    check(columns == 0 || columns >= 2, "columns",
+          std::to_string(columns) +
+              " is invalid; use at least 2 sample columns, or 0 for the rest");
+    check(threads >= 0, "threads", "must be 0 (automatic) or a positive count");
+}
+
+TerrainMesh::TerrainMesh(const Heightfield& field, const TerrainMeshDesc& desc) {
+    rebuild(field, desc);
+}
+
+void TerrainMesh::rebuild(const Heightfield& field, const TerrainMeshDesc& desc) {
+    desc.validate();
+    if (field.empty()) {
+        throw Error("TerrainMesh: the heightfield is empty");
+    }
+    const int rows = desc.rows == 0 ? field.height() - desc.firstRow : desc.rows;
+    const int columns = desc.columns == 0 ? field.width() - desc.firstColumn : desc.columns;
+    auto outside = [&](const char* what) {
+        throw Error(std::string("TerrainMeshDesc: region rows ") + std::to_string(desc.firstRow) +
+                    "+" + std::to_string(rows) + ", columns " + std::to_string(desc.firstColumn) +
+                    "+" + std::to_string(columns) + " " + what + " of the " +
+                    std::to_string(field.width()) + "x" + std::to_string(field.height()) +
+                    " heightfield");
+    };
+    if (rows < 2 || columns < 2 || static_cast<long long>(desc.firstRow) + rows > field.height() ||
+        static_cast<long long>(desc.firstColumn) + columns > field.width()) {
+        outside("is not a rectangle of at least 2x2 samples inside");
+    }
+    const std::size_t vertexCount = std::size_t(rows) * std::size_t(columns);
+    if (vertexCount > std::numeric_limits<std::uint32_t>::max()) {
+        outside("has more vertices than uint32 indices address; split it into regions");
+    }
+    const std::size_t indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
+
+    // Storage is default-initialised (not zero-filled): every element is written below.
+    if (vertexCount > m_vertexCapacity) {
+        m_vertices = std::make_unique_for_overwrite<TerrainVertex[]>(vertexCount);
+        m_vertexCapacity = vertexCount;
+    }
+    if (indexCount > m_indexCapacity) {
+        m_indices = std::make_unique_for_overwrite<std::uint32_t[]>(indexCount);
+        m_indexCapacity = indexCount;
+    }
+    m_rows = rows;
+    m_columns = columns;
+    m_firstRow = desc.firstRow;
+    m_firstColumn = desc.firstColumn;
+
+    std::vector<float> xs(static_cast<std::size_t>(columns));
+    std::vector<float> us(static_cast<std::size_t>(columns));
+    for (int c = 0; c < columns; ++c) {
+        const int j = desc.firstColumn + c;
+        xs[std::size_t(c)] = float(j) * field.horizontalScale();
+        us[std::size_t(c)] = float(j) / float(field.width() - 1);
+    }
+    const detail::GridRegion region{desc.firstRow, desc.firstColumn, rows, columns};
+    const detail::ColumnTables tables{xs.data(), us.data()};
+
+    int threads = desc.threads;
+    if (threads == 0) {
+        threads = static_cast<long long>(vertexCount) >= TerrainMeshDesc::kParallelVertices
+                      ? int(std::max(1u, std::thread::hardware_concurrency()))
+                      : 1;
+    }
+    threads = std::clamp(threads, 1, rows - 1);
+    TerrainVertex* vertices = m_vertices.get();
+    std::uint32_t* indices = m_indices.get();
+    const std::size_t indicesPerQuadRow = std::size_t(columns - 1) * 6;
+    // Each thread owns a band of rows: its vertices and the quads whose top row is in the band,
+    // so the bands write disjoint memory and no thread waits for another.
+    auto band = [&](int t) {
+        const int r0 = (rows - 1) * t / threads;
+        const int r1 = (rows - 1) * (t + 1) / threads;
+        detail::writeVertexRows(field, region, tables, r0, t == threads - 1 ? rows : r1, vertices);
+        detail::writeIndexRows(columns, r0, r1, indices + std::size_t(r0) * indicesPerQuadRow);
+    };
+    std::vector<std::jthread> workers;
+    workers.reserve(std::size_t(threads - 1));
+    for (int t = 1; t < threads; ++t) {
+        workers.emplace_back(band, t);
+    }
+    band(0);
+}
+
+} // namespace terrain
