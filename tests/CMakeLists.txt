@@ -11,7 +11,8 @@ target_compile_definitions(terrain_test_support PUBLIC
     TERRAIN_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     TERRAIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     TERRAIN_SEED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/seed/assets"
-    TERRAIN_PROJECT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+    TERRAIN_PROJECT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    TERRAIN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(terrain_test_support terrain)
 
 # CPU tests: no GL context needed.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/FogState.hpp>
 #include <terrain/GlContext.hpp>
 #include <terrain/SkyboxDesc.hpp>
 
@@ -13,15 +14,6 @@ namespace terrain {
 namespace gl {
 class Texture;
 }
-
-// Distance fog as a surface shader sees it (WeatherSystem drives it; off by default).
-struct FogState {
-    bool enabled = false;
-    glm::vec3 colour{0.8f, 0.8f, 0.85f};
-    float start = 20.0f; // world units from the eye where fog begins
-    float end = 60.0f;   // where it is total
-    float skyBlend = 0.6f; // how far the sky is washed toward the fog colour (reference 0.6)
-};
 
 // The sky as a cube map, drawn last with its depth forced to the far plane (z = w, GL_LEQUAL)
 // and the view's translation removed, so it always sits behind everything.

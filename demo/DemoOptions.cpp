@@ -1,0 +1,135 @@
+#include "DemoOptions.hpp"
+
+#include <terrain/Error.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace demo {
+namespace {
+
+using terrain::Error;
+
+double parseNumber(const std::string& flag, const std::string& text) {
+    double value = 0.0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
+        throw Error(flag + ": '" + text + "' is not a number");
+    }
+    return value;
+}
+
+int parseInt(const std::string& flag, const std::string& text, int low, int high) {
+    long long value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc() || ptr != end) {
+        throw Error(flag + ": '" + text + "' is not a whole number");
+    }
+    if (value < low || value > high) {
+        throw Error(flag + ": " + text + " is out of range " + std::to_string(low) + ".." +
+                    std::to_string(high));
+    }
+    return int(value);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream in(text);
+    while (std::getline(in, part, separator)) {
+        parts.push_back(part);
+    }
+    if (!text.empty() && text.back() == separator) {
+        parts.emplace_back();
+    }
+    return parts;
+}
+
+} // namespace
+
+DemoOptions parseDemoOptions(const std::vector<std::string>& args) {
+    DemoOptions o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& flag = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) {
+                throw Error(flag + " needs a value (see --help)");
+            }
+            return args[++i];
+        };
+        if (flag == "--help" || flag == "-h") {
+            o.help = true;
+        } else if (flag == "--headless") {
+            o.headless = true;
+        } else if (flag == "--backend") {
+            o.backend = terrain::parseBackend(value());
+        } else if (flag == "--size") {
+            const std::string& text = value();
+            const auto parts = split(text, 'x');
+            if (parts.size() != 2) {
+                throw Error("--size: '" + text + "' is not WIDTHxHEIGHT (e.g. 800x600)");
+            }
+            o.width = parseInt("--size", parts[0], 1, 16384);
+            o.height = parseInt("--size", parts[1], 1, 16384);
+        } else if (flag == "--frames") {
+            o.frames = parseInt(flag, value(), 1, 100000000);
+        } else if (flag == "--time") {
+            o.time = parseNumber(flag, value());
+        } else if (flag == "--camera") {
+            const std::string& text = value();
+            const auto parts = split(text, ',');
+            if (parts.size() != 5) {
+                throw Error("--camera: '" + text + "' is not X,Y,Z,YAW,PITCH");
+            }
+            CameraPose pose;
+            float* fields[5] = {&pose.x, &pose.y, &pose.z, &pose.yaw, &pose.pitch};
+            for (std::size_t k = 0; k < 5; ++k) {
+                *fields[k] = float(parseNumber("--camera", parts[k]));
+            }
+            o.camera = pose;
+        } else if (flag == "--screenshot") {
+            o.screenshot = value();
+            if (o.screenshot.extension() != ".png") {
+                throw Error("--screenshot: '" + o.screenshot.string() + "' must end in .png");
+            }
+        } else if (flag == "--stats") {
+            o.stats = true;
+        } else {
+            throw Error("unknown option '" + flag + "' (see --help)");
+        }
+    }
+    return o;
+}
+
+std::string demoUsage() {
+    return R"(terrain-demo: fly over libterrain's island.
+
+Usage: terrain-demo [options]
+
+In a window (when there is a display):
+  W A S D        move (smooth acceleration)       mouse   look       scroll  zoom
+  - +            wave height                      N       weather    L       lighting
+  M              light cube                       F       fullscreen Escape  exit
+
+Options:
+  --headless              render without a window (chosen automatically without a display)
+  --backend egl|osmesa|glfw
+                          GL back-end (default: glfw in a window, else egl, else osmesa)
+  --size WxH              frame size in pixels (default 800x600)
+  --frames N              headless: frames to render at a fixed dt of 1/60 s (default 1)
+  --time T                simulated seconds at the first frame (default 0)
+  --camera X,Y,Z,YAW,PITCH
+                          camera pose (degrees; default the reference's start pose)
+  --screenshot FILE.png   write the last frame (headless default: terrain-demo.png)
+  --stats                 print one JSON object at the end: frames, median and p95 frame ms,
+                          backend, GL renderer
+  --help                  this text
+
+Exit status: 0 on success, 2 on bad arguments or input.
+)";
+}
+
+} // namespace demo

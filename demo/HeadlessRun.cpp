@@ -1,0 +1,90 @@
+#include "Runs.hpp"
+
+#include <terrain/Error.hpp>
+#include <terrain/HeadlessContext.hpp>
+#include <terrain/Scene.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+#include <vector>
+
+namespace demo {
+namespace {
+
+// Refuses an unusable screenshot path before any rendering, so a bad path costs nothing.
+void checkWritable(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw terrain::Error("--screenshot: '" + path.string() + "' is a directory");
+    }
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    if (!std::filesystem::is_directory(folder, ec)) {
+        throw terrain::Error("--screenshot: folder '" + folder.string() + "' does not exist");
+    }
+    if (::access(folder.c_str(), W_OK) != 0) {
+        throw terrain::Error("--screenshot: folder '" + folder.string() + "' is not writable");
+    }
+}
+
+double percentile(std::vector<double> values, double p) {
+    std::sort(values.begin(), values.end());
+    const std::size_t index =
+        std::min(values.size() - 1, std::size_t(p * double(values.size() - 1) + 0.5));
+    return values[index];
+}
+
+} // namespace
+
+int runHeadless(const DemoOptions& options) {
+    const std::filesystem::path screenshot =
+        options.screenshot.empty() ? std::filesystem::path("terrain-demo.png") : options.screenshot;
+    checkWritable(screenshot);
+
+    terrain::ContextDesc contextDesc;
+    contextDesc.width = options.width;
+    contextDesc.height = options.height;
+    std::unique_ptr<terrain::GlContext> context =
+        options.backend ? terrain::createContext(*options.backend, contextDesc)
+                        : terrain::createHeadlessContext(contextDesc);
+    terrain::SceneDesc desc;
+    terrain::Scene scene(*context, desc);
+    terrain::Camera camera(desc.camera);
+    if (options.camera) {
+        camera.setPose({options.camera->x, options.camera->y, options.camera->z},
+                       options.camera->yaw, options.camera->pitch);
+    }
+    if (options.time) {
+        scene.setTime(*options.time);
+    }
+
+    constexpr float kDt = 1.0f / 60.0f;
+    std::vector<double> frameMs;
+    for (int frame = 0; frame < options.frames; ++frame) {
+        const auto start = std::chrono::steady_clock::now();
+        if (frame > 0) {
+            camera.update(kDt);
+            scene.update(camera, kDt);
+        }
+        scene.render(camera);
+        context->swapBuffers();
+        context->finish();
+        frameMs.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
+    }
+    context->readPixels().save(screenshot);
+    std::fprintf(stderr, "terrain-demo: wrote %s\n", std::filesystem::absolute(screenshot).c_str());
+    if (options.stats) {
+        std::printf("{\"frames\": %d, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"backend\": \"%s\", "
+                    "\"renderer\": \"%s\", \"width\": %d, \"height\": %d}\n",
+                    options.frames, percentile(frameMs, 0.5), percentile(frameMs, 0.95),
+                    terrain::toString(context->backend()), context->rendererName().c_str(),
+                    options.width, options.height);
+    }
+    return 0;
+}
+
+} // namespace demo

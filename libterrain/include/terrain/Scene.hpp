@@ -1,0 +1,51 @@
+#pragma once
+
+#include <terrain/Camera.hpp>
+#include <terrain/GlContext.hpp>
+#include <terrain/ReflectionPass.hpp>
+#include <terrain/SceneDesc.hpp>
+#include <terrain/Skybox.hpp>
+#include <terrain/Water.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+// Owns everything drawn and orders a frame. A Scene renders into its context's default
+// framebuffer at whatever size that has now, so resizes and fullscreen switches need no call.
+class Scene {
+public:
+    // Builds every component from `desc` (validated first). Throws Error naming the file or field.
+    // The context must outlive the Scene.
+    Scene(GlContext& context, const SceneDesc& desc);
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    // Advances time-dependent state (waves, particles) by dt seconds.
+    void update(const Camera& camera, float dt);
+    // Draws one frame as seen by `camera` into the context's default framebuffer. Never throws.
+    void render(const Camera& camera);
+
+    double time() const; // seconds of simulated time (sum of update dts)
+    void setTime(double seconds);
+
+    // The viewer's toggles (keys L, M).
+    void setLighting(bool on);
+    bool lighting() const;
+    void setLightMarker(bool on);
+    bool lightMarker() const;
+
+    const SceneDesc& desc() const;
+
+    // The components, for settings that change at run time (wave height, ...).
+    Water& water();
+    const Skybox& skybox() const;
+    const ReflectionPass& reflection() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <terrain/CameraDesc.hpp>
+#include <terrain/LightDesc.hpp>
+#include <terrain/ReflectionDesc.hpp>
+#include <terrain/SkyboxDesc.hpp>
+#include <terrain/WaterDesc.hpp>
+
+#include <glm/vec3.hpp>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace terrain {
+
+// Every hyperparameter of a Scene, with the reference engine's defaults.
+struct SceneDesc {
+    CameraDesc camera{};
+    LightDesc light{};
+    SkyboxDesc skybox{};
+    WaterDesc water{};
+    ReflectionDesc reflection{};
+    glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
+
+    // Validates every component; throws Error naming the field at fault.
+    void validate() const;
+
+    // Reads a JSON configuration: keys as in docs/configuration.md, any subset (the rest keep
+    // their defaults). Relative asset paths resolve against the file's folder. Throws Error
+    // naming the file and the JSON path of an unknown key, a wrong type or an invalid value.
+    static SceneDesc load(const std::filesystem::path& path);
+    // The same from text; `sourceName` names it in errors, `baseDir` anchors relative paths.
+    static SceneDesc fromJson(std::string_view json, const std::string& sourceName = "config",
+                              const std::filesystem::path& baseDir = {});
+    // Every key with its value, as JSON (pretty-printed). fromJson(toJson()) == *this.
+    std::string toJson() const;
+    // Writes toJson() atomically (temporary file + rename). Throws Error naming the path.
+    void save(const std::filesystem::path& path) const;
+    // Overrides one key from text, as `--set water.grid=200` does: `keyPath` is a dotted JSON
+    // path, `value` JSON (a bare word counts as a string). Validates the result; throws Error
+    // naming the key.
+    void set(std::string_view keyPath, std::string_view value);
+    // The configuration reference (Markdown): every key, its type, default and meaning.
+    static std::string configurationReference();
+
+    friend bool operator==(const SceneDesc& a, const SceneDesc& b) {
+        return a.toJson() == b.toJson();
+    }
+};
+
+} // namespace terrain

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <terrain/FrameInputs.hpp>
+#include <terrain/GlContext.hpp>
+#include <terrain/WaterDesc.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+// The water surface. Waves are evaluated in the vertex shader (no per-frame CPU work);
+// GerstnerWaves evaluates the same surface on the CPU for export and tests.
+class Water {
+public:
+    // Throws Error naming the file or field. The context must be current.
+    Water(GlContext& context, const WaterDesc& desc);
+    ~Water();
+    Water(const Water&) = delete;
+    Water& operator=(const Water&) = delete;
+
+    // Draws into the bound framebuffer. Never throws.
+    void draw(const FrameInputs& frame) const;
+
+    // The demo's - and + keys: changes every wave's amplitude by steps * 0.1, never below 0.
+    void stepWaveAmplitude(int steps);
+    void setWaves(const GerstnerWaves& waves); // throws Error when waves.validate() does
+    const GerstnerWaves& waves() const;
+    const WaterDesc& desc() const;
+    std::size_t triangleCount() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

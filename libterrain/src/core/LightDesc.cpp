@@ -1,0 +1,33 @@
+#include <terrain/Error.hpp>
+#include <terrain/LightDesc.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace terrain {
+
+glm::vec3 LightDesc::toLight() const {
+    return glm::normalize(position);
+}
+
+void LightDesc::validate() const {
+    if (!(glm::length(position) > 0.0f) || !std::isfinite(glm::length(position))) {
+        throw Error("light.position must be finite and not the origin (the sun shines from it "
+                    "toward the origin)");
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!(colour[i] >= 0.0f) || !std::isfinite(colour[i])) {
+            throw Error("light.colour components must be finite and >= 0");
+        }
+    }
+    if (!(intensity >= 0.0f) || !std::isfinite(intensity)) {
+        throw Error("light.intensity must be finite and >= 0, got " + std::to_string(intensity));
+    }
+    if (!(markerSize > 0.0f)) {
+        throw Error("light.markerSize must be > 0, got " + std::to_string(markerSize));
+    }
+}
+
+} // namespace terrain

@@ -1,0 +1,91 @@
+#include "core/ProceduralTextures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace terrain::detail {
+namespace {
+
+// A small deterministic hash so the textures are the same on every machine.
+std::uint32_t hash(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    x ^= x >> 16;
+    return x;
+}
+
+// Periodic value noise: lattice values repeat every `period` cells, so the texture tiles.
+float periodicNoise(float x, float y, int period, std::uint32_t seed) {
+    const int x0 = int(std::floor(x));
+    const int y0 = int(std::floor(y));
+    const float fx = x - float(x0);
+    const float fy = y - float(y0);
+    auto lattice = [&](int i, int j) {
+        const auto pi = std::uint32_t(((i % period) + period) % period);
+        const auto pj = std::uint32_t(((j % period) + period) % period);
+        return float(hash(pi * 73856093U ^ pj * 19349663U ^ seed) & 0xffffU) / 65535.0f;
+    };
+    const float sx = fx * fx * (3.0f - 2.0f * fx);
+    const float sy = fy * fy * (3.0f - 2.0f * fy);
+    const float a = lattice(x0, y0) + (lattice(x0 + 1, y0) - lattice(x0, y0)) * sx;
+    const float b = lattice(x0, y0 + 1) + (lattice(x0 + 1, y0 + 1) - lattice(x0, y0 + 1)) * sx;
+    return a + (b - a) * sy;
+}
+
+float fbm(float u, float v, int octaves, std::uint32_t seed) {
+    float sum = 0.0f;
+    float amplitude = 0.5f;
+    int period = 4;
+    for (int o = 0; o < octaves; ++o) {
+        sum += amplitude *
+               periodicNoise(u * float(period), v * float(period), period, seed + std::uint32_t(o));
+        amplitude *= 0.5f;
+        period *= 2;
+    }
+    return sum;
+}
+
+std::uint8_t toByte(float v) {
+    return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+} // namespace
+
+Image rippleTexture(int size, std::uint32_t seed) {
+    Image image(size, size, 3, PixelType::U8);
+    auto p = image.u8();
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = float(x) / float(size);
+            const float v = float(y) / float(size);
+            const float n = fbm(u, v, 4, seed);
+            // Bands of light where the noise crosses a level look like caustic ripples.
+            const float ripple = 1.0f - std::abs(std::sin(n * 18.0f));
+            const float light = 0.55f + 0.35f * n + 0.25f * ripple * ripple * ripple;
+            std::uint8_t* px = &p[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3];
+            px[0] = toByte(0.25f * light);
+            px[1] = toByte(0.55f * light);
+            px[2] = toByte(0.75f * light);
+        }
+    }
+    return image;
+}
+
+Image detailNoiseTexture(int size, std::uint32_t seed) {
+    Image image(size, size, 3, PixelType::U8);
+    auto p = image.u8();
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float n = fbm(float(x) / float(size), float(y) / float(size), 5, seed);
+            const std::uint8_t g = toByte(0.5f + (n - 0.5f) * 0.6f);
+            std::uint8_t* px = &p[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3];
+            px[0] = px[1] = px[2] = g;
+        }
+    }
+    return image;
+}
+
+} // namespace terrain::detail

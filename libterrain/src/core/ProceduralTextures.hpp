@@ -1,0 +1,17 @@
+#pragma once
+
+#include <terrain/Image.hpp>
+
+#include <cstdint>
+
+namespace terrain::detail {
+
+// Tileable textures made by the library itself, for scenes given no image files.
+
+// Soft blue-green ripples (RGB8, sRGB), seamless when repeated.
+Image rippleTexture(int size, std::uint32_t seed);
+
+// Grey value noise around 0.5 (RGB8), seamless when repeated: a detail texture.
+Image detailNoiseTexture(int size, std::uint32_t seed);
+
+} // namespace terrain::detail

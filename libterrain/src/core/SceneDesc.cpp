@@ -1,0 +1,13 @@
+#include <terrain/SceneDesc.hpp>
+
+namespace terrain {
+
+void SceneDesc::validate() const {
+    camera.validate();
+    light.validate();
+    skybox.validate();
+    water.validate();
+    reflection.validate();
+}
+
+} // namespace terrain

@@ -1,0 +1,63 @@
+#include "render/LightMarker.hpp"
+
+#include "gl/Texture.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <array>
+
+namespace terrain::detail {
+namespace {
+
+// Unit cube as 36 vertices of position, normal, uv (the mesh shader's layout).
+std::vector<float> cube() {
+    static constexpr float kNormals[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                             {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    std::vector<float> v;
+    for (const auto& n : kNormals) {
+        // Two axes spanning the face, chosen so the winding is counter-clockwise from outside.
+        const glm::vec3 normal(n[0], n[1], n[2]);
+        const glm::vec3 a = std::abs(normal.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        const glm::vec3 b = glm::cross(normal, a);
+        const glm::vec3 corners[4] = {normal - a - b, normal + a - b, normal + a + b,
+                                      normal - a + b};
+        for (int i : {0, 1, 2, 0, 2, 3}) {
+            const glm::vec3 p = corners[i] * 0.5f;
+            v.insert(v.end(), {p.x, p.y, p.z, normal.x, normal.y, normal.z, 0.0f, 0.0f});
+        }
+    }
+    return v;
+}
+
+} // namespace
+
+LightMarker::LightMarker(const LightDesc& light)
+    : m_light(light) {
+    m_program = gl::Program::fromFiles("mesh.vert", "mesh.frag");
+    const std::vector<float> vertices = cube();
+    m_vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(vertices));
+    m_vao = gl::VertexArray::create();
+    m_vao.floatAttribute(0, 3, 8 * sizeof(float), 0);
+    m_vao.floatAttribute(1, 3, 8 * sizeof(float), 3 * sizeof(float));
+    m_vao.floatAttribute(2, 2, 8 * sizeof(float), 6 * sizeof(float));
+    Image white(1, 1, 4, PixelType::U8);
+    for (auto& b : white.u8()) {
+        b = 255;
+    }
+    m_white = gl::Texture::create2D(white, {.mipmaps = false});
+}
+
+void LightMarker::draw(const glm::mat4& viewProjection) const {
+    m_program.use();
+    m_program.set("uModel", glm::scale(glm::translate(glm::mat4(1.0f), m_light.position),
+                                       glm::vec3(m_light.markerSize)));
+    m_program.set("uViewProjection", viewProjection);
+    m_program.set("uTint", glm::vec4(m_light.colour * m_light.intensity, 1.0f));
+    m_program.set("uLit", 0);
+    m_program.set("uTexture", 0);
+    m_white.bind(0);
+    m_vao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 36);
+}
+
+} // namespace terrain::detail

@@ -1,0 +1,129 @@
+#include <terrain/Scene.hpp>
+#include <terrain/Skybox.hpp>
+
+#include "gl/Gl.hpp"
+#include "render/LightMarker.hpp"
+
+#include <optional>
+
+namespace terrain {
+
+struct Scene::Impl {
+    GlContext& context;
+    SceneDesc desc;
+    Skybox skybox;
+    Water water;
+    ReflectionPass reflection;
+    detail::LightMarker marker;
+    double time = 0.0;
+    bool lighting = true;
+    bool lightMarker = false;
+
+    Impl(GlContext& c, const SceneDesc& d)
+        : context(c)
+        , desc(d)
+        , skybox(c, d.skybox, d.light.toLight())
+        , water(c, d.water)
+        , reflection(c, d.reflection)
+        , marker(d.light) {}
+
+    FrameInputs frameFor(const RenderView& view) const {
+        FrameInputs frame;
+        frame.view = view;
+        frame.light = desc.light;
+        frame.lighting = lighting;
+        frame.time = time;
+        frame.sky = &skybox;
+        return frame;
+    }
+
+    // Everything that shows in the water's planar reflection (the terrain, once it exists).
+    void drawReflected(const RenderView& /*view*/) const {}
+};
+
+Scene::Scene(GlContext& context, const SceneDesc& desc) {
+    desc.validate();
+    context.makeCurrent();
+    m_impl = std::make_unique<Impl>(context, desc);
+}
+
+Scene::~Scene() {
+    m_impl->context.makeCurrent(); // GL objects are deleted in their context
+}
+
+void Scene::update(const Camera& /*camera*/, float dt) {
+    if (dt > 0.0f) {
+        m_impl->time += double(dt);
+    }
+}
+
+void Scene::render(const Camera& camera) {
+    Impl& s = *m_impl;
+    s.context.makeCurrent();
+    const Extent size = s.context.framebufferSize();
+    const float aspect = size.height > 0 ? float(size.width) / float(size.height) : 1.0f;
+    const glm::mat4 view = camera.viewMatrix();
+    const glm::mat4 projection = camera.projectionMatrix(aspect);
+
+    RenderView mainView;
+    mainView.view = view;
+    mainView.projection = projection;
+    mainView.eye = camera.position();
+    mainView.viewport = size;
+
+    if (s.desc.reflection.enabled) {
+        s.reflection.render(camera, s.desc.water.level, size,
+                            [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
+    }
+
+    glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
+    glViewport(0, 0, size.width, size.height);
+    // Shading is in linear light; the target stores sRGB.
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearColor(s.desc.clearColour.r, s.desc.clearColour.g, s.desc.clearColour.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    FrameInputs frame = s.frameFor(mainView);
+    frame.reflection = s.desc.reflection.enabled ? &s.reflection : nullptr;
+    s.water.draw(frame);
+    if (s.lightMarker) {
+        s.marker.draw(projection * view);
+    }
+    s.skybox.draw(view, projection, FogState{});
+}
+
+double Scene::time() const {
+    return m_impl->time;
+}
+void Scene::setTime(double seconds) {
+    m_impl->time = seconds;
+}
+void Scene::setLighting(bool on) {
+    m_impl->lighting = on;
+}
+bool Scene::lighting() const {
+    return m_impl->lighting;
+}
+void Scene::setLightMarker(bool on) {
+    m_impl->lightMarker = on;
+}
+bool Scene::lightMarker() const {
+    return m_impl->lightMarker;
+}
+const SceneDesc& Scene::desc() const {
+    return m_impl->desc;
+}
+Water& Scene::water() {
+    return m_impl->water;
+}
+const Skybox& Scene::skybox() const {
+    return m_impl->skybox;
+}
+const ReflectionPass& Scene::reflection() const {
+    return m_impl->reflection;
+}
+
+} // namespace terrain

@@ -1,0 +1,182 @@
+#include <terrain/Error.hpp>
+#include <terrain/ReflectionPass.hpp>
+#include <terrain/Water.hpp>
+
+#include "core/ProceduralTextures.hpp"
+#include "gl/Buffer.hpp"
+#include "gl/Program.hpp"
+#include "gl/Texture.hpp"
+#include "gl/VertexArray.hpp"
+#include "render/GerstnerUniforms.hpp"
+#include "render/SurfaceUniforms.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace terrain {
+
+void WaterDesc::validate() const {
+    auto finite = [](float v) { return std::isfinite(v); };
+    if (!finite(level)) {
+        throw Error("water.level must be finite");
+    }
+    if (!(horizontalScale > 0.0f) || !finite(horizontalScale)) {
+        throw Error("water.horizontalScale must be > 0, got " + std::to_string(horizontalScale));
+    }
+    if (grid < 1 || grid > 4096) {
+        throw Error("water.grid must be in 1..4096, got " + std::to_string(grid));
+    }
+    if (!finite(speed)) {
+        throw Error("water.speed must be finite");
+    }
+    if (!(textureRepeat > 0.0f) || !finite(textureRepeat)) {
+        throw Error("water.textureRepeat must be > 0, got " + std::to_string(textureRepeat));
+    }
+    auto unit = [](const char* name, float v) {
+        if (!(v >= 0.0f && v <= 1.0f)) {
+            throw Error(std::string("water.") + name + " must be in 0..1, got " +
+                        std::to_string(v));
+        }
+    };
+    unit("ambient", ambient);
+    unit("diffuse", diffuse);
+    unit("specular", specular);
+    unit("terrainReflectionStrength", terrainReflectionStrength);
+    unit("skyboxReflectionStrength", skyboxReflectionStrength);
+    unit("fresnelF0", fresnelF0);
+    if (!(shininess >= 1.0f && shininess <= 4096.0f)) {
+        throw Error("water.shininess must be in 1..4096, got " + std::to_string(shininess));
+    }
+    if (!(reflectionDistortion >= 0.0f && reflectionDistortion <= 1.0f)) {
+        throw Error("water.reflectionDistortion must be in 0..1, got " +
+                    std::to_string(reflectionDistortion));
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!(tint[i] >= 0.0f) || !finite(tint[i])) {
+            throw Error("water.tint components must be finite and >= 0");
+        }
+    }
+    try {
+        waves.validate();
+    } catch (const Error& e) {
+        throw Error(std::string("water.") + e.what());
+    }
+}
+
+struct Water::Impl {
+    WaterDesc desc;
+    gl::Program program;
+    gl::Buffer vertices;
+    gl::Buffer indices;
+    gl::VertexArray vao;
+    gl::Texture texture;
+    GLsizei indexCount = 0;
+};
+
+Water::Water(GlContext& context, const WaterDesc& desc)
+    : m_impl(std::make_unique<Impl>()) {
+    desc.validate();
+    context.makeCurrent();
+    Impl& s = *m_impl;
+    s.desc = desc;
+    s.texture = gl::Texture::create2D(desc.texture.empty() ? detail::rippleTexture(128, 7)
+                                                           : Image::load(desc.texture),
+                                      {.srgb = true});
+    s.program = gl::Program::fromFiles("water.vert", "water.frag");
+
+    // The rest grid: (grid + 1)^2 vertices over [-scale, scale]^2, two triangles per quad, wound
+    // counter-clockwise seen from above.
+    const int n = desc.grid + 1;
+    const float extent = 2.0f * desc.horizontalScale;
+    std::vector<float> rest(std::size_t(n) * std::size_t(n) * 2);
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const std::size_t v = (std::size_t(j) * std::size_t(n) + std::size_t(i)) * 2;
+            rest[v] = -desc.horizontalScale + extent * float(i) / float(desc.grid);
+            rest[v + 1] = -desc.horizontalScale + extent * float(j) / float(desc.grid);
+        }
+    }
+    std::vector<std::uint32_t> index;
+    index.reserve(std::size_t(desc.grid) * std::size_t(desc.grid) * 6);
+    for (int j = 0; j < desc.grid; ++j) {
+        for (int i = 0; i < desc.grid; ++i) {
+            const auto a = std::uint32_t(j * n + i);
+            const auto b = a + 1;
+            const auto c = a + std::uint32_t(n);
+            const auto d = c + 1;
+            index.insert(index.end(), {a, c, b, b, c, d});
+        }
+    }
+    s.indexCount = GLsizei(index.size());
+    s.vao = gl::VertexArray::create();
+    s.vao.bind();
+    s.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(rest));
+    s.vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
+    s.indices = gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint32_t>(index));
+    glBindVertexArray(0);
+}
+
+Water::~Water() = default;
+
+void Water::draw(const FrameInputs& frame) const {
+    const Impl& s = *m_impl;
+    const WaterDesc& d = s.desc;
+    const gl::Program& p = s.program;
+    p.use();
+    detail::setSurfaceUniforms(p, frame);
+    setGerstnerUniforms(p, d.waves, frame.time);
+    p.set("uLevel", d.level);
+    p.set("uExtent", 2.0f * d.horizontalScale);
+    p.set("uTextureRepeat", d.textureRepeat);
+    const float scroll = float(std::fmod(double(d.speed) * frame.time, 1.0));
+    p.set("uScroll", glm::vec2(scroll, scroll));
+    p.set("uTint", d.tint);
+    p.set("uAmbient", d.ambient);
+    p.set("uDiffuse", d.diffuse);
+    p.set("uSpecular", d.specular);
+    p.set("uShininess", d.shininess);
+    p.set("uTerrainReflection", d.terrainReflectionStrength);
+    p.set("uSkyReflection", d.skyboxReflectionStrength);
+    p.set("uFresnel", d.fresnel ? 1 : 0);
+    p.set("uFresnelF0", d.fresnelF0);
+    p.set("uDistortion", d.reflectionDistortion);
+    p.set("uTexture", 0);
+    p.set("uSky", 1);
+    p.set("uReflection", 2);
+    s.texture.bind(0);
+    if (frame.sky != nullptr) {
+        frame.sky->cubeMap().bind(1);
+    }
+    const bool haveReflection = frame.reflection != nullptr && frame.reflection->size().width > 0;
+    p.set("uHaveReflection", haveReflection ? 1 : 0);
+    if (haveReflection) {
+        frame.reflection->colourTexture().bind(2);
+    }
+    glDisable(GL_CULL_FACE); // steep waves show their back faces
+    s.vao.bind();
+    glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void Water::stepWaveAmplitude(int steps) {
+    m_impl->desc.waves.stepAmplitude(steps);
+}
+
+void Water::setWaves(const GerstnerWaves& waves) {
+    waves.validate();
+    m_impl->desc.waves = waves;
+}
+
+const GerstnerWaves& Water::waves() const {
+    return m_impl->desc.waves;
+}
+
+const WaterDesc& Water::desc() const {
+    return m_impl->desc;
+}
+
+std::size_t Water::triangleCount() const {
+    return std::size_t(m_impl->indexCount) / 3;
+}
+
+} // namespace terrain

@@ -1,0 +1,64 @@
+#version 330 core
+#include "lighting.glsl"
+#include "fog.glsl"
+#include "shadow.glsl"
+
+in vec3 vWorld;
+in vec3 vNormal;
+in vec2 vUv;
+in vec4 vClip;
+
+uniform sampler2D uTexture;
+uniform samplerCube uSky;
+uniform sampler2D uReflection;
+uniform int uHaveReflection;
+uniform vec3 uTint;
+uniform vec3 uEye;
+uniform vec3 uToLight;
+uniform vec3 uLightColour;
+uniform int uLit;
+uniform float uAmbient;
+uniform float uDiffuse;
+uniform float uSpecular;
+uniform float uShininess;
+uniform float uTerrainReflection;
+uniform float uSkyReflection;
+uniform int uFresnel;
+uniform float uFresnelF0;
+uniform float uDistortion;
+
+out vec4 fragColour;
+
+void main() {
+    vec3 n = normalize(vNormal);
+    vec3 toEye = uEye - vWorld;
+    vec3 v = normalize(toEye);
+    vec3 base = texture(uTexture, vUv).rgb * uTint;
+    vec3 lit = base;
+    if (uLit != 0) {
+        float shadow = shadowAmount(vWorld, n, uToLight);
+        lit = base * phong(n, uToLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
+        // The highlight is the light's colour, not the water's.
+        vec3 r = reflect(-normalize(uToLight), n);
+        float highlight = pow(max(dot(v, r), 0.0), uShininess) * (1.0 - shadow);
+        lit += uLightColour * uSpecular * highlight;
+    }
+
+    // Sky: the cube map along the reflected view vector. Terrain: the planar reflection, looked
+    // up where this fragment is on screen (mirrored vertically), nudged by the wave normal.
+    vec3 sky = texture(uSky, reflect(-v, n)).rgb;
+    vec3 reflected = sky;
+    if (uHaveReflection != 0) {
+        vec2 screen = vClip.xy / vClip.w * 0.5 + 0.5;
+        vec2 lookup = clamp(vec2(screen.x, 1.0 - screen.y) + n.xz * uDistortion, 0.001, 0.999);
+        vec4 terrain = texture(uReflection, lookup);
+        reflected = mix(sky, terrain.rgb, terrain.a * uTerrainReflection);
+    }
+    // How much is reflected: the sky strength looking straight down, rising with Schlick's
+    // Fresnel term to all of it at grazing angles (or the reference's fixed half).
+    float cosView = max(dot(n, v), 0.0);
+    float fresnel = uFresnelF0 + (1.0 - uFresnelF0) * pow(1.0 - cosView, 5.0);
+    float amount = uFresnel != 0 ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
+    vec3 colour = mix(lit, reflected, amount);
+    fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), 1.0);
+}

@@ -1,0 +1,29 @@
+#version 330 core
+#include "gerstner.glsl"
+
+layout(location = 0) in vec2 aRest; // rest-plane position (world x, z)
+
+uniform mat4 uViewProjection;
+uniform float uLevel;
+uniform vec4 uClipPlane;
+uniform float uExtent;        // grid side length, world units
+uniform float uTextureRepeat; // repeats across the grid
+uniform vec2 uScroll;         // texture offset, speed * t
+
+out vec3 vWorld;
+out vec3 vNormal;
+out vec2 vUv;
+out vec4 vClip;
+
+void main() {
+    vec3 displaced;
+    vec3 normal;
+    gerstnerEvaluate(aRest, displaced, normal);
+    vWorld = displaced + vec3(0.0, uLevel, 0.0);
+    vNormal = normal;
+    // The texture follows the rest position, so it scrolls but does not swim with the waves.
+    vUv = (aRest / uExtent + 0.5) * uTextureRepeat + uScroll;
+    vClip = uViewProjection * vec4(vWorld, 1.0);
+    gl_ClipDistance[0] = dot(vec4(vWorld, 1.0), uClipPlane);
+    gl_Position = vClip;
+}
