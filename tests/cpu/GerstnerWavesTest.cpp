@@ -1,4 +1,4 @@
-#include "core/FastSinCos.hpp"
+#include "core/FastMath.hpp"
 #include "support/GerstnerTestWaves.hpp"
 
 #include <terrain/Error.hpp>
@@ -340,6 +340,24 @@ TEST(GerstnerWavesTest, FastSinCosIsWithinOneMillionthOfStd) {
     }
     EXPECT_LT(worst, 1e-6);
     RecordProperty("worstAbsError", testing::PrintToString(worst));
+}
+
+} // namespace
+} // namespace terrain::test
+
+namespace terrain::test {
+namespace {
+
+TEST(GerstnerWavesTest, FastInverseSqrtIsWithinOneTenMillionthRelative) {
+    double worst = 0.0;
+    for (float v = 1e-30f; v < 1e30f; v *= 1.0007f) {
+        const double exact = 1.0 / std::sqrt(double(v));
+        worst = std::max(worst, std::abs(double(detail::fastInverseSqrt(v)) - exact) / exact);
+    }
+    EXPECT_LT(worst, 1e-7);
+    EXPECT_EQ(detail::fastInverseSqrt(1.0f), 1.0f);
+    EXPECT_EQ(detail::fastInverseSqrt(4.0f), 0.5f);
+    RecordProperty("worstRelativeError", testing::PrintToString(worst));
 }
 
 } // namespace

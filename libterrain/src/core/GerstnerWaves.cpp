@@ -2,7 +2,7 @@
 
 #include <terrain/Error.hpp>
 
-#include "core/FastSinCos.hpp"
+#include "core/FastMath.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,8 +74,8 @@ inline void normalFromSums(float sumXX, float slopeX, float sumXZ, float slopeZ,
     const float y = oneMinusXX * oneMinusZZ - sumXZ * sumXZ;
     const float z = -(slopeZ * oneMinusXX + slopeX * sumXZ);
     // Only a folded surface (sum of Q k A over the waves > 1) can make the normal vanish; the
-    // floor keeps the result finite there instead of NaN.
-    const float inverseLength = 1.0f / std::sqrt(std::max(x * x + y * y + z * z, 1e-30f));
+    // tiny bias keeps the result finite there instead of NaN and changes nothing elsewhere.
+    const float inverseLength = detail::fastInverseSqrt(x * x + y * y + z * z + 1e-30f);
     nx = x * inverseLength;
     ny = y * inverseLength;
     nz = z * inverseLength;
@@ -165,6 +165,7 @@ void GerstnerWaves::evaluateGrid(const GerstnerGrid& grid, double time,
     WaveTerms terms[kMaxGerstnerWaves];
     const int count = makeTerms(waves, time, terms);
     const int side = grid.verticesPerSide();
+    const float level = grid.level;
     const double step = double(grid.extent) / grid.gridSize;
     const double x0 = double(grid.centre.x) - 0.5 * double(grid.extent);
     const double z0 = double(grid.centre.y) - 0.5 * double(grid.extent);
@@ -226,17 +227,21 @@ void GerstnerWaves::evaluateGrid(const GerstnerGrid& grid, double time,
                     accZZ[l] += t.qakZZ * s;
                 }
             }
+            // Two stores of three arrays each: few enough pairs of output pointers that the
+            // compiler vectorises with a run-time overlap check (six at once exceed its limit).
             const std::size_t base = std::size_t(j) * std::size_t(side) + std::size_t(c0);
             float* outX = out.x.data() + base;
             float* outY = out.y.data() + base;
             float* outZ = out.z.data() + base;
+            for (int l = 0; l < cols; ++l) {
+                outX[l] = xs[l] + accX[l];
+                outY[l] = level + accY[l];
+                outZ[l] = z + accZ[l];
+            }
             float* outNx = out.nx.data() + base;
             float* outNy = out.ny.data() + base;
             float* outNz = out.nz.data() + base;
             for (int l = 0; l < cols; ++l) {
-                outX[l] = xs[l] + accX[l];
-                outY[l] = grid.level + accY[l];
-                outZ[l] = z + accZ[l];
                 normalFromSums(accXX[l], accSX[l], accXZ[l], accSZ[l], accZZ[l], outNx[l], outNy[l],
                                outNz[l]);
             }

@@ -42,4 +42,18 @@ inline void fastSinCos(float x, float& sinOut, float& cosOut) {
     cosOut = std::bit_cast<float>(std::bit_cast<std::uint32_t>(c) ^ cosSign);
 }
 
+// 1 / sqrt(v) for v > 0 (normal floats), branch-free so that it vectorises: std::sqrt is a call
+// with an errno path unless -fno-math-errno, which blocks vectorising the loop around it. The
+// bit-level first guess (Lomont's constant, 0.2% error) and three Newton steps leave a relative
+// error below 1e-7 (tests/cpu/GerstnerWavesTest.cpp measures it).
+inline float fastInverseSqrt(float v) {
+    float y = std::bit_cast<float>(0x5f375a86u - (std::bit_cast<std::uint32_t>(v) >> 1));
+    y = y * (1.5f - 0.5f * v * y * y);
+    y = y * (1.5f - 0.5f * v * y * y);
+    // The last step as a correction added to y: it rounds to exactly 1 for v = 1 (a flat
+    // surface's normal stays exactly (0, 1, 0)) and halves the error.
+    y = y + y * (0.5f - 0.5f * v * y * y);
+    return y;
+}
+
 } // namespace terrain::detail
