@@ -94,6 +94,10 @@ public:
     // Bilinear world height at world (x, z). Outside the field the query is clamped to the
     // nearest border point, so a camera flying past the edge sees the edge height. Never throws.
     float heightAt(float x, float z) const;
+    // Bilinear world height at continuous sample coordinates (column u, row v), clamped like
+    // heightAt: what a shader's GL_LINEAR fetch of the height texture returns at uv
+    // ((u + 0.5) / width, (v + 0.5) / height). Integer (u, v) give sample(v, u) exactly.
+    float heightAtSample(float u, float v) const;
     // Unit normal at world (x, z): the bilinear blend of the four surrounding sample normals,
     // renormalised (matches the smooth shading of the mesh); clamped at the border like heightAt.
     glm::vec3 normalAt(float x, float z) const;

@@ -265,9 +265,7 @@ struct Cell {
     float fj;
 };
 
-Cell cellAt(float x, float z, float scale, int w, int h) {
-    float u = x / scale;
-    float v = z / scale;
+Cell cellAt(float u, float v, int w, int h) {
     u = u >= 0.0f ? std::min(u, float(w - 1)) : 0.0f;
     v = v >= 0.0f ? std::min(v, float(h - 1)) : 0.0f;
     const int j = std::min(int(u), w - 2);
@@ -278,24 +276,30 @@ Cell cellAt(float x, float z, float scale, int w, int h) {
 } // namespace
 
 float Heightfield::heightAt(float x, float z) const {
+    return heightAtSample(x / m_horizontalScale, z / m_horizontalScale);
+}
+
+float Heightfield::heightAtSample(float u, float v) const {
     if (empty()) {
         return 0.0f;
     }
-    const Cell c = cellAt(x, z, m_horizontalScale, m_width, m_height);
+    const Cell c = cellAt(u, v, m_width, m_height);
     const float h00 = sample(c.i, c.j);
     const float h01 = sample(c.i, c.j + 1);
     const float h10 = sample(c.i + 1, c.j);
     const float h11 = sample(c.i + 1, c.j + 1);
-    const float top = h00 + (h01 - h00) * c.fj;
-    const float bottom = h10 + (h11 - h10) * c.fj;
-    return top + (bottom - top) * c.fi;
+    // a * (1 - f) + b * f is exact at both ends, so integer coordinates give the sample itself,
+    // also on the last row and column.
+    const float top = h00 * (1.0f - c.fj) + h01 * c.fj;
+    const float bottom = h10 * (1.0f - c.fj) + h11 * c.fj;
+    return top * (1.0f - c.fi) + bottom * c.fi;
 }
 
 glm::vec3 Heightfield::normalAt(float x, float z) const {
     if (empty()) {
         return {0.0f, 1.0f, 0.0f};
     }
-    const Cell c = cellAt(x, z, m_horizontalScale, m_width, m_height);
+    const Cell c = cellAt(x / m_horizontalScale, z / m_horizontalScale, m_width, m_height);
     const glm::vec3 top = glm::mix(normal(c.i, c.j), normal(c.i, c.j + 1), c.fj);
     const glm::vec3 bottom = glm::mix(normal(c.i + 1, c.j), normal(c.i + 1, c.j + 1), c.fj);
     return glm::normalize(glm::mix(top, bottom, c.fi));

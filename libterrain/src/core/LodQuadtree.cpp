@@ -1,0 +1,278 @@
+#include <terrain/Error.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/LodQuadtree.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace terrain {
+
+void LodQuadtreeDesc::validate() const {
+    const bool power = patchSize > 0 && (patchSize & (patchSize - 1)) == 0;
+    if (patchSize != 0 && (!power || patchSize < 4 || patchSize > 256)) {
+        throw Error("LodQuadtreeDesc.patchSize: " + std::to_string(patchSize) +
+                    " is invalid; use a power of two in 4..256, or 0 for 32");
+    }
+}
+
+void LodSettings::validate() const {
+    if (!std::isfinite(finestRange) || finestRange < 0.0f) {
+        throw Error("LodSettings.finestRange: " + std::to_string(finestRange) +
+                    " is invalid; use a positive world distance, or 0 for 4 leaf-node widths");
+    }
+    if (!(morphFraction > 0.0f && morphFraction < 1.0f)) {
+        throw Error("LodSettings.morphFraction: " + std::to_string(morphFraction) +
+                    " is invalid; use a share of the distance band in (0, 1), e.g. 0.3");
+    }
+}
+
+LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) {
+    desc.validate();
+    if (field.empty()) {
+        throw Error("LodQuadtree: the heightfield is empty");
+    }
+    m_width = field.width();
+    m_height = field.height();
+    m_scale = field.horizontalScale();
+    m_patchSize = desc.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : desc.patchSize;
+
+    const int quads = std::max(m_width, m_height) - 1;
+    int top = 0;
+    while ((static_cast<long long>(m_patchSize) << top) < quads) {
+        ++top;
+    }
+    if (top + 1 > LodQuadtreeDesc::kMaxLevels) {
+        throw Error("LodQuadtree: a " + std::to_string(m_width) + "x" + std::to_string(m_height) +
+                    " field needs " + std::to_string(top + 1) + " levels, more than " +
+                    std::to_string(LodQuadtreeDesc::kMaxLevels) + "; use a larger patchSize");
+    }
+    m_levels.resize(std::size_t(top) + 1);
+    for (int l = 0; l <= top; ++l) {
+        Level& lv = m_levels[std::size_t(l)];
+        const long long size = static_cast<long long>(m_patchSize) << l;
+        lv.nodesX = int((m_width - 1 + size - 1) / size);
+        lv.nodesZ = int((m_height - 1 + size - 1) / size);
+        lv.bounds.assign(
+            std::size_t(lv.nodesX) * std::size_t(lv.nodesZ),
+            glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
+    }
+
+    // Leaves: node (x, z) covers samples [x * P, x * P + P] (inclusive: border samples belong to
+    // both neighbours, so a box contains every vertex of its patch). One pass over the rows; each
+    // row's per-block min/max is merged into the one or two node rows that contain it.
+    Level& leaves = m_levels[0];
+    const int p = m_patchSize;
+    std::vector<glm::vec2> rowBlocks(std::size_t(leaves.nodesX));
+    for (int i = 0; i < m_height; ++i) {
+        const float* row = field.heights().data() + std::size_t(i) * std::size_t(m_width);
+        for (int bx = 0; bx < leaves.nodesX; ++bx) {
+            const int j0 = bx * p;
+            const int j1 = std::min(j0 + p, m_width - 1);
+            float lo = row[j0];
+            float hi = row[j0];
+            for (int j = j0 + 1; j <= j1; ++j) {
+                lo = std::min(lo, row[j]);
+                hi = std::max(hi, row[j]);
+            }
+            rowBlocks[std::size_t(bx)] = {lo, hi};
+        }
+        auto merge = [&](int bz) {
+            glm::vec2* dst = leaves.bounds.data() + std::size_t(bz) * std::size_t(leaves.nodesX);
+            for (int bx = 0; bx < leaves.nodesX; ++bx) {
+                dst[bx].x = std::min(dst[bx].x, rowBlocks[std::size_t(bx)].x);
+                dst[bx].y = std::max(dst[bx].y, rowBlocks[std::size_t(bx)].y);
+            }
+        };
+        const int bz = i / p;
+        if (bz < leaves.nodesZ) {
+            merge(bz);
+        }
+        if (i % p == 0 && i > 0) {
+            merge(bz - 1);
+        }
+    }
+    // Parents: union of the (up to four) children.
+    for (int l = 1; l <= top; ++l) {
+        const Level& child = m_levels[std::size_t(l) - 1];
+        Level& lv = m_levels[std::size_t(l)];
+        for (int z = 0; z < child.nodesZ; ++z) {
+            for (int x = 0; x < child.nodesX; ++x) {
+                const glm::vec2 c =
+                    child.bounds[std::size_t(z) * std::size_t(child.nodesX) + std::size_t(x)];
+                glm::vec2& b =
+                    lv.bounds[std::size_t(z / 2) * std::size_t(lv.nodesX) + std::size_t(x / 2)];
+                b.x = std::min(b.x, c.x);
+                b.y = std::max(b.y, c.y);
+            }
+        }
+    }
+    for (int l = 0; l <= top; ++l) {
+        Level& lv = m_levels[std::size_t(l)];
+        const int size = nodeSize(l);
+        float diag = 0.0f;
+        for (int z = 0; z < lv.nodesZ; ++z) {
+            for (int x = 0; x < lv.nodesX; ++x) {
+                glm::vec3 lo;
+                glm::vec3 hi;
+                box(x * size, z * size, size,
+                    lv.bounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)], lo, hi);
+                diag = std::max(diag, glm::length(hi - lo));
+            }
+        }
+        lv.maxDiagonal = diag;
+    }
+}
+
+void LodQuadtree::box(int x0, int z0, int size, glm::vec2 heights, glm::vec3& lo,
+                      glm::vec3& hi) const {
+    lo = {float(x0) * m_scale, heights.x, float(z0) * m_scale};
+    hi = {float(std::min(x0 + size, m_width - 1)) * m_scale, heights.y,
+          float(std::min(z0 + size, m_height - 1)) * m_scale};
+}
+
+void LodQuadtree::ranges(const LodSettings& settings, std::vector<float>& range,
+                         std::vector<glm::vec2>& morph) const {
+    settings.validate();
+    const int n = levels();
+    range.resize(std::size_t(n));
+    morph.resize(std::size_t(n));
+    const float f = settings.morphFraction;
+    const float leaf = float(m_patchSize) * m_scale;
+    float r = settings.finestRange > 0.0f ? settings.finestRange
+                                          : LodSettings::kDefaultFinestRangeInLeaves * leaf;
+    float previous = 0.0f;
+    constexpr float kUnbounded = std::numeric_limits<float>::max();
+    for (int l = 0; l < n; ++l) {
+        if (l == n - 1) {
+            range[std::size_t(l)] = kUnbounded;
+            morph[std::size_t(l)] = {kUnbounded, kUnbounded};
+            break;
+        }
+        range[std::size_t(l)] = r;
+        const float start = r - f * (r - previous);
+        morph[std::size_t(l)] = {start, start + 0.99f * (r - start)};
+        previous = r;
+        // The no-crack condition of the header comment, with 0.1% to spare for rounding.
+        r = std::max(2.0f * r, r + 1.001f * maxDiagonal(l) / (1.0f - f));
+    }
+}
+
+struct LodQuadtree::Context {
+    Frustum frustum;
+    glm::vec3 eye;
+    bool cull;
+    std::array<float, LodQuadtreeDesc::kMaxLevels + 1> rangeSq;
+    LodSelection* out;
+};
+
+namespace {
+
+float distanceSq(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) {
+    const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
+    return glm::dot(d, d);
+}
+
+} // namespace
+
+void LodQuadtree::addPatch(Context& ctx, int level, int x0, int z0, int quads, glm::vec2 heights,
+                           std::vector<LodPatch>& to) const {
+    const int step = 1 << level;
+    const glm::vec2 morph = ctx.out->levelMorph[std::size_t(level)];
+    to.push_back({.origin = {x0, z0},
+                  .level = level,
+                  .step = step,
+                  .quads = quads,
+                  .worldOrigin = {float(x0) * m_scale, float(z0) * m_scale},
+                  .worldSize = float(quads * step) * m_scale,
+                  .morphStart = morph.x,
+                  .morphEnd = morph.y,
+                  .minHeight = heights.x,
+                  .maxHeight = heights.y});
+}
+
+bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentInside) const {
+    const Level& lv = m_levels[std::size_t(level)];
+    const glm::vec2 heights = lv.bounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)];
+    const int size = nodeSize(level);
+    const int x0 = x * size;
+    const int z0 = z * size;
+    glm::vec3 lo;
+    glm::vec3 hi;
+    box(x0, z0, size, heights, lo, hi);
+    const float dSq = distanceSq(lo, hi, ctx.eye);
+    if (dSq > ctx.rangeSq[std::size_t(level)]) {
+        return false; // the parent draws this area at its own level
+    }
+    bool inside = parentInside || !ctx.cull;
+    if (!inside) {
+        const Frustum::Containment c = ctx.frustum.classify(lo, hi);
+        if (c == Frustum::Containment::Outside) {
+            addPatch(ctx, level, x0, z0, m_patchSize, heights, ctx.out->culled);
+            return true;
+        }
+        inside = c == Frustum::Containment::Inside;
+    }
+    if (level == 0) {
+        addPatch(ctx, 0, x0, z0, m_patchSize, heights, ctx.out->patches);
+        return true;
+    }
+    const Level& cl = m_levels[std::size_t(level) - 1];
+    const bool split = dSq <= ctx.rangeSq[std::size_t(level) - 1];
+    const bool complete = 2 * x + 1 < cl.nodesX && 2 * z + 1 < cl.nodesZ;
+    if (!split && complete) {
+        addPatch(ctx, level, x0, z0, m_patchSize, heights, ctx.out->patches);
+        return true;
+    }
+    // Children nearest the eye first, so the patch list is roughly front to back.
+    const int half = size / 2;
+    const int fx = ctx.eye.x > (float(x0 + half) * m_scale) ? 1 : 0;
+    const int fz = ctx.eye.z > (float(z0 + half) * m_scale) ? 1 : 0;
+    const int order[4][2] = {{fx, fz}, {1 - fx, fz}, {fx, 1 - fz}, {1 - fx, 1 - fz}};
+    for (const auto& o : order) {
+        const int cx = 2 * x + o[0];
+        const int cz = 2 * z + o[1];
+        if (cx >= cl.nodesX || cz >= cl.nodesZ) {
+            continue; // entirely beyond the field's last sample
+        }
+        if (split && selectNode(ctx, level - 1, cx, cz, inside)) {
+            continue;
+        }
+        // This quarter is outside range(level - 1): draw it at this level.
+        const glm::vec2 ch = cl.bounds[std::size_t(cz) * std::size_t(cl.nodesX) + std::size_t(cx)];
+        const int qx = x0 + o[0] * half;
+        const int qz = z0 + o[1] * half;
+        if (!inside) {
+            glm::vec3 qlo;
+            glm::vec3 qhi;
+            box(qx, qz, half, ch, qlo, qhi);
+            if (ctx.frustum.classify(qlo, qhi) == Frustum::Containment::Outside) {
+                addPatch(ctx, level, qx, qz, m_patchSize / 2, ch, ctx.out->culled);
+                continue;
+            }
+        }
+        addPatch(ctx, level, qx, qz, m_patchSize / 2, ch, ctx.out->patches);
+    }
+    return true;
+}
+
+void LodQuadtree::select(const glm::mat4& viewProjection, const glm::vec3& eye,
+                         const LodSettings& settings, LodSelection& out) const {
+    out.clear();
+    ranges(settings, out.levelRange, out.levelMorph);
+    Context ctx{.frustum = Frustum(viewProjection),
+                .eye = eye,
+                .cull = settings.frustumCull,
+                .rangeSq = {},
+                .out = &out};
+    for (int l = 0; l < levels(); ++l) {
+        const float r = out.levelRange[std::size_t(l)];
+        ctx.rangeSq[std::size_t(l)] =
+            l == levels() - 1 ? std::numeric_limits<float>::infinity() : r * r;
+    }
+    selectNode(ctx, levels() - 1, 0, 0, false);
+}
+
+} // namespace terrain

@@ -1,0 +1,388 @@
+#include <terrain/Error.hpp>
+#include <terrain/Frustum.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/LodMorph.hpp>
+#include <terrain/LodQuadtree.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace terrain {
+namespace {
+
+struct Pose {
+    glm::vec3 eye;
+    glm::vec3 target;
+};
+
+glm::mat4 viewProjection(const Pose& pose) {
+    const glm::mat4 projection = glm::perspective(glm::radians(45.0f), 4.0f / 3.0f, 0.1f, 100.0f);
+    return projection * glm::lookAt(pose.eye, pose.target, glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+// Poses over a 12.8-unit island: the reference camera, low and looking across, high and looking
+// down, from outside the field, and just above the ground looking along an axis.
+const Pose kPoses[] = {
+    {{-3.0f, 3.0f, -3.0f}, {6.4f, 0.0f, 6.4f}},  {{6.0f, 1.2f, 5.0f}, {12.0f, 0.5f, 9.0f}},
+    {{6.4f, 9.0f, 6.4f}, {6.5f, 0.0f, 6.3f}},    {{15.0f, 2.0f, 3.0f}, {2.0f, 0.0f, 9.0f}},
+    {{2.0f, 0.4f, 11.0f}, {12.0f, 0.0f, 11.0f}},
+};
+
+struct Rect {
+    int x0, z0, x1, z1;
+};
+
+Rect rectOf(const LodPatch& p) {
+    const int size = p.quads * p.step;
+    return {p.origin.x, p.origin.y, p.origin.x + size, p.origin.y + size};
+}
+
+// The morphed vertices of patch p on the segment of its border from (ax, az) to (bx, bz)
+// (axis-aligned, endpoints on the patch's grid).
+std::vector<MorphedVertex> borderVertices(const Heightfield& field, const LodPatch& p, int ax,
+                                          int az, int bx, int bz, const glm::vec3& eye) {
+    std::vector<MorphedVertex> out;
+    const int dx = bx > ax ? p.step : 0;
+    const int dz = bz > az ? p.step : 0;
+    for (int x = ax, z = az; x <= bx && z <= bz; x += dx, z += dz) {
+        const glm::ivec2 local((x - p.origin.x) / p.step, (z - p.origin.y) / p.step);
+        out.push_back(morphedVertex(field, p, local, eye));
+        if (dx == 0 && dz == 0) {
+            break;
+        }
+    }
+    return out;
+}
+
+bool containsPoint(const std::vector<MorphedVertex>& set, const glm::vec3& q, float eps) {
+    return std::any_of(set.begin(), set.end(), [&](const MorphedVertex& v) {
+        return glm::all(glm::lessThanEqual(glm::abs(v.position - q), glm::vec3(eps)));
+    });
+}
+
+struct CrackStats {
+    int sharedEdges = 0;
+    int levelTransitions = 0;
+    int wouldCrackWithoutMorph = 0;
+    int partialMorphs = 0;
+};
+
+// For every pair of patches sharing a border segment, the two borders after morphing must be the
+// same point set (both are monotone polylines along the segment, so equal sets mean equal
+// lines: no crack, no T-junction gap).
+void expectNoCracks(const Heightfield& field, const LodSelection& sel, const glm::vec3& eye,
+                    CrackStats& stats) {
+    const float eps = 1e-4f;
+    const auto& ps = sel.patches;
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+        for (std::size_t b = 0; b < ps.size(); ++b) {
+            if (a == b) {
+                continue;
+            }
+            const Rect ra = rectOf(ps[a]);
+            const Rect rb = rectOf(ps[b]);
+            int ax = 0, az = 0, bx = 0, bz = 0;
+            if (ra.x1 == rb.x0) { // b is right of a: vertical shared segment
+                az = std::max(ra.z0, rb.z0);
+                bz = std::min(ra.z1, rb.z1);
+                ax = bx = ra.x1;
+            } else if (ra.z1 == rb.z0) { // b is below a
+                ax = std::max(ra.x0, rb.x0);
+                bx = std::min(ra.x1, rb.x1);
+                az = bz = ra.z1;
+            } else {
+                continue;
+            }
+            if (bx - ax <= 0 && bz - az <= 0) {
+                continue; // corner contact or no overlap
+            }
+            // Only the part inside the field can show a crack.
+            if (ax > field.width() - 1 || az > field.height() - 1) {
+                continue;
+            }
+            ++stats.sharedEdges;
+            const auto va = borderVertices(field, ps[a], ax, az, bx, bz, eye);
+            const auto vb = borderVertices(field, ps[b], ax, az, bx, bz, eye);
+            for (const MorphedVertex& v : va) {
+                ASSERT_TRUE(containsPoint(vb, v.position, eps))
+                    << "crack: patch level " << ps[a].level << " at " << ps[a].origin.x << ","
+                    << ps[a].origin.y << " vertex " << v.position.x << "," << v.position.y << ","
+                    << v.position.z << " not on level " << ps[b].level << " patch at "
+                    << ps[b].origin.x << "," << ps[b].origin.y;
+            }
+            for (const MorphedVertex& v : vb) {
+                ASSERT_TRUE(containsPoint(va, v.position, eps));
+            }
+            ASSERT_LE(std::abs(ps[a].level - ps[b].level), 1);
+            if (ps[a].level + 1 == ps[b].level) {
+                ++stats.levelTransitions;
+                // Without the morph the fine border's odd vertices would sit at their own heights,
+                // off the coarse border line: count the edges where that would open a gap.
+                const LodPatch& fine = ps[a];
+                for (int x = ax, z = az; x <= bx && z <= bz;) {
+                    const bool odd = ((x - fine.origin.x) / fine.step) % 2 != 0 ||
+                                     ((z - fine.origin.y) / fine.step) % 2 != 0;
+                    if (odd && x < field.width() - 1 && z < field.height() - 1) {
+                        const float own = field.sample(z, x);
+                        const float across =
+                            0.5f *
+                            (field.sample(z - (bz > az ? fine.step : 0),
+                                          x - (bx > ax ? fine.step : 0)) +
+                             field.sample(
+                                 std::min(z + (bz > az ? fine.step : 0), field.height() - 1),
+                                 std::min(x + (bx > ax ? fine.step : 0), field.width() - 1)));
+                        if (std::abs(own - across) > 1e-3f) {
+                            ++stats.wouldCrackWithoutMorph;
+                            break;
+                        }
+                    }
+                    x += bx > ax ? fine.step : 0;
+                    z += bz > az ? fine.step : 0;
+                    if (bx == ax && bz == az) {
+                        break;
+                    }
+                }
+            }
+        }
+        // Interior vertices morphing part way show the morph band is in use.
+        const LodPatch& p = ps[a];
+        const MorphedVertex mid = morphedVertex(field, p, {p.quads / 2 + 1, p.quads / 2 + 1}, eye);
+        stats.partialMorphs += mid.morph > 0.0f && mid.morph < 1.0f ? 1 : 0;
+    }
+}
+
+TEST(LodTest, MorphVertexMovesOddVerticesToTheCoarserGrid) {
+    // Level 2 (step 4): 8 is even and stays, 12 is odd and slides to 8.
+    EXPECT_EQ(morphVertex({8.0f, 12.0f}, 4.0f, 1.0f), glm::vec2(8.0f, 8.0f));
+    EXPECT_EQ(morphVertex({8.0f, 12.0f}, 4.0f, 0.0f), glm::vec2(8.0f, 12.0f));
+    EXPECT_EQ(morphVertex({12.0f, 4.0f}, 4.0f, 0.5f), glm::vec2(10.0f, 2.0f));
+    EXPECT_EQ(morphVertex({3.0f, 0.0f}, 1.0f, 0.25f), glm::vec2(2.75f, 0.0f));
+    EXPECT_FLOAT_EQ(morphFactor(5.0f, 4.0f, 8.0f), 0.25f);
+    EXPECT_FLOAT_EQ(morphFactor(1.0f, 4.0f, 8.0f), 0.0f);
+    EXPECT_FLOAT_EQ(morphFactor(9.0f, 4.0f, 8.0f), 1.0f);
+    EXPECT_FLOAT_EQ(morphFactor(1e30f, 3e38f, 3e38f), 0.0f); // top level never morphs
+}
+
+TEST(LodTest, FrustumClassifiesPointsAndBoxes) {
+    const Pose pose{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}};
+    const Frustum f(viewProjection(pose));
+    EXPECT_TRUE(f.contains({0.0f, 0.0f, -10.0f}));
+    EXPECT_FALSE(f.contains({0.0f, 0.0f, 10.0f}));   // behind
+    EXPECT_FALSE(f.contains({0.0f, 0.0f, -150.0f})); // past far
+    EXPECT_FALSE(f.contains({0.0f, 0.0f, -0.05f}));  // before near
+    EXPECT_FALSE(f.contains({50.0f, 0.0f, -10.0f})); // right of the view
+    EXPECT_EQ(f.classify({-1.0f, -1.0f, -11.0f}, {1.0f, 1.0f, -9.0f}),
+              Frustum::Containment::Inside);
+    EXPECT_EQ(f.classify({-1.0f, -1.0f, 5.0f}, {1.0f, 1.0f, 9.0f}), Frustum::Containment::Outside);
+    EXPECT_EQ(f.classify({-100.0f, -1.0f, -11.0f}, {1.0f, 1.0f, -9.0f}),
+              Frustum::Containment::Intersects);
+    EXPECT_TRUE(Frustum().contains({1e9f, -1e9f, 3.0f}));
+}
+
+TEST(LodTest, NodeBoundsMatchTheSamples) {
+    const Heightfield field = generateIsland({.seed = 9, .width = 101, .height = 67});
+    const LodQuadtree tree(field, {.patchSize = 8});
+    ASSERT_EQ(tree.levels(), 5); // 100 quads: 8, 16, 32, 64, 128
+    for (int l = 0; l < tree.levels(); ++l) {
+        const int size = tree.nodeSize(l);
+        EXPECT_EQ(tree.nodesX(l), (100 + size - 1) / size);
+        EXPECT_EQ(tree.nodesZ(l), (66 + size - 1) / size);
+        for (int z = 0; z < tree.nodesZ(l); ++z) {
+            for (int x = 0; x < tree.nodesX(l); ++x) {
+                float lo = 1e30f;
+                float hi = -1e30f;
+                for (int i = z * size; i <= std::min(z * size + size, 66); ++i) {
+                    for (int j = x * size; j <= std::min(x * size + size, 100); ++j) {
+                        lo = std::min(lo, field.sample(i, j));
+                        hi = std::max(hi, field.sample(i, j));
+                    }
+                }
+                EXPECT_EQ(tree.nodeHeights(l, x, z), glm::vec2(lo, hi))
+                    << l << ":" << x << "," << z;
+            }
+        }
+    }
+    EXPECT_EQ(tree.nodesX(4), 1);
+    EXPECT_EQ(tree.nodeHeights(4, 0, 0), glm::vec2(field.minHeight(), field.maxHeight()));
+}
+
+TEST(LodTest, RangesKeepTheNoCrackCondition) {
+    const Heightfield field = generateIsland({.seed = 2, .width = 1025, .octaves = 4});
+    const LodQuadtree tree(field);
+    for (const LodSettings settings : {LodSettings{}, LodSettings{.finestRange = 0.01f},
+                                       LodSettings{.finestRange = 3.0f, .morphFraction = 0.6f}}) {
+        std::vector<float> range;
+        std::vector<glm::vec2> morph;
+        tree.ranges(settings, range, morph);
+        ASSERT_EQ(int(range.size()), tree.levels());
+        for (int l = 0; l + 1 < tree.levels(); ++l) {
+            EXPECT_GE(range[std::size_t(l) + 1], 2.0f * range[std::size_t(l)]);
+            // Level L+1 must not have started morphing where level-L geometry can be.
+            EXPECT_GE(morph[std::size_t(l) + 1].x, range[std::size_t(l)] + tree.maxDiagonal(l));
+            EXPECT_LT(morph[std::size_t(l)].x, morph[std::size_t(l)].y);
+            EXPECT_LE(morph[std::size_t(l)].y, range[std::size_t(l)]);
+        }
+        EXPECT_EQ(morph.back().x, morph.back().y);
+    }
+    std::vector<float> r;
+    std::vector<glm::vec2> m;
+    EXPECT_THROW(tree.ranges({.morphFraction = 1.0f}, r, m), Error);
+}
+
+TEST(LodTest, NoCracksAtAnyLevelTransition) {
+    CrackStats stats;
+    // A power-of-two-plus-one island and a non-square, odd-sized one (nodes past the border).
+    const Heightfield square = generateIsland({.seed = 4, .width = 1025, .octaves = 5});
+    const Heightfield odd =
+        generateIsland({.seed = 5, .width = 700, .height = 531, .worldSize = 12.8f});
+    for (const Heightfield* field : {&square, &odd}) {
+        const LodQuadtree tree(*field, {.patchSize = 16});
+        LodSelection sel;
+        for (const Pose& pose : kPoses) {
+            for (const LodSettings settings :
+                 {LodSettings{}, LodSettings{.finestRange = 0.5f, .morphFraction = 0.5f}}) {
+                tree.select(viewProjection(pose), pose.eye, settings, sel);
+                ASSERT_FALSE(sel.patches.empty());
+                expectNoCracks(*field, sel, pose.eye, stats);
+            }
+        }
+    }
+    // The check must have seen real transitions where an unmorphed border would crack.
+    EXPECT_GT(stats.sharedEdges, 1000);
+    EXPECT_GT(stats.levelTransitions, 100);
+    EXPECT_GT(stats.wouldCrackWithoutMorph, 50);
+    EXPECT_GT(stats.partialMorphs, 20);
+}
+
+TEST(LodTest, SelectionTilesTheFieldAndCulledPatchesAreOutside) {
+    const Heightfield field = generateIsland({.seed = 6, .width = 777, .height = 901});
+    const LodQuadtree tree(field, {.patchSize = 16});
+    LodSelection sel;
+    int culledTotal = 0;
+    for (const Pose& pose : kPoses) {
+        const glm::mat4 vp = viewProjection(pose);
+        tree.select(vp, pose.eye, {}, sel);
+        // Drawn + culled cover every cell of the field exactly once (no holes, no overlaps).
+        const int cell = tree.patchSize() / 2;
+        const int cw = (field.width() - 1 + cell - 1) / cell;
+        const int ch = (field.height() - 1 + cell - 1) / cell;
+        std::vector<int> cover(std::size_t(cw) * std::size_t(ch), 0);
+        for (const auto* list : {&sel.patches, &sel.culled}) {
+            for (const LodPatch& p : *list) {
+                const Rect r = rectOf(p);
+                ASSERT_EQ(r.x0 % cell, 0);
+                ASSERT_EQ(r.z0 % cell, 0);
+                for (int z = r.z0 / cell; z < std::min(r.z1 / cell, ch); ++z) {
+                    for (int x = r.x0 / cell; x < std::min(r.x1 / cell, cw); ++x) {
+                        ++cover[std::size_t(z) * std::size_t(cw) + std::size_t(x)];
+                    }
+                }
+            }
+        }
+        for (int c : cover) {
+            ASSERT_EQ(c, 1);
+        }
+        // Every terrain vertex under a culled patch projects outside the clip volume.
+        for (const LodPatch& p : sel.culled) {
+            const Rect r = rectOf(p);
+            const int stride = std::max(1, p.step / 2);
+            for (int i = r.z0; i <= std::min(r.z1, field.height() - 1); i += stride) {
+                for (int j = r.x0; j <= std::min(r.x1, field.width() - 1); j += stride) {
+                    const glm::vec4 c = vp * glm::vec4(field.position(i, j), 1.0f);
+                    const bool inside =
+                        std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w;
+                    ASSERT_FALSE(inside)
+                        << "sample " << i << "," << j << " of a culled patch is visible";
+                }
+            }
+        }
+        culledTotal += int(sel.culled.size());
+        // Without culling nothing is culled and the tiling still holds.
+        LodSelection all;
+        tree.select(vp, pose.eye, {.frustumCull = false}, all);
+        EXPECT_TRUE(all.culled.empty());
+        EXPECT_GE(all.triangleCount(), sel.triangleCount());
+    }
+    EXPECT_GT(culledTotal, 20);
+}
+
+// The reference-sized island resampled (bilinear) to size x size samples over the same 12.8 world
+// units: an 8193^2 field in a fraction of the time a full noise evaluation would take.
+Heightfield resampledIsland(const Heightfield& base, int size) {
+    std::vector<float> samples(std::size_t(size) * std::size_t(size));
+    const float toBase = float(base.width() - 1) / float(size - 1);
+    for (int i = 0; i < size; ++i) {
+        for (int j = 0; j < size; ++j) {
+            samples[std::size_t(i) * std::size_t(size) + std::size_t(j)] =
+                base.heightAtSample(float(j) * toBase, float(i) * toBase);
+        }
+    }
+    return Heightfield::fromSamples(size, size, std::move(samples),
+                                    {.horizontalScale = 12.8f / float(size - 1)});
+}
+
+TEST(LodTest, TriangleCountStaysWithinBudgetAsTheFieldGrows) {
+    // The same 12.8-unit island at 257^2 .. 8193^2 samples, seen from the reference camera. Each
+    // level adds about the same number of triangles (a band of patches at 2^L spacing between
+    // range(L-1) and range(L), both doubling), so the count grows with the number of levels (4 at
+    // 257^2, 9 at 8193^2), not with the samples: 64x the samples must stay within a fixed budget.
+    constexpr std::size_t kBudget = 150'000;
+    const Pose pose = kPoses[0];
+    const glm::mat4 vp = viewProjection(pose);
+    const Heightfield base = generateIsland({.seed = 1, .width = 257});
+    std::size_t smallest = 0;
+    for (int size : {257, 2049, 8193}) {
+        const Heightfield field = resampledIsland(base, size);
+        const LodQuadtree tree(field);
+        LodSelection sel;
+        tree.select(vp, pose.eye, {}, sel);
+        const std::size_t triangles = sel.triangleCount();
+        const std::size_t full = std::size_t(size - 1) * std::size_t(size - 1) * 2;
+        EXPECT_LE(triangles, kBudget) << size;
+        if (size == 257) {
+            smallest = triangles;
+        } else {
+            // Growth with the levels is mild too: 5 more levels may not quadruple the 257^2 count.
+            EXPECT_LE(triangles, 4 * smallest) << size;
+        }
+        if (size == 8193) {
+            EXPECT_LT(triangles, full / 1000) << "8193^2 should draw < 0.1% of its triangles";
+        }
+        std::printf("  %5d^2: %zu patches, %zu triangles (full mesh %zu), %d levels\n", size,
+                    sel.patches.size(), triangles, full, tree.levels());
+    }
+    EXPECT_GT(smallest, 1000u);
+}
+
+TEST(LodTest, InvalidDescAndSettingsAreErrors) {
+    const Heightfield field = generateIsland({.width = 65});
+    EXPECT_THROW(LodQuadtree(field, {.patchSize = 48}), Error);
+    EXPECT_THROW(LodQuadtree(field, {.patchSize = 2}), Error);
+    EXPECT_THROW(LodQuadtree(Heightfield{}), Error);
+    const LodQuadtree tree(field);
+    LodSelection sel;
+    try {
+        tree.select(glm::mat4(1.0f), glm::vec3(0.0f), {.finestRange = -1.0f}, sel);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("LodSettings.finestRange"), std::string::npos);
+    }
+    // A field smaller than one patch is a single leaf that is always drawn.
+    const LodQuadtree tiny(generateIsland({.width = 9, .height = 5}));
+    EXPECT_EQ(tiny.levels(), 1);
+    tiny.select(viewProjection(kPoses[0]), kPoses[0].eye, {}, sel);
+    ASSERT_EQ(sel.patches.size(), 1u);
+    EXPECT_EQ(sel.patches[0].quads, 32);
+}
+
+} // namespace
+} // namespace terrain
