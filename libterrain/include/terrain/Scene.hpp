@@ -5,6 +5,7 @@
 #include <terrain/ReflectionPass.hpp>
 #include <terrain/SceneDesc.hpp>
 #include <terrain/Skybox.hpp>
+#include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
 
 #include <memory>
@@ -39,6 +40,7 @@ public:
     const SceneDesc& desc() const;
 
     // The components, for settings that change at run time (wave height, ...).
+    Terrain& terrain();
     Water& water();
     const Skybox& skybox() const;
     const ReflectionPass& reflection() const;

@@ -4,6 +4,7 @@
 #include <terrain/LightDesc.hpp>
 #include <terrain/ReflectionDesc.hpp>
 #include <terrain/SkyboxDesc.hpp>
+#include <terrain/TerrainDesc.hpp>
 #include <terrain/WaterDesc.hpp>
 
 #include <glm/vec3.hpp>
@@ -19,6 +20,7 @@ struct SceneDesc {
     CameraDesc camera{};
     LightDesc light{};
     SkyboxDesc skybox{};
+    TerrainDesc terrain{};
     WaterDesc water{};
     ReflectionDesc reflection{};
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)

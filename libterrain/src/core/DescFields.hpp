@@ -100,10 +100,76 @@ void describe(V& v, ReflectionDesc& d) {
 }
 
 template <class V>
+void describe(V& v, HeightfieldDesc& d) {
+    v.field("horizontalScale", d.horizontalScale,
+            "units between samples along x and z (0: 0.05, the reference's)");
+    v.field("verticalScale", d.verticalScale,
+            "units per integer step or float unit (0: 5/255 for 8-bit, 5/65535 for 16-bit, 1 for "
+            "float)");
+    v.field("offset", d.offset, "units added after scaling (null: -2.4 for 8/16-bit, 0 for float)");
+    v.field("normalize", d.normalize,
+            "map the source's min..max onto normalizedLow..normalizedHigh");
+    v.field("normalizedLow", d.normalizedLow, "world height of the lowest sample when normalizing");
+    v.field("normalizedHigh", d.normalizedHigh,
+            "world height of the highest sample when normalizing");
+    v.field("maxBytes", d.maxBytes, "largest height storage accepted, bytes (0: 4 GiB)");
+}
+
+template <class V>
+void describe(V& v, IslandDesc& d) {
+    v.field("seed", d.seed, "noise seed; equal seeds give identical islands");
+    v.field("width", d.width, "samples per row (0: 257)");
+    v.field("height", d.height, "rows (0: width)");
+    v.field("worldSize", d.worldSize, "extent along x, units (0: 12.8)");
+    v.field("minHeight", d.minHeight, "sea floor at the border, units");
+    v.field("maxHeight", d.maxHeight, "highest peak, units");
+    v.field("octaves", d.octaves, "noise octaves (0: 8)");
+    v.field("featureSize", d.featureSize,
+            "wavelength of the coarsest octave, units (0: worldSize / 3)");
+    v.field("ridgeWeight", d.ridgeWeight, "share of ridged noise, 0..1");
+    v.field("threads", d.threads, "threads used to generate (0: all cores)");
+}
+
+template <class V>
+void describe(V& v, LodQuadtreeDesc& d) {
+    v.field("patchSize", d.patchSize, "quads per patch side, a power of two in 4..256 (0: 32)");
+}
+
+template <class V>
+void describe(V& v, LodSettings& d) {
+    v.field("finestRange", d.finestRange,
+            "distance drawn at full resolution, units (0: 4 patch widths)");
+    v.field("morphFraction", d.morphFraction, "share of each level's band spent morphing, (0, 1)");
+    v.field("frustumCull", d.frustumCull, "skip patches outside the view");
+}
+
+template <class V>
+void describe(V& v, TerrainDesc& d) {
+    v.field("heightmap", d.heightmap,
+            "height image (8/16-bit or float); \"\": the procedural island");
+    v.object("heightfield", d.heightfield, "how samples become world heights");
+    v.object("island", d.island, "the procedural island, when heightmap is \"\"");
+    v.field("colourTexture", d.colourTexture,
+            "colour image stretched once over the terrain; \"\": height/slope colouring");
+    v.field("detailTexture", d.detailTexture,
+            "detail image tiled detailLevel times; \"\": procedural noise");
+    v.field("detailLevel", d.detailLevel, "detail texture repeats across the terrain");
+    v.field("ambient", d.ambient, "Phong ambient strength");
+    v.field("diffuse", d.diffuse, "Phong diffuse strength");
+    v.field("specular", d.specular, "Phong specular strength");
+    v.field("shininess", d.shininess, "Phong shininess exponent");
+    v.field("coastHeight", d.coastHeight, "procedural colouring: sand below this height, units");
+    v.field("snowHeight", d.snowHeight, "procedural colouring: snow above this height, units");
+    v.object("lodTree", d.lodTree, "level-of-detail tree shape");
+    v.object("lod", d.lod, "level-of-detail selection");
+}
+
+template <class V>
 void describe(V& v, SceneDesc& d) {
     v.object("camera", d.camera, "the fly camera");
     v.object("light", d.light, "the light");
     v.object("skybox", d.skybox, "the sky");
+    v.object("terrain", d.terrain, "the terrain");
     v.object("water", d.water, "the water surface");
     v.object("reflection", d.reflection, "the planar reflection pass");
     v.field("clearColour", d.clearColour, "colour behind everything, linear RGB");

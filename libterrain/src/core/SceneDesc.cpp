@@ -6,6 +6,7 @@ void SceneDesc::validate() const {
     camera.validate();
     light.validate();
     skybox.validate();
+    terrain.validate();
     water.validate();
     reflection.validate();
 }

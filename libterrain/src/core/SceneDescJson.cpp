@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -118,6 +119,27 @@ private:
         }
         out = int(v);
     }
+    void read(const json& j, const std::string& path, std::uint32_t& out) const {
+        if (!j.is_number_unsigned() || j.get<unsigned long long>() > 0xffffffffULL) {
+            fail(m_source, path, "must be a whole number in 0..4294967295, got " + j.dump());
+        }
+        out = std::uint32_t(j.get<unsigned long long>());
+    }
+    void read(const json& j, const std::string& path, std::size_t& out) const {
+        if (!j.is_number_unsigned()) {
+            fail(m_source, path, "must be a whole number >= 0, got " + j.dump());
+        }
+        out = std::size_t(j.get<unsigned long long>());
+    }
+    void read(const json& j, const std::string& path, std::optional<float>& out) const {
+        if (j.is_null()) {
+            out.reset();
+            return;
+        }
+        float value = 0.0f;
+        read(j, path, value);
+        out = value;
+    }
     void read(const json& j, const std::string& path, bool& out) const {
         if (!j.is_boolean()) {
             fail(m_source, path, "must be true or false, got " + typeName(j));
@@ -196,6 +218,9 @@ public:
         return std::strtod(std::string(text, result.ptr).c_str(), nullptr);
     }
     static json toJson(int v) { return v; }
+    static json toJson(std::uint32_t v) { return v; }
+    static json toJson(std::size_t v) { return v; }
+    static json toJson(const std::optional<float>& v) { return v ? toJson(*v) : json(nullptr); }
     static json toJson(bool v) { return v; }
     static json toJson(const fs::path& v) { return v.string(); }
     template <int N>
@@ -259,6 +284,9 @@ private:
     }
     static const char* typeOf(float) { return "number"; }
     static const char* typeOf(int) { return "integer"; }
+    static const char* typeOf(std::uint32_t) { return "integer >= 0"; }
+    static const char* typeOf(std::size_t) { return "integer >= 0"; }
+    static const char* typeOf(const std::optional<float>&) { return "number or null"; }
     static const char* typeOf(bool) { return "boolean"; }
     static const char* typeOf(const fs::path&) { return "path"; }
     template <int N>

@@ -1,5 +1,6 @@
 #include <terrain/Scene.hpp>
 #include <terrain/Skybox.hpp>
+#include <terrain/Terrain.hpp>
 
 #include "gl/Gl.hpp"
 #include "render/LightMarker.hpp"
@@ -12,6 +13,7 @@ struct Scene::Impl {
     GlContext& context;
     SceneDesc desc;
     Skybox skybox;
+    Terrain terrain;
     Water water;
     ReflectionPass reflection;
     detail::LightMarker marker;
@@ -23,6 +25,7 @@ struct Scene::Impl {
         : context(c)
         , desc(d)
         , skybox(c, d.skybox, d.light.toLight())
+        , terrain(c, d.terrain)
         , water(c, d.water)
         , reflection(c, d.reflection)
         , marker(d.light) {}
@@ -38,7 +41,10 @@ struct Scene::Impl {
     }
 
     // Everything that shows in the water's planar reflection (the terrain, once it exists).
-    void drawReflected(const RenderView& /*view*/) const {}
+    void drawReflected(const RenderView& view) {
+        FrameInputs frame = frameFor(view);
+        terrain.draw(frame);
+    }
 };
 
 Scene::Scene(GlContext& context, const SceneDesc& desc) {
@@ -88,6 +94,7 @@ void Scene::render(const Camera& camera) {
 
     FrameInputs frame = s.frameFor(mainView);
     frame.reflection = s.desc.reflection.enabled ? &s.reflection : nullptr;
+    s.terrain.draw(frame);
     s.water.draw(frame);
     if (s.lightMarker) {
         s.marker.draw(projection * view);
@@ -115,6 +122,9 @@ bool Scene::lightMarker() const {
 }
 const SceneDesc& Scene::desc() const {
     return m_impl->desc;
+}
+Terrain& Scene::terrain() {
+    return m_impl->terrain;
 }
 Water& Scene::water() {
     return m_impl->water;

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <terrain/FrameInputs.hpp>
+#include <terrain/GlContext.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/LodSelection.hpp>
+#include <terrain/TerrainDesc.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+// The heightfield terrain, drawn with chunked level of detail (CDLOD, see LodQuadtree.hpp): the
+// heights live in a float texture and every patch is one instance of a fixed grid whose vertices
+// morph between levels in the vertex shader, so the cost follows the screen, not the data.
+class Terrain {
+public:
+    // Loads or generates the heightfield and uploads it. Throws Error naming the file or field.
+    Terrain(GlContext& context, const TerrainDesc& desc);
+    // From a heightfield already in memory.
+    Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc);
+    ~Terrain();
+    Terrain(const Terrain&) = delete;
+    Terrain& operator=(const Terrain&) = delete;
+
+    // Selects the patches for frame.view and draws them into the bound framebuffer. Never throws.
+    void draw(const FrameInputs& frame);
+    // Depth only, for shadow maps: patches chosen for distances from `lodEye` (the main camera)
+    // and culled by `view`'s frustum (the light's).
+    void drawDepth(const RenderView& view, const glm::vec3& lodEye);
+
+    void setDebugView(TerrainDebugView view);
+    TerrainDebugView debugView() const;
+
+    const Heightfield& heightfield() const;
+    const TerrainDesc& desc() const;
+    // The selection of the last draw (patches, culled nodes, triangle count).
+    const LodSelection& lastSelection() const;
+    // A number that changes whenever the set of drawn patches changes (for shadow caching).
+    std::uint64_t selectionSignature() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <terrain/HeightfieldDesc.hpp>
+#include <terrain/IslandDesc.hpp>
+#include <terrain/LodQuadtreeDesc.hpp>
+#include <terrain/LodSettings.hpp>
+
+#include <glm/vec3.hpp>
+
+#include <filesystem>
+
+namespace terrain {
+
+// How the terrain looks when drawn for debugging.
+enum class TerrainDebugView { None, Wireframe, LodLevels };
+
+// The terrain: a heightfield (from an image, or the procedural island when none is given), its
+// level of detail, texturing and lighting. Defaults are the reference engine's.
+struct TerrainDesc {
+    std::filesystem::path heightmap{}; // any image Image reads; empty: the procedural island
+    HeightfieldDesc heightfield{};     // units and scales (reference: 0.05, 5/255, -2.4 for 8-bit)
+    IslandDesc island{};               // the procedural island, when heightmap is empty
+    // Colour texture stretched once over the field; empty: height/slope colouring (sand, grass,
+    // rock, snow).
+    std::filesystem::path colourTexture{};
+    // Detail texture tiled detailLevel times, combined as colour + detail - 0.5 (the reference);
+    // empty with a colour texture: a procedural detail noise.
+    std::filesystem::path detailTexture{};
+    float detailLevel = 50.0f;
+    float ambient = 0.2f;  // Phong ambient strength (reference 0.2)
+    float diffuse = 0.8f;  // Phong diffuse strength (reference 0.8)
+    float specular = 0.0f; // Phong specular strength (the reference has none)
+    float shininess = 16.0f;
+    // Procedural colouring bands, world heights: sand up to coastHeight, snow from snowHeight.
+    float coastHeight = -0.8f;
+    float snowHeight = 1.9f;
+    LodQuadtreeDesc lodTree{};
+    LodSettings lod{};
+
+    // Throws Error naming the field ("terrain.detailLevel must be > 0, got 0").
+    void validate() const;
+};
+
+} // namespace terrain

@@ -1,0 +1,292 @@
+#include <terrain/Error.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/LodQuadtree.hpp>
+#include <terrain/Terrain.hpp>
+
+#include "core/ProceduralTextures.hpp"
+#include "gl/Buffer.hpp"
+#include "gl/Program.hpp"
+#include "gl/Texture.hpp"
+#include "gl/VertexArray.hpp"
+#include "render/SurfaceUniforms.hpp"
+
+#include <cmath>
+#include <optional>
+
+namespace terrain {
+
+void TerrainDesc::validate() const {
+    heightfield.validate();
+    if (heightmap.empty()) {
+        island.validate();
+    }
+    if (!(detailLevel > 0.0f) || !std::isfinite(detailLevel)) {
+        throw Error("terrain.detailLevel must be > 0, got " + std::to_string(detailLevel));
+    }
+    auto unit = [](const char* name, float v) {
+        if (!(v >= 0.0f && v <= 1.0f)) {
+            throw Error(std::string("terrain.") + name + " must be in 0..1, got " +
+                        std::to_string(v));
+        }
+    };
+    unit("ambient", ambient);
+    unit("diffuse", diffuse);
+    unit("specular", specular);
+    if (!(shininess >= 1.0f && shininess <= 4096.0f)) {
+        throw Error("terrain.shininess must be in 1..4096, got " + std::to_string(shininess));
+    }
+    if (!std::isfinite(coastHeight) || !std::isfinite(snowHeight)) {
+        throw Error("terrain.coastHeight and terrain.snowHeight must be finite");
+    }
+    lodTree.validate();
+    lod.validate();
+}
+
+namespace {
+
+// Per-instance data of one patch, as terrain_patch.glsl reads it.
+struct PatchInstance {
+    float originX, originZ, step, level;
+    float morphStart, morphEnd;
+};
+
+// A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices.
+struct PatchGrid {
+    gl::Buffer vertices;
+    gl::Buffer indices;
+    gl::VertexArray vao;
+    GLsizei indexCount = 0;
+    int quads = 0;
+};
+
+PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
+    PatchGrid grid;
+    grid.quads = quads;
+    std::vector<float> local;
+    local.reserve(std::size_t(quads + 1) * std::size_t(quads + 1) * 2);
+    for (int b = 0; b <= quads; ++b) {
+        for (int a = 0; a <= quads; ++a) {
+            local.push_back(float(a));
+            local.push_back(float(b));
+        }
+    }
+    std::vector<std::uint16_t> index;
+    for (int b = 0; b < quads; ++b) {
+        for (int a = 0; a < quads; ++a) {
+            const auto v0 = std::uint16_t(b * (quads + 1) + a);
+            const auto v1 = std::uint16_t(v0 + 1);
+            const auto v2 = std::uint16_t(v0 + quads + 1);
+            const auto v3 = std::uint16_t(v2 + 1);
+            // Counter-clockwise seen from +Y (x right, z toward the viewer).
+            index.insert(index.end(), {v0, v2, v1, v1, v2, v3});
+        }
+    }
+    grid.indexCount = GLsizei(index.size());
+    grid.vao = gl::VertexArray::create();
+    grid.vao.bind();
+    grid.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(local));
+    grid.vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
+    grid.indices =
+        gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint16_t>(index));
+    glBindBuffer(GL_ARRAY_BUFFER, instances.id());
+    grid.vao.floatAttribute(1, 4, sizeof(PatchInstance), 0, 1);
+    grid.vao.floatAttribute(2, 2, sizeof(PatchInstance), offsetof(PatchInstance, morphStart), 1);
+    glBindVertexArray(0);
+    return grid;
+}
+
+Heightfield loadField(const TerrainDesc& desc) {
+    desc.validate();
+    return desc.heightmap.empty() ? generateIsland(desc.island)
+                                  : Heightfield::load(desc.heightmap, desc.heightfield);
+}
+
+} // namespace
+
+struct Terrain::Impl {
+    TerrainDesc desc;
+    Heightfield field;
+    std::optional<LodQuadtree> tree;
+    gl::Texture heights;
+    gl::Texture colour;
+    gl::Texture detail;
+    gl::Program program;
+    gl::Program depthProgram;
+    gl::Buffer instances;
+    PatchGrid full;
+    PatchGrid quarter;
+    LodSelection selection;
+    LodSelection depthSelection;
+    std::vector<PatchInstance> upload;
+    TerrainDebugView debugView = TerrainDebugView::None;
+    std::uint64_t signature = 0;
+
+    // Uploads the selection's patches, full ones first; returns how many are full-size.
+    std::size_t uploadPatches(const LodSelection& chosen) {
+        upload.clear();
+        for (int pass = 0; pass < 2; ++pass) {
+            for (const LodPatch& p : chosen.patches) {
+                if ((p.quads == full.quads) == (pass == 0)) {
+                    upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
+                                      float(p.level), p.morphStart, p.morphEnd});
+                }
+            }
+        }
+        std::size_t fullCount = 0;
+        for (const LodPatch& p : chosen.patches) {
+            fullCount += p.quads == full.quads ? 1 : 0;
+        }
+        instances.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span<const PatchInstance>(upload)),
+                         GL_STREAM_DRAW);
+        return fullCount;
+    }
+
+    void setFieldUniforms(const gl::Program& p, const glm::vec3& lodEye) const {
+        p.set("uHeights", 3);
+        p.set("uFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
+        p.set("uScale", field.horizontalScale());
+        p.set("uLodEye", lodEye);
+        heights.bind(3);
+    }
+
+    void drawPatches(std::size_t fullCount) const {
+        const std::size_t quarterCount = upload.size() - fullCount;
+        if (fullCount > 0) {
+            full.vao.bind();
+            glDrawElementsInstanced(GL_TRIANGLES, full.indexCount, GL_UNSIGNED_SHORT, nullptr,
+                                    GLsizei(fullCount));
+        }
+        if (quarterCount > 0) {
+            // The quarter grid's instances follow the full ones in the same buffer.
+            quarter.vao.bind();
+            glBindBuffer(GL_ARRAY_BUFFER, instances.id());
+            const std::size_t offset = fullCount * sizeof(PatchInstance);
+            quarter.vao.floatAttribute(1, 4, sizeof(PatchInstance), offset, 1);
+            quarter.vao.floatAttribute(2, 2, sizeof(PatchInstance),
+                                       offset + offsetof(PatchInstance, morphStart), 1);
+            glDrawElementsInstanced(GL_TRIANGLES, quarter.indexCount, GL_UNSIGNED_SHORT, nullptr,
+                                    GLsizei(quarterCount));
+        }
+        glBindVertexArray(0);
+    }
+
+    void build(GlContext& context) {
+        context.makeCurrent();
+        GLint maxSize = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+        if (field.width() > maxSize || field.height() > maxSize) {
+            throw Error("terrain: heightfield " + std::to_string(field.width()) + "x" +
+                        std::to_string(field.height()) + " exceeds the GL texture size limit of " +
+                        std::to_string(maxSize));
+        }
+        tree.emplace(field, desc.lodTree);
+        Image heightImage(field.width(), field.height(), 1, PixelType::F32);
+        std::copy(field.heights().begin(), field.heights().end(), heightImage.f32().begin());
+        heights = gl::Texture::create2D(heightImage, {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+        if (!desc.colourTexture.empty()) {
+            colour = gl::Texture::create2D(Image::load(desc.colourTexture),
+                                           {.srgb = true, .wrap = GL_CLAMP_TO_EDGE});
+            detail = gl::Texture::create2D(desc.detailTexture.empty()
+                                               ? detail::detailNoiseTexture(256, 3)
+                                               : Image::load(desc.detailTexture));
+        }
+        program = gl::Program::fromFiles("terrain.vert", "terrain.frag");
+        depthProgram = gl::Program::fromFiles("terrain_depth.vert", "depth_only.frag");
+        instances = gl::Buffer::create();
+        full = makeGrid(tree->patchSize(), instances);
+        quarter = makeGrid(tree->patchSize() / 2, instances);
+    }
+};
+
+Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
+    : Terrain(context, loadField(desc), desc) {}
+
+Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
+    : m_impl(std::make_unique<Impl>()) {
+    desc.validate();
+    if (field.empty()) {
+        throw Error("terrain: the heightfield is empty");
+    }
+    m_impl->desc = desc;
+    m_impl->field = std::move(field);
+    m_impl->build(context);
+}
+
+Terrain::~Terrain() = default;
+
+void Terrain::draw(const FrameInputs& frame) {
+    Impl& s = *m_impl;
+    const TerrainDesc& d = s.desc;
+    s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection);
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (const LodPatch& p : s.selection.patches) {
+        hash = (hash ^ std::uint64_t(std::uint32_t(p.origin.x) * 73856093U ^
+                                     std::uint32_t(p.origin.y) * 19349663U ^
+                                     std::uint32_t(p.level) * 83492791U ^ std::uint32_t(p.quads))) *
+               1099511628211ULL;
+    }
+    s.signature = hash;
+    const std::size_t fullCount = s.uploadPatches(s.selection);
+    const gl::Program& p = s.program;
+    p.use();
+    detail::setSurfaceUniforms(p, frame);
+    s.setFieldUniforms(p, frame.view.eye);
+    p.set("uTextured", s.colour ? 1 : 0);
+    p.set("uColour", 0);
+    p.set("uDetail", 1);
+    if (s.colour) {
+        s.colour.bind(0);
+        s.detail.bind(1);
+    }
+    p.set("uDetailLevel", d.detailLevel);
+    p.set("uCoastHeight", d.coastHeight);
+    p.set("uSnowHeight", d.snowHeight);
+    p.set("uAmbient", d.ambient);
+    p.set("uDiffuse", d.diffuse);
+    p.set("uSpecular", d.specular);
+    p.set("uShininess", d.shininess);
+    p.set("uDebugLevels", s.debugView == TerrainDebugView::LodLevels ? 1 : 0);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    if (s.debugView == TerrainDebugView::Wireframe) {
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    }
+    s.drawPatches(fullCount);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_CULL_FACE);
+}
+
+void Terrain::drawDepth(const RenderView& view, const glm::vec3& lodEye) {
+    Impl& s = *m_impl;
+    // Distances from the main camera keep the shadow caster the same mesh the viewer sees;
+    // the light's frustum culls.
+    s.tree->select(view.viewProjection(), lodEye, s.desc.lod, s.depthSelection);
+    const std::size_t fullCount = s.uploadPatches(s.depthSelection);
+    s.depthProgram.use();
+    s.depthProgram.set("uViewProjection", view.viewProjection());
+    s.setFieldUniforms(s.depthProgram, lodEye);
+    glDisable(GL_CULL_FACE);
+    s.drawPatches(fullCount);
+}
+
+void Terrain::setDebugView(TerrainDebugView view) {
+    m_impl->debugView = view;
+}
+TerrainDebugView Terrain::debugView() const {
+    return m_impl->debugView;
+}
+const Heightfield& Terrain::heightfield() const {
+    return m_impl->field;
+}
+const TerrainDesc& Terrain::desc() const {
+    return m_impl->desc;
+}
+const LodSelection& Terrain::lastSelection() const {
+    return m_impl->selection;
+}
+std::uint64_t Terrain::selectionSignature() const {
+    return m_impl->signature;
+}
+
+} // namespace terrain

@@ -1,0 +1,3 @@
+#version 330 core
+// Writes nothing but depth.
+void main() {}
