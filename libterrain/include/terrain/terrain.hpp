@@ -6,6 +6,11 @@
 #include <terrain/EglContext.hpp>
 #include <terrain/Error.hpp>
 #include <terrain/Extent.hpp>
+#include <terrain/GerstnerGrid.hpp>
+#include <terrain/GerstnerGridOutput.hpp>
+#include <terrain/GerstnerSample.hpp>
+#include <terrain/GerstnerWave.hpp>
+#include <terrain/GerstnerWaves.hpp>
 #include <terrain/GlContext.hpp>
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/GlfwContext.hpp>
