@@ -2,10 +2,14 @@
 
 // Everything public in libterrain.
 #include <terrain/Backend.hpp>
+#include <terrain/Camera.hpp>
+#include <terrain/CameraDesc.hpp>
 #include <terrain/ContextDesc.hpp>
 #include <terrain/EglContext.hpp>
 #include <terrain/Error.hpp>
 #include <terrain/Extent.hpp>
+#include <terrain/FogDesc.hpp>
+#include <terrain/FogSimulation.hpp>
 #include <terrain/GerstnerGrid.hpp>
 #include <terrain/GerstnerGridOutput.hpp>
 #include <terrain/GerstnerSample.hpp>
@@ -14,10 +18,15 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/GlfwContext.hpp>
+#include <terrain/GroundHeightQuery.hpp>
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/Image.hpp>
 #include <terrain/ImageLoadOptions.hpp>
 #include <terrain/Key.hpp>
 #include <terrain/Log.hpp>
 #include <terrain/OsMesaContext.hpp>
+#include <terrain/ParticleInstance.hpp>
 #include <terrain/PixelType.hpp>
+#include <terrain/RainDesc.hpp>
+#include <terrain/RainSimulation.hpp>
+#include <terrain/SpawnDistribution.hpp>
