@@ -28,12 +28,17 @@ AtomicFile::AtomicFile(const std::filesystem::path& destination) : m_destination
         throw Error("output '" + name + "': folder '" + folder.string() +
                     "' is not writable: " + std::strerror(errno));
     }
-    // The extension stays last so writers that choose a format by extension still do.
+    // The extension stays last so writers that choose a format by extension still do. Built
+    // by appending: GCC 12 at -O3 gives a false -Wrestrict for chains of operator+.
     static std::atomic<unsigned> counter{0};
-    const std::string unique = ".tmp-" + std::to_string(::getpid()) + "-" +
-                               std::to_string(counter.fetch_add(1));
-    m_temporary = folder / ("." + destination.stem().string() + unique +
-                            destination.extension().string());
+    std::string temporary = ".";
+    temporary += destination.stem().string();
+    temporary += ".tmp-";
+    temporary += std::to_string(::getpid());
+    temporary += '-';
+    temporary += std::to_string(counter.fetch_add(1));
+    temporary += destination.extension().string();
+    m_temporary = folder / temporary;
 }
 
 AtomicFile::~AtomicFile() {
