@@ -6,6 +6,7 @@ uniform mat4 uLightViewProjection;
 uniform float uShadowBias;      // constant depth bias, depth units
 uniform float uShadowSlopeBias; // extra bias times tan(angle to the light)
 uniform int uShadowPcfRadius;   // kernel radius in texels (0 = hard)
+uniform float uShadowStrength;  // 1: no diffuse light in shadow
 
 float shadowAmount(vec3 world, vec3 normal, vec3 toLight) {
     if (uShadowEnabled == 0) {
@@ -28,5 +29,5 @@ float shadowAmount(vec3 world, vec3 normal, vec3 toLight) {
             taps += 1.0;
         }
     }
-    return 1.0 - lit / taps;
+    return (1.0 - lit / taps) * uShadowStrength;
 }

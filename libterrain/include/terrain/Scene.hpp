@@ -4,6 +4,7 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/ReflectionPass.hpp>
 #include <terrain/SceneDesc.hpp>
+#include <terrain/ShadowPass.hpp>
 #include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
@@ -44,6 +45,7 @@ public:
     Water& water();
     const Skybox& skybox() const;
     const ReflectionPass& reflection() const;
+    const ShadowPass& shadow() const;
 
 private:
     struct Impl;

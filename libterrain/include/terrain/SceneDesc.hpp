@@ -3,6 +3,7 @@
 #include <terrain/CameraDesc.hpp>
 #include <terrain/LightDesc.hpp>
 #include <terrain/ReflectionDesc.hpp>
+#include <terrain/ShadowDesc.hpp>
 #include <terrain/SkyboxDesc.hpp>
 #include <terrain/TerrainDesc.hpp>
 #include <terrain/WaterDesc.hpp>
@@ -23,6 +24,7 @@ struct SceneDesc {
     TerrainDesc terrain{};
     WaterDesc water{};
     ReflectionDesc reflection{};
+    ShadowDesc shadow{};
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
 
     // Validates every component; throws Error naming the field at fault.

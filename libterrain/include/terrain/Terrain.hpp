@@ -25,9 +25,13 @@ public:
 
     // Selects the patches for frame.view and draws them into the bound framebuffer. Never throws.
     void draw(const FrameInputs& frame);
-    // Depth only, for shadow maps: patches chosen for distances from `lodEye` (the main camera)
-    // and culled by `view`'s frustum (the light's).
-    void drawDepth(const RenderView& view, const glm::vec3& lodEye);
+    // Shadow casting, in two steps so a caller can skip unchanged frames: choose the patches for
+    // distances from `lodEye` (the main camera), culled by `view`'s frustum (the light's), and
+    // return a signature of that choice; then draw that choice depth-only.
+    std::uint64_t selectForDepth(const RenderView& view, const glm::vec3& lodEye);
+    void drawDepth(const RenderView& view);
+    // A number that changes whenever the heightfield or its upload changes.
+    std::uint64_t contentVersion() const;
 
     void setDebugView(TerrainDebugView view);
     TerrainDebugView debugView() const;

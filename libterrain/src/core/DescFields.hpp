@@ -165,6 +165,16 @@ void describe(V& v, TerrainDesc& d) {
 }
 
 template <class V>
+void describe(V& v, ShadowDesc& d) {
+    v.field("enabled", d.enabled, "render the sun's shadow map of the terrain");
+    v.field("resolution", d.resolution, "shadow map edge, texels");
+    v.field("bias", d.bias, "constant depth bias, depth-map units");
+    v.field("slopeBias", d.slopeBias, "extra bias times tan(angle to the light)");
+    v.field("pcfRadius", d.pcfRadius, "PCF kernel radius, texels (0: hard shadows)");
+    v.field("strength", d.strength, "how much diffuse light a shadow removes, 0..1");
+}
+
+template <class V>
 void describe(V& v, SceneDesc& d) {
     v.object("camera", d.camera, "the fly camera");
     v.object("light", d.light, "the light");
@@ -172,6 +182,7 @@ void describe(V& v, SceneDesc& d) {
     v.object("terrain", d.terrain, "the terrain");
     v.object("water", d.water, "the water surface");
     v.object("reflection", d.reflection, "the planar reflection pass");
+    v.object("shadow", d.shadow, "the shadow pass");
     v.field("clearColour", d.clearColour, "colour behind everything, linear RGB");
 }
 

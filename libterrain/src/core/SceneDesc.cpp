@@ -9,6 +9,7 @@ void SceneDesc::validate() const {
     terrain.validate();
     water.validate();
     reflection.validate();
+    shadow.validate();
 }
 
 } // namespace terrain

@@ -1,4 +1,5 @@
 #include <terrain/Scene.hpp>
+#include <terrain/ShadowPass.hpp>
 #include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
 
@@ -16,6 +17,7 @@ struct Scene::Impl {
     Terrain terrain;
     Water water;
     ReflectionPass reflection;
+    ShadowPass shadow;
     detail::LightMarker marker;
     double time = 0.0;
     bool lighting = true;
@@ -28,6 +30,7 @@ struct Scene::Impl {
         , terrain(c, d.terrain)
         , water(c, d.water)
         , reflection(c, d.reflection)
+        , shadow(c, d.shadow)
         , marker(d.light) {}
 
     FrameInputs frameFor(const RenderView& view) const {
@@ -37,6 +40,7 @@ struct Scene::Impl {
         frame.lighting = lighting;
         frame.time = time;
         frame.sky = &skybox;
+        frame.shadow = desc.shadow.enabled ? &shadow : nullptr;
         return frame;
     }
 
@@ -77,6 +81,9 @@ void Scene::render(const Camera& camera) {
     mainView.eye = camera.position();
     mainView.viewport = size;
 
+    if (s.desc.shadow.enabled) {
+        s.shadow.update(s.terrain, s.desc.light, camera.position());
+    }
     if (s.desc.reflection.enabled) {
         s.reflection.render(camera, s.desc.water.level, size,
                             [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
@@ -131,6 +138,9 @@ Water& Scene::water() {
 }
 const Skybox& Scene::skybox() const {
     return m_impl->skybox;
+}
+const ShadowPass& Scene::shadow() const {
+    return m_impl->shadow;
 }
 const ReflectionPass& Scene::reflection() const {
     return m_impl->reflection;

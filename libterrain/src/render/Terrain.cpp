@@ -95,6 +95,17 @@ PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     return grid;
 }
 
+// FNV-1a over what each patch draws: equal signatures mean the same geometry.
+std::uint64_t signatureOf(const LodSelection& selection) {
+    std::uint64_t hash = 1469598103934665603ULL;
+    auto mix = [&](std::uint64_t v) { hash = (hash ^ v) * 1099511628211ULL; };
+    for (const LodPatch& p : selection.patches) {
+        mix(std::uint64_t(std::uint32_t(p.origin.x)) << 32 | std::uint32_t(p.origin.y));
+        mix(std::uint64_t(std::uint32_t(p.level)) << 32 | std::uint32_t(p.quads));
+    }
+    return hash;
+}
+
 Heightfield loadField(const TerrainDesc& desc) {
     desc.validate();
     return desc.heightmap.empty() ? generateIsland(desc.island)
@@ -119,16 +130,21 @@ struct Terrain::Impl {
     LodSelection depthSelection;
     std::vector<PatchInstance> upload;
     TerrainDebugView debugView = TerrainDebugView::None;
+    glm::vec3 depthEye{0.0f};
+    std::uint64_t contentVersion = 1;
     std::uint64_t signature = 0;
 
-    // Uploads the selection's patches, full ones first; returns how many are full-size.
-    std::size_t uploadPatches(const LodSelection& chosen) {
+    // Uploads the selection's patches, full ones first; returns how many are full-size. Without
+    // `morph` every patch keeps its own level's grid (k = 0), so the geometry depends on the
+    // selection alone and not on where the eye is inside a morph band: shadow maps stay valid.
+    std::size_t uploadPatches(const LodSelection& chosen, bool morph = true) {
         upload.clear();
         for (int pass = 0; pass < 2; ++pass) {
             for (const LodPatch& p : chosen.patches) {
                 if ((p.quads == full.quads) == (pass == 0)) {
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
-                                      float(p.level), p.morphStart, p.morphEnd});
+                                      float(p.level), morph ? p.morphStart : 0.0f,
+                                      morph ? p.morphEnd : 0.0f});
                 }
             }
         }
@@ -257,17 +273,27 @@ void Terrain::draw(const FrameInputs& frame) {
     glDisable(GL_CULL_FACE);
 }
 
-void Terrain::drawDepth(const RenderView& view, const glm::vec3& lodEye) {
+std::uint64_t Terrain::selectForDepth(const RenderView& view, const glm::vec3& lodEye) {
     Impl& s = *m_impl;
     // Distances from the main camera keep the shadow caster the same mesh the viewer sees;
     // the light's frustum culls.
     s.tree->select(view.viewProjection(), lodEye, s.desc.lod, s.depthSelection);
-    const std::size_t fullCount = s.uploadPatches(s.depthSelection);
+    s.depthEye = lodEye;
+    return signatureOf(s.depthSelection);
+}
+
+void Terrain::drawDepth(const RenderView& view) {
+    Impl& s = *m_impl;
+    const std::size_t fullCount = s.uploadPatches(s.depthSelection, false);
     s.depthProgram.use();
     s.depthProgram.set("uViewProjection", view.viewProjection());
-    s.setFieldUniforms(s.depthProgram, lodEye);
+    s.setFieldUniforms(s.depthProgram, s.depthEye);
     glDisable(GL_CULL_FACE);
     s.drawPatches(fullCount);
+}
+
+std::uint64_t Terrain::contentVersion() const {
+    return m_impl->contentVersion;
 }
 
 void Terrain::setDebugView(TerrainDebugView view) {

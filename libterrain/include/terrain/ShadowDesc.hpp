@@ -1,0 +1,20 @@
+#pragma once
+
+namespace terrain {
+
+// The sun's shadow map of the terrain.
+struct ShadowDesc {
+    bool enabled = true;
+    int resolution = 2048; // shadow map edge, texels (the reference used 4096)
+    float bias =
+        0.0015f; // constant depth bias, in depth-map units (0..1 over the light's depth range)
+    float slopeBias = 0.003f; // extra bias times tan(angle between normal and light)
+    int pcfRadius = 1;        // PCF kernel radius in texels: (2r + 1)^2 taps, 0 = hard
+    // Shadow strength on diffuse light (1 = the reference: no diffuse in shadow).
+    float strength = 1.0f;
+
+    // Throws Error naming the field when a value is out of range.
+    void validate() const;
+};
+
+} // namespace terrain

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <terrain/GlContext.hpp>
+#include <terrain/LightDesc.hpp>
+#include <terrain/RenderView.hpp>
+#include <terrain/ShadowDesc.hpp>
+
+#include <glm/mat4x4.hpp>
+
+#include <cstdint>
+#include <memory>
+
+namespace terrain {
+
+class Terrain;
+
+namespace gl {
+class Texture;
+}
+
+// Depth-only pass of the terrain from the sun into its own depth texture, with an orthographic
+// frustum fitted to the terrain's bounds. Re-rendered only when the light, the terrain or the
+// terrain's LOD selection changes; surfaces read it with slope-scaled bias and PCF. Restores the
+// caller's framebuffer and viewport.
+class ShadowPass {
+public:
+    ShadowPass(GlContext& context, const ShadowDesc& desc);
+    ~ShadowPass();
+    ShadowPass(const ShadowPass&) = delete;
+    ShadowPass& operator=(const ShadowPass&) = delete;
+
+    // Brings the map up to date for `light` and `terrain` (patches chosen from `lodEye`, the main
+    // camera); renders only when something changed. Returns true when it rendered. Never throws.
+    bool update(Terrain& terrain, const LightDesc& light, const glm::vec3& lodEye);
+    // Forces the next update to render.
+    void invalidate();
+
+    const RenderView& lightView() const; // the light's view and orthographic projection
+    glm::mat4 lightViewProjection() const;
+    std::uint64_t renderCount() const; // how often the map was rendered (for tests and stats)
+    const ShadowDesc& desc() const;
+    const gl::Texture& depthTexture() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain
