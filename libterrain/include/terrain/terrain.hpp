@@ -10,6 +10,7 @@
 #include <terrain/Extent.hpp>
 #include <terrain/FogDesc.hpp>
 #include <terrain/FogSimulation.hpp>
+#include <terrain/Frustum.hpp>
 #include <terrain/GerstnerGrid.hpp>
 #include <terrain/GerstnerGridOutput.hpp>
 #include <terrain/GerstnerSample.hpp>
@@ -20,9 +21,19 @@
 #include <terrain/GlfwContext.hpp>
 #include <terrain/GroundHeightQuery.hpp>
 #include <terrain/HeadlessContext.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/HeightfieldDesc.hpp>
 #include <terrain/Image.hpp>
 #include <terrain/ImageLoadOptions.hpp>
+#include <terrain/IslandDesc.hpp>
+#include <terrain/IslandGenerator.hpp>
 #include <terrain/Key.hpp>
+#include <terrain/LodMorph.hpp>
+#include <terrain/LodPatch.hpp>
+#include <terrain/LodQuadtree.hpp>
+#include <terrain/LodQuadtreeDesc.hpp>
+#include <terrain/LodSelection.hpp>
+#include <terrain/LodSettings.hpp>
 #include <terrain/Log.hpp>
 #include <terrain/OsMesaContext.hpp>
 #include <terrain/ParticleInstance.hpp>
@@ -30,3 +41,6 @@
 #include <terrain/RainDesc.hpp>
 #include <terrain/RainSimulation.hpp>
 #include <terrain/SpawnDistribution.hpp>
+#include <terrain/TerrainMesh.hpp>
+#include <terrain/TerrainMeshDesc.hpp>
+#include <terrain/TerrainVertex.hpp>
