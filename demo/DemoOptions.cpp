@@ -97,11 +97,40 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& args) {
             }
         } else if (flag == "--stats") {
             o.stats = true;
+        } else if (flag == "--config") {
+            o.config = value();
+        } else if (flag == "--heightmap") {
+            o.heightmap = value();
+        } else if (flag == "--set") {
+            const std::string& text = value();
+            const auto eq = text.find('=');
+            if (eq == std::string::npos || eq == 0) {
+                throw Error("--set: '" + text + "' is not key.path=value");
+            }
+            o.sets.emplace_back(text.substr(0, eq), text.substr(eq + 1));
+        } else if (flag == "--print-config") {
+            o.printConfig = true;
+        } else if (flag == "--path") {
+            o.path = value();
+        } else if (flag == "--record") {
+            o.record = value();
         } else {
             throw Error("unknown option '" + flag + "' (see --help)");
         }
     }
     return o;
+}
+
+terrain::SceneDesc sceneDescFor(const DemoOptions& options) {
+    terrain::SceneDesc desc =
+        options.config.empty() ? terrain::SceneDesc() : terrain::SceneDesc::load(options.config);
+    if (!options.heightmap.empty()) {
+        desc.terrain.heightmap = options.heightmap;
+    }
+    for (const auto& [key, value] : options.sets) {
+        desc.set(key, value);
+    }
+    return desc;
 }
 
 std::string demoUsage() {
@@ -113,6 +142,8 @@ In a window (when there is a display):
   W A S D        move (smooth acceleration)       mouse   look       scroll  zoom
   - +            wave height                      N       weather    L       lighting
   M              light cube                       F       fullscreen Escape  exit
+  P              screenshot                       R       reload the configuration
+  H or F1        help (printed to the terminal)
 
 Options:
   --headless              render without a window (chosen automatically without a display)
@@ -125,7 +156,13 @@ Options:
                           camera pose (degrees; default the reference's start pose)
   --screenshot FILE.png   write the last frame (headless default: terrain-demo.png)
   --stats                 print one JSON object at the end: frames, median and p95 frame ms,
-                          backend, GL renderer
+                          backend, GL renderer, triangles drawn
+  --config FILE.json      scene configuration (keys: docs/configuration.md)
+  --heightmap FILE        height image (8/16-bit or float), instead of the procedural island
+  --set key.path=value    override one configuration key (repeatable), e.g. --set water.grid=200
+  --print-config          write the effective configuration as JSON to stdout and exit
+  --path FILE             play back a recorded camera path (one "t x y z yaw pitch" per line)
+  --record FILE           window mode: record the camera path to FILE
   --help                  this text
 
 Exit status: 0 on success, 2 on bad arguments or input.

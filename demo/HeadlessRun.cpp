@@ -1,3 +1,4 @@
+#include "CameraPath.hpp"
 #include "Runs.hpp"
 
 #include <terrain/Error.hpp>
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <unistd.h>
 #include <vector>
 
@@ -29,6 +31,17 @@ void checkWritable(const std::filesystem::path& path) {
     }
 }
 
+std::string jsonEscaped(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+        }
+        out += c;
+    }
+    return out;
+}
+
 double percentile(std::vector<double> values, double p) {
     std::sort(values.begin(), values.end());
     const std::size_t index =
@@ -42,6 +55,11 @@ int runHeadless(const DemoOptions& options) {
     const std::filesystem::path screenshot =
         options.screenshot.empty() ? std::filesystem::path("terrain-demo.png") : options.screenshot;
     checkWritable(screenshot);
+    const terrain::SceneDesc desc = sceneDescFor(options); // bad config: fail before any GL work
+    std::optional<CameraPath> path;
+    if (!options.path.empty()) {
+        path = CameraPath::load(options.path);
+    }
 
     terrain::ContextDesc contextDesc;
     contextDesc.width = options.width;
@@ -49,9 +67,8 @@ int runHeadless(const DemoOptions& options) {
     std::unique_ptr<terrain::GlContext> context =
         options.backend ? terrain::createContext(*options.backend, contextDesc)
                         : terrain::createHeadlessContext(contextDesc);
-    terrain::SceneDesc desc;
     terrain::Scene scene(*context, desc);
-    terrain::Camera camera(desc.camera);
+    terrain::Camera camera(desc.cameraDesc());
     if (options.camera) {
         camera.setPose({options.camera->x, options.camera->y, options.camera->z},
                        options.camera->yaw, options.camera->pitch);
@@ -68,6 +85,9 @@ int runHeadless(const DemoOptions& options) {
             camera.update(kDt);
             scene.update(camera, kDt);
         }
+        if (path) {
+            path->apply(scene.time(), camera);
+        }
         scene.render(camera);
         context->swapBuffers();
         context->finish();
@@ -78,11 +98,14 @@ int runHeadless(const DemoOptions& options) {
     context->readPixels().save(screenshot);
     std::fprintf(stderr, "terrain-demo: wrote %s\n", std::filesystem::absolute(screenshot).c_str());
     if (options.stats) {
+        const std::size_t triangles =
+            scene.terrain().lastSelection().triangleCount() + scene.water().triangleCount();
         std::printf("{\"frames\": %d, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"backend\": \"%s\", "
-                    "\"renderer\": \"%s\", \"width\": %d, \"height\": %d}\n",
+                    "\"renderer\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu}\n",
                     options.frames, percentile(frameMs, 0.5), percentile(frameMs, 0.95),
-                    terrain::toString(context->backend()), context->rendererName().c_str(),
-                    options.width, options.height);
+                    terrain::toString(context->backend()),
+                    jsonEscaped(context->rendererName()).c_str(), options.width, options.height,
+                    triangles);
     }
     return 0;
 }

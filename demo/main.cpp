@@ -29,6 +29,15 @@ int main(int argc, char** argv) {
         std::fputs(demo::demoUsage().c_str(), stdout);
         return 0;
     }
+    if (options.printConfig) {
+        try {
+            std::fputs(demo::sceneDescFor(options).toJson().c_str(), stdout);
+            return 0;
+        } catch (const terrain::Error& error) {
+            std::fprintf(stderr, "terrain-demo: %s\n", error.what());
+            return 2;
+        }
+    }
     const bool headlessBackend = options.backend && *options.backend != terrain::Backend::Glfw;
     if (!options.headless && !headlessBackend && !haveDisplay()) {
         if (options.backend == terrain::Backend::Glfw) {

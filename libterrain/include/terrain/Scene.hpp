@@ -8,6 +8,7 @@
 #include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
+#include <terrain/WeatherSystem.hpp>
 
 #include <memory>
 
@@ -43,6 +44,7 @@ public:
     // The components, for settings that change at run time (wave height, ...).
     Terrain& terrain();
     Water& water();
+    WeatherSystem& weather();
     const Skybox& skybox() const;
     const ReflectionPass& reflection() const;
     const ShadowPass& shadow() const;

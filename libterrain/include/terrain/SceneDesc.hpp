@@ -7,6 +7,7 @@
 #include <terrain/SkyboxDesc.hpp>
 #include <terrain/TerrainDesc.hpp>
 #include <terrain/WaterDesc.hpp>
+#include <terrain/WeatherDesc.hpp>
 
 #include <glm/vec3.hpp>
 
@@ -25,7 +26,11 @@ struct SceneDesc {
     WaterDesc water{};
     ReflectionDesc reflection{};
     ShadowDesc shadow{};
+    WeatherDesc weather{};
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
+
+    // The camera desc with collision's water level taken from water.level.
+    CameraDesc cameraDesc() const;
 
     // Validates every component; throws Error naming the field at fault.
     void validate() const;

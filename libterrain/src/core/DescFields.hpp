@@ -24,7 +24,6 @@ void describe(V& v, CameraDesc& d) {
     v.field("nearPlane", d.nearPlane, "projection near distance, units");
     v.field("farPlane", d.farPlane, "projection far distance, units");
     v.field("collision", d.collision, "keep the eye above the terrain and the water");
-    v.field("waterLevel", d.waterLevel, "water height for collision, units");
     v.field("collisionMargin", d.collisionMargin, "least eye height above terrain/water, units");
 }
 
@@ -174,6 +173,73 @@ void describe(V& v, ShadowDesc& d) {
     v.field("strength", d.strength, "how much diffuse light a shadow removes, 0..1");
 }
 
+// The water level of rain, fog and camera collision is water.level (Scene copies it), so it is
+// not a key of its own.
+template <class V>
+void describe(V& v, RainDesc& d) {
+    v.field("count", d.count, "drops alive at all times");
+    v.field("spawnHeight", d.spawnHeight, "lowest spawn height, world y");
+    v.field("spawnHeightJitter", d.spawnHeightJitter, "spawn y is spawnHeight plus up to this");
+    v.field("radius", d.radius, "spawn disc radius around the camera, units");
+    v.field("distribution", d.distribution,
+            "spawn radius law: \"uniformDisc\" (r = R sqrt(u), the reference) or \"centreBiased\" "
+            "(r = R u)");
+    v.field("speed", d.speed, "fall speed, units/s");
+    v.field("direction", d.direction, "fall direction (normalised; y < 0)");
+    v.field("colour", d.colour, "linear RGB");
+    v.field("surfaceOffset", d.surfaceOffset,
+            "drops die this far above the water or terrain, units");
+    v.field("groundQueryStep", d.groundQueryStep,
+            "spacing of terrain samples along a drop's path, units");
+    v.field("prewarm", d.prewarm, "start with drops spread along their paths");
+    v.field("pointSizeScale", d.pointSizeScale, "billboard height = this / distance pixels ...");
+    v.field("minPointSize", d.minPointSize, "... clamped to at least this many pixels ...");
+    v.field("maxPointSize", d.maxPointSize, "... and at most this many");
+    v.field("seed", d.seed, "random seed: the same seed gives the same drops");
+}
+
+template <class V>
+void describe(V& v, FogDesc& d) {
+    v.field("maxAlive", d.maxAlive, "most fog particles alive at once");
+    v.field("spawnRate", d.spawnRate,
+            "new particles per second (the reference's 0.5 s interval = 2)");
+    v.field("lifespan", d.lifespan, "seconds from spawn to death");
+    v.field("radius", d.radius, "spawn disc radius around the camera, units");
+    v.field("distribution", d.distribution,
+            "spawn radius law: \"uniformDisc\" or \"centreBiased\"");
+    v.field("heightAboveWater", d.heightAboveWater, "spawn height above the water, units");
+    v.field("maxDriftSpeed", d.maxDriftSpeed, "horizontal drift speed up to this, units/s");
+    v.field("fadeIn", d.fadeIn, "seconds of fading in");
+    v.field("fadeOut", d.fadeOut, "seconds of fading out");
+    v.field("size", d.size, "billboard size, pixels (the reference's point size 1000)");
+    v.field("colour", d.colour, "linear RGBA; alpha times each particle's fade");
+    v.field("prewarm", d.prewarm, "start with one lifespan simulated");
+    v.field("seed", d.seed, "random seed");
+}
+
+template <class V>
+void describe(V& v, FogState& d) {
+    v.field("enabled", d.enabled, "apply distance fog while the weather is on");
+    v.field("colour", d.colour, "fog colour, linear RGB");
+    v.field("start", d.start, "distance where fog begins, units");
+    v.field("end", d.end, "distance where fog is total, units");
+    v.field("skyBlend", d.skyBlend, "how far the sky is washed toward the fog colour");
+    v.field("heightDensity", d.heightDensity,
+            "exponential height fog density at height 0 (0: off)");
+    v.field("heightFalloff", d.heightFalloff, "height fog fall-off per unit of height");
+}
+
+template <class V>
+void describe(V& v, WeatherDesc& d) {
+    v.field("enabled", d.enabled, "weather on at start (the viewer's N key toggles it)");
+    v.object("rain", d.rain, "rain particles");
+    v.object("fog", d.fog, "fog particles");
+    v.object("distanceFog", d.distanceFog, "distance fog on terrain, water and sky");
+    v.field("rainTexture", d.rainTexture, "rain billboard image; \"\": procedural");
+    v.field("fogTexture", d.fogTexture, "fog billboard image; \"\": procedural");
+    v.field("rainAspect", d.rainAspect, "rain billboard width / height");
+}
+
 template <class V>
 void describe(V& v, SceneDesc& d) {
     v.object("camera", d.camera, "the fly camera");
@@ -183,6 +249,7 @@ void describe(V& v, SceneDesc& d) {
     v.object("water", d.water, "the water surface");
     v.object("reflection", d.reflection, "the planar reflection pass");
     v.object("shadow", d.shadow, "the shadow pass");
+    v.object("weather", d.weather, "rain, fog and distance fog");
     v.field("clearColour", d.clearColour, "colour behind everything, linear RGB");
 }
 

@@ -88,4 +88,40 @@ Image detailNoiseTexture(int size, std::uint32_t seed) {
     return image;
 }
 
+Image rainSprite(int size) {
+    Image image(size, size, 4, PixelType::U8);
+    auto p = image.u8();
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = (float(x) + 0.5f) / float(size) * 2.0f - 1.0f;
+            const float v = (float(y) + 0.5f) / float(size) * 2.0f - 1.0f;
+            const float across = std::exp(-u * u * 6.0f);
+            const float along = 1.0f - v * v;
+            std::uint8_t* px = &p[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 4];
+            px[0] = px[1] = px[2] = 255;
+            px[3] = toByte(across * along);
+        }
+    }
+    return image;
+}
+
+Image fogSprite(int size, std::uint32_t seed) {
+    Image image(size, size, 4, PixelType::U8);
+    auto p = image.u8();
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = (float(x) + 0.5f) / float(size) * 2.0f - 1.0f;
+            const float v = (float(y) + 0.5f) / float(size) * 2.0f - 1.0f;
+            const float r2 = u * u + v * v;
+            const float puff =
+                std::exp(-r2 * 3.0f) *
+                (0.75f + 0.5f * fbm(float(x) / float(size), float(y) / float(size), 4, seed));
+            std::uint8_t* px = &p[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 4];
+            px[0] = px[1] = px[2] = 255;
+            px[3] = toByte(r2 < 1.0f ? puff * (1.0f - r2) : 0.0f);
+        }
+    }
+    return image;
+}
+
 } // namespace terrain::detail

@@ -14,4 +14,10 @@ Image rippleTexture(int size, std::uint32_t seed);
 // Grey value noise around 0.5 (RGB8), seamless when repeated: a detail texture.
 Image detailNoiseTexture(int size, std::uint32_t seed);
 
+// A rain streak: bright along the middle column, fading to the ends (RGBA8).
+Image rainSprite(int size);
+
+// A soft round fog puff with a gaussian falloff and some noise (RGBA8).
+Image fogSprite(int size, std::uint32_t seed);
+
 } // namespace terrain::detail

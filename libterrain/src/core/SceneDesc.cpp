@@ -2,6 +2,12 @@
 
 namespace terrain {
 
+CameraDesc SceneDesc::cameraDesc() const {
+    CameraDesc desc = camera;
+    desc.waterLevel = water.level;
+    return desc;
+}
+
 void SceneDesc::validate() const {
     camera.validate();
     light.validate();
@@ -10,6 +16,7 @@ void SceneDesc::validate() const {
     water.validate();
     reflection.validate();
     shadow.validate();
+    weather.validate();
 }
 
 } // namespace terrain

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 namespace terrain {
 namespace {
@@ -125,11 +126,24 @@ private:
         }
         out = std::uint32_t(j.get<unsigned long long>());
     }
-    void read(const json& j, const std::string& path, std::size_t& out) const {
+    // std::size_t fields (byte limits) are std::uint64_t on the 64-bit targets libterrain builds
+    // for.
+    static_assert(std::is_same_v<std::size_t, std::uint64_t>);
+    void read(const json& j, const std::string& path, std::uint64_t& out) const {
         if (!j.is_number_unsigned()) {
             fail(m_source, path, "must be a whole number >= 0, got " + j.dump());
         }
-        out = std::size_t(j.get<unsigned long long>());
+        out = j.get<std::uint64_t>();
+    }
+    void read(const json& j, const std::string& path, SpawnDistribution& out) const {
+        const std::string text = j.is_string() ? j.get<std::string>() : std::string();
+        if (text == "uniformDisc") {
+            out = SpawnDistribution::UniformDisc;
+        } else if (text == "centreBiased") {
+            out = SpawnDistribution::CentreBiased;
+        } else {
+            fail(m_source, path, "must be \"uniformDisc\" or \"centreBiased\", got " + j.dump());
+        }
     }
     void read(const json& j, const std::string& path, std::optional<float>& out) const {
         if (j.is_null()) {
@@ -219,7 +233,10 @@ public:
     }
     static json toJson(int v) { return v; }
     static json toJson(std::uint32_t v) { return v; }
-    static json toJson(std::size_t v) { return v; }
+    static json toJson(std::uint64_t v) { return v; }
+    static json toJson(SpawnDistribution v) {
+        return v == SpawnDistribution::UniformDisc ? "uniformDisc" : "centreBiased";
+    }
     static json toJson(const std::optional<float>& v) { return v ? toJson(*v) : json(nullptr); }
     static json toJson(bool v) { return v; }
     static json toJson(const fs::path& v) { return v.string(); }
@@ -285,7 +302,8 @@ private:
     static const char* typeOf(float) { return "number"; }
     static const char* typeOf(int) { return "integer"; }
     static const char* typeOf(std::uint32_t) { return "integer >= 0"; }
-    static const char* typeOf(std::size_t) { return "integer >= 0"; }
+    static const char* typeOf(std::uint64_t) { return "integer >= 0"; }
+    static const char* typeOf(SpawnDistribution) { return "string"; }
     static const char* typeOf(const std::optional<float>&) { return "number or null"; }
     static const char* typeOf(bool) { return "boolean"; }
     static const char* typeOf(const fs::path&) { return "path"; }

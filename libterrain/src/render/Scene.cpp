@@ -2,13 +2,27 @@
 #include <terrain/ShadowPass.hpp>
 #include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
+#include <terrain/WeatherSystem.hpp>
 
 #include "gl/Gl.hpp"
 #include "render/LightMarker.hpp"
 
+#include <cmath>
 #include <optional>
 
 namespace terrain {
+
+namespace {
+
+// Rain and fog live on this scene's water.
+WeatherDesc weatherFor(const SceneDesc& d) {
+    WeatherDesc w = d.weather;
+    w.rain.waterLevel = d.water.level;
+    w.fog.waterLevel = d.water.level;
+    return w;
+}
+
+} // namespace
 
 struct Scene::Impl {
     GlContext& context;
@@ -18,6 +32,7 @@ struct Scene::Impl {
     Water water;
     ReflectionPass reflection;
     ShadowPass shadow;
+    WeatherSystem weather;
     detail::LightMarker marker;
     double time = 0.0;
     bool lighting = true;
@@ -31,6 +46,8 @@ struct Scene::Impl {
         , water(c, d.water)
         , reflection(c, d.reflection)
         , shadow(c, d.shadow)
+        , weather(c, weatherFor(d), d.camera.position,
+                  [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
         , marker(d.light) {}
 
     FrameInputs frameFor(const RenderView& view) const {
@@ -41,6 +58,7 @@ struct Scene::Impl {
         frame.time = time;
         frame.sky = &skybox;
         frame.shadow = desc.shadow.enabled ? &shadow : nullptr;
+        frame.fog = weather.fogState();
         return frame;
     }
 
@@ -61,9 +79,10 @@ Scene::~Scene() {
     m_impl->context.makeCurrent(); // GL objects are deleted in their context
 }
 
-void Scene::update(const Camera& /*camera*/, float dt) {
-    if (dt > 0.0f) {
+void Scene::update(const Camera& camera, float dt) {
+    if (dt > 0.0f && std::isfinite(dt)) {
         m_impl->time += double(dt);
+        m_impl->weather.update(dt, camera.position());
     }
 }
 
@@ -106,7 +125,8 @@ void Scene::render(const Camera& camera) {
     if (s.lightMarker) {
         s.marker.draw(projection * view);
     }
-    s.skybox.draw(view, projection, FogState{});
+    s.skybox.draw(view, projection, frame.fog);
+    s.weather.draw(frame);
 }
 
 double Scene::time() const {
@@ -129,6 +149,9 @@ bool Scene::lightMarker() const {
 }
 const SceneDesc& Scene::desc() const {
     return m_impl->desc;
+}
+WeatherSystem& Scene::weather() {
+    return m_impl->weather;
 }
 Terrain& Scene::terrain() {
     return m_impl->terrain;

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <terrain/FogSimulation.hpp>
+#include <terrain/FrameInputs.hpp>
+#include <terrain/GlContext.hpp>
+#include <terrain/GroundHeightQuery.hpp>
+#include <terrain/RainSimulation.hpp>
+#include <terrain/WeatherDesc.hpp>
+
+#include <memory>
+
+namespace terrain {
+
+// Rain and fog as instanced camera-facing billboards (depth-tested, no depth writes, blended),
+// simulated on the CPU by RainSimulation and FogSimulation (seeded, frame-rate independent), plus
+// the distance fog that surfaces apply while the weather is on.
+class WeatherSystem {
+public:
+    // `ground` lets drops die on the terrain (may be empty). Throws Error naming the file or field.
+    WeatherSystem(GlContext& context, const WeatherDesc& desc, const glm::vec3& cameraPosition,
+                  GroundHeightQuery ground = {});
+    ~WeatherSystem();
+    WeatherSystem(const WeatherSystem&) = delete;
+    WeatherSystem& operator=(const WeatherSystem&) = delete;
+
+    void setEnabled(bool on);
+    bool enabled() const;
+    // Advances the particles by dt seconds around the camera (only while enabled).
+    void update(float dt, const glm::vec3& cameraPosition);
+    // Draws the particles into the bound framebuffer (nothing while disabled). Never throws.
+    void draw(const FrameInputs& frame) const;
+    // The distance fog surfaces should apply now (disabled while the weather is off).
+    FogState fogState() const;
+
+    const RainSimulation& rain() const;
+    const FogSimulation& fog() const;
+    const WeatherDesc& desc() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace terrain

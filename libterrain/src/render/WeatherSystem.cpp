@@ -1,0 +1,177 @@
+#include <terrain/Error.hpp>
+#include <terrain/WeatherSystem.hpp>
+
+#include "core/ProceduralTextures.hpp"
+#include "gl/Buffer.hpp"
+#include "gl/Program.hpp"
+#include "gl/Texture.hpp"
+#include "gl/VertexArray.hpp"
+#include "render/SurfaceUniforms.hpp"
+
+#include <cmath>
+
+namespace terrain {
+
+void WeatherDesc::validate() const {
+    rain.validate();
+    fog.validate();
+    if (!(distanceFog.end > distanceFog.start) || !(distanceFog.start >= 0.0f)) {
+        throw Error("weather.distanceFog: start must be >= 0 and end > start, got " +
+                    std::to_string(distanceFog.start) + ".." + std::to_string(distanceFog.end));
+    }
+    if (!(distanceFog.skyBlend >= 0.0f && distanceFog.skyBlend <= 1.0f)) {
+        throw Error("weather.distanceFog.skyBlend must be in 0..1, got " +
+                    std::to_string(distanceFog.skyBlend));
+    }
+    if (!(distanceFog.heightDensity >= 0.0f) || !std::isfinite(distanceFog.heightDensity) ||
+        !(distanceFog.heightFalloff >= 0.0f) || !std::isfinite(distanceFog.heightFalloff)) {
+        throw Error("weather.distanceFog.heightDensity and heightFalloff must be finite and >= 0");
+    }
+    if (!(rainAspect > 0.0f && rainAspect <= 1.0f)) {
+        throw Error("weather.rainAspect must be in (0, 1], got " + std::to_string(rainAspect));
+    }
+}
+
+namespace {
+
+// One sprite layer: an instance buffer over the shared corner quad.
+struct Layer {
+    gl::Buffer instances;
+    gl::VertexArray vao;
+    gl::Texture sprite;
+};
+
+Layer makeLayer(const gl::Buffer& corners, Image sprite) {
+    Layer layer;
+    layer.vao = gl::VertexArray::create();
+    layer.vao.bind();
+    glBindBuffer(GL_ARRAY_BUFFER, corners.id());
+    layer.vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
+    layer.instances = gl::Buffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, layer.instances.id());
+    layer.vao.floatAttribute(1, 4, sizeof(ParticleInstance), 0, 1);
+    glBindVertexArray(0);
+    layer.sprite = gl::Texture::create2D(sprite, {.srgb = true, .wrap = GL_CLAMP_TO_EDGE});
+    return layer;
+}
+
+} // namespace
+
+struct WeatherSystem::Impl {
+    WeatherDesc desc;
+    RainSimulation rain;
+    FogSimulation fog;
+    bool enabled;
+    gl::Program program;
+    gl::Buffer corners;
+    Layer rainLayer;
+    Layer fogLayer;
+
+    Impl(const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
+        : desc(d)
+        , rain(d.rain, eye, std::move(ground))
+        , fog(d.fog, eye)
+        , enabled(d.enabled) {}
+
+    void drawLayer(const Layer& layer, std::span<const ParticleInstance> particles) const {
+        if (particles.empty()) {
+            return;
+        }
+        // Streamed each frame: the simulation moved every particle.
+        layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(particles), GL_STREAM_DRAW);
+        layer.sprite.bind(0);
+        layer.vao.bind();
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(particles.size()));
+        glBindVertexArray(0);
+    }
+};
+
+WeatherSystem::WeatherSystem(GlContext& context, const WeatherDesc& desc,
+                             const glm::vec3& cameraPosition, GroundHeightQuery ground) {
+    desc.validate();
+    context.makeCurrent();
+    m_impl = std::make_unique<Impl>(desc, cameraPosition, std::move(ground));
+    Impl& s = *m_impl;
+    s.program = gl::Program::fromFiles("particle.vert", "particle.frag");
+    const float corners[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
+    s.corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(corners));
+    s.rainLayer = makeLayer(s.corners, desc.rainTexture.empty() ? detail::rainSprite(64)
+                                                                : Image::load(desc.rainTexture));
+    s.fogLayer = makeLayer(s.corners, desc.fogTexture.empty() ? detail::fogSprite(128, 11)
+                                                              : Image::load(desc.fogTexture));
+}
+
+WeatherSystem::~WeatherSystem() = default;
+
+void WeatherSystem::setEnabled(bool on) {
+    m_impl->enabled = on;
+}
+
+bool WeatherSystem::enabled() const {
+    return m_impl->enabled;
+}
+
+void WeatherSystem::update(float dt, const glm::vec3& cameraPosition) {
+    if (!m_impl->enabled) {
+        return;
+    }
+    m_impl->rain.update(dt, cameraPosition);
+    m_impl->fog.update(dt, cameraPosition);
+}
+
+void WeatherSystem::draw(const FrameInputs& frame) const {
+    const Impl& s = *m_impl;
+    if (!s.enabled) {
+        return;
+    }
+    const gl::Program& p = s.program;
+    p.use();
+    detail::setSurfaceUniforms(p, frame);
+    p.set("uViewport", glm::vec2(float(std::max(1, frame.view.viewport.width)),
+                                 float(std::max(1, frame.view.viewport.height))));
+    p.set("uSprite", 0);
+    GLboolean depthMask = GL_TRUE;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDisable(GL_CULL_FACE);
+
+    const FogDesc& fog = s.desc.fog;
+    p.set("uConstantSize", 1);
+    p.set("uMaxSize", fog.size);
+    p.set("uAspect", 1.0f);
+    p.set("uColour", fog.colour);
+    s.drawLayer(s.fogLayer, s.fog.instances());
+
+    const RainDesc& rain = s.desc.rain;
+    p.set("uConstantSize", 0);
+    p.set("uSizeScale", rain.pointSizeScale);
+    p.set("uMinSize", rain.minPointSize);
+    p.set("uMaxSize", rain.maxPointSize);
+    p.set("uAspect", s.desc.rainAspect);
+    p.set("uColour", glm::vec4(rain.colour, 0.8f));
+    s.drawLayer(s.rainLayer, s.rain.instances());
+
+    glDisable(GL_BLEND);
+    glDepthMask(depthMask);
+}
+
+FogState WeatherSystem::fogState() const {
+    FogState state = m_impl->desc.distanceFog;
+    state.enabled = m_impl->enabled && state.enabled;
+    return state;
+}
+
+const RainSimulation& WeatherSystem::rain() const {
+    return m_impl->rain;
+}
+const FogSimulation& WeatherSystem::fog() const {
+    return m_impl->fog;
+}
+const WeatherDesc& WeatherSystem::desc() const {
+    return m_impl->desc;
+}
+
+} // namespace terrain
