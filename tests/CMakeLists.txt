@@ -40,7 +40,9 @@ if(TERRAIN_HAVE_GLFW AND TERRAIN_WINDOW_TESTS)
     add_executable(terrain_window_tests ${TERRAIN_WINDOW_TESTS})
     target_link_libraries(terrain_window_tests PRIVATE terrain_test_support GTest::gtest_main)
     if(XVFB_RUN)
-        add_test(NAME gl-glfw COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+        # -noreset: Xvfb would otherwise reset when the last client disconnects, and a window
+        # opened during the reset fails.
+        add_test(NAME gl-glfw COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset"
                  $<TARGET_FILE:terrain_window_tests> --gtest_brief=1)
         set_tests_properties(gl-glfw PROPERTIES LABELS "gl-glfw")
     endif()
@@ -54,3 +56,22 @@ add_test(NAME install-consume
             -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunInstallConsume.cmake)
 set_tests_properties(install-consume PROPERTIES LABELS "install" TIMEOUT 600)
+
+# glTF export: tinygltf reads the files back in the CPU tests; the Khronos glTF-Validator (npm
+# package gltf-validator, installed into the build tree by the test itself) checks every variant
+# terrain-export writes.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(terrain_cpu_tests PRIVATE TinyGLTF::TinyGLTF)
+find_program(NODE_EXECUTABLE node)
+find_program(NPM_EXECUTABLE npm)
+if(TARGET terrain-export AND NODE_EXECUTABLE AND NPM_EXECUTABLE)
+    add_test(NAME gltf-validator
+        COMMAND ${CMAKE_COMMAND} -DEXPORT=$<TARGET_FILE:terrain-export>
+                -DNODE=${NODE_EXECUTABLE} -DNPM=${NPM_EXECUTABLE}
+                -DNODE_DIR=${CMAKE_BINARY_DIR}/node
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gltf-validation
+                -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.mjs
+                -DSEED_ASSETS=${PROJECT_SOURCE_DIR}/../shared/seed/assets
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/RunGltfValidation.cmake)
+    set_tests_properties(gltf-validator PROPERTIES LABELS "gltf" TIMEOUT 300)
+endif()
