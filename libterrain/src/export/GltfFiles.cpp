@@ -1,0 +1,197 @@
+#include "export/GltfFiles.hpp"
+
+#include <terrain/Error.hpp>
+
+#include "core/AtomicFile.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <functional>
+#include <memory>
+#include <unistd.h>
+
+namespace terrain::detail {
+namespace {
+
+std::atomic<std::size_t> g_failAfter{0};
+
+// A file opened for writing with POSIX calls: large sequential writes without stdio's copy.
+class OutputFile {
+public:
+    explicit OutputFile(const std::filesystem::path& path, std::string displayName)
+        : m_name(std::move(displayName)) {
+        m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (m_fd < 0) {
+            throw Error("output '" + m_name + "': cannot create: " + std::strerror(errno));
+        }
+    }
+    ~OutputFile() {
+        if (m_fd >= 0) {
+            ::close(m_fd);
+        }
+    }
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    void write(const void* data, std::size_t size) {
+        const auto* p = static_cast<const std::uint8_t*>(data);
+        while (size > 0) {
+            std::size_t n = std::min<std::size_t>(size, std::size_t(1) << 26);
+            std::size_t budget = g_failAfter.load();
+            if (budget != 0) {
+                if (n >= budget) {
+                    g_failAfter.store(0);
+                    throw Error("output '" + m_name + "': write failed: " + std::strerror(ENOSPC) +
+                                " (injected)");
+                }
+                g_failAfter.store(budget - n);
+            }
+            const ssize_t written = ::write(m_fd, p, n);
+            if (written < 0) {
+                if (errno == EINTR) {
+                    continue;
+                }
+                throw Error("output '" + m_name + "': write failed: " + std::strerror(errno));
+            }
+            p += written;
+            size -= std::size_t(written);
+            m_bytes += std::size_t(written);
+        }
+    }
+    void close() {
+        const int fd = m_fd;
+        m_fd = -1;
+        if (::close(fd) != 0) {
+            throw Error("output '" + m_name + "': close failed: " + std::strerror(errno));
+        }
+    }
+    std::size_t bytes() const { return m_bytes; }
+
+private:
+    std::string m_name;
+    int m_fd = -1;
+    std::size_t m_bytes = 0;
+};
+
+void putU32(std::uint8_t* out, std::uint32_t v) {
+    std::memcpy(out, &v, 4); // glb is little-endian, as is every machine this library targets
+}
+
+// Writes the buffer pieces, reporting progress per piece.
+void writePieces(OutputFile& file, const GltfBinary& binary,
+                 const std::function<void(double)>& progress, double from) {
+    std::size_t done = 0;
+    for (const auto& piece : binary.pieces()) {
+        file.write(piece.data(), piece.size());
+        done += piece.size();
+        if (progress && binary.size() > 0) {
+            progress(from + (1.0 - from) * 0.95 * double(done) / double(binary.size()));
+        }
+    }
+}
+
+} // namespace
+
+std::size_t GltfBinary::append(std::vector<std::uint8_t>&& bytes) {
+    const std::size_t offset = m_size;
+    bytes.resize((bytes.size() + 3) & ~std::size_t(3), 0);
+    m_size += bytes.size();
+    m_pieces.push_back(std::move(bytes));
+    return offset;
+}
+
+std::string uriEncode(const std::string& name) {
+    static const char* kHex = "0123456789ABCDEF";
+    std::string out;
+    for (const unsigned char c : name) {
+        if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') {
+            out += char(c);
+        } else {
+            out += '%';
+            out += kHex[c >> 4];
+            out += kHex[c & 15];
+        }
+    }
+    return out;
+}
+
+void setGltfWriteFailureAfter(std::size_t bytes) {
+    g_failAfter.store(bytes);
+}
+
+GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nlohmann::json& doc,
+                           const GltfBinary& binary, const std::string& binName,
+                           const std::vector<GltfImageFile>& images,
+                           const std::function<void(double)>& progress, double progressFrom) {
+    GltfWritten result;
+    std::string json = doc.dump();
+    // Every temporary exists before the first rename; the destructors remove them on any throw.
+    std::vector<std::unique_ptr<AtomicFile>> pending;
+    if (glb) {
+        const std::size_t jsonLength = (json.size() + 3) & ~std::size_t(3);
+        json.resize(jsonLength, ' ');
+        const std::size_t total = 12 + 8 + jsonLength + (binary.size() > 0 ? 8 + binary.size() : 0);
+        if (total > 0xffffffffULL) {
+            throw Error("output '" + path.string() + "': " + std::to_string(total) +
+                        " bytes exceed the 4 GiB limit of .glb; write .gltf instead, or use "
+                        "--quantize, --lod or simplification");
+        }
+        pending.push_back(std::make_unique<AtomicFile>(path));
+        OutputFile file(pending.back()->temporaryPath(), path.string());
+        std::uint8_t header[20];
+        putU32(header, 0x46546C67U); // "glTF"
+        putU32(header + 4, 2);
+        putU32(header + 8, std::uint32_t(total));
+        putU32(header + 12, std::uint32_t(jsonLength));
+        putU32(header + 16, 0x4E4F534AU); // "JSON"
+        file.write(header, sizeof header);
+        file.write(json.data(), json.size());
+        if (binary.size() > 0) {
+            std::uint8_t binHeader[8];
+            putU32(binHeader, std::uint32_t(binary.size()));
+            putU32(binHeader + 4, 0x004E4942U); // "BIN\0"
+            file.write(binHeader, sizeof binHeader);
+            writePieces(file, binary, progress, progressFrom);
+        }
+        file.close();
+        result.bytes += file.bytes();
+    } else {
+        const std::filesystem::path folder = path.parent_path();
+        if (binary.size() > 0) {
+            const std::filesystem::path binPath = folder / binName;
+            pending.push_back(std::make_unique<AtomicFile>(binPath));
+            OutputFile file(pending.back()->temporaryPath(), binPath.string());
+            writePieces(file, binary, progress, progressFrom);
+            file.close();
+            result.bytes += file.bytes();
+        }
+        for (const GltfImageFile& image : images) {
+            const std::filesystem::path imagePath = folder / image.fileName;
+            pending.push_back(std::make_unique<AtomicFile>(imagePath));
+            OutputFile file(pending.back()->temporaryPath(), imagePath.string());
+            file.write(image.bytes.data(), image.bytes.size());
+            file.close();
+            result.bytes += file.bytes();
+        }
+        // The .gltf last: a reader that finds it finds everything it names.
+        pending.push_back(std::make_unique<AtomicFile>(path));
+        OutputFile file(pending.back()->temporaryPath(), path.string());
+        file.write(json.data(), json.size());
+        file.close();
+        result.bytes += file.bytes();
+    }
+    for (const auto& file : pending) {
+        file->commit();
+        result.files.push_back(file->destination());
+    }
+    if (progress) {
+        progress(1.0);
+    }
+    return result;
+}
+
+} // namespace terrain::detail

@@ -1,0 +1,57 @@
+#pragma once
+
+// The container side of the glTF export: the binary buffer as a list of pieces (so a 700 MB
+// buffer is never copied into one block) and the atomic writing of .glb or .gltf + .bin + images.
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace terrain::detail {
+
+// The one glTF buffer, built from pieces that each start 4-byte aligned.
+class GltfBinary {
+public:
+    // Appends bytes (padded with zeros to a multiple of 4) and returns their buffer offset.
+    std::size_t append(std::vector<std::uint8_t>&& bytes);
+    // Total length, a multiple of 4.
+    std::size_t size() const { return m_size; }
+    const std::vector<std::vector<std::uint8_t>>& pieces() const { return m_pieces; }
+
+private:
+    std::vector<std::vector<std::uint8_t>> m_pieces;
+    std::size_t m_size = 0;
+};
+
+// An image written beside a .gltf (ignored for .glb, whose images live in the buffer).
+struct GltfImageFile {
+    std::string fileName; // next to the .gltf; its URI is the percent-encoded name
+    std::vector<std::uint8_t> bytes;
+};
+
+// Percent-encodes a file name for a glTF URI (RFC 3986 unreserved characters stay).
+std::string uriEncode(const std::string& name);
+
+// Writes the asset: for .glb one file (JSON chunk + BIN chunk); for .gltf the JSON, `binName`
+// (when the buffer is not empty) and the images. All files are written to temporary names first
+// and renamed only after every one succeeded. Progress goes from `progressFrom` to 1. Returns the
+// files and their total size.
+struct GltfWritten {
+    std::vector<std::filesystem::path> files;
+    std::size_t bytes = 0;
+};
+GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nlohmann::json& doc,
+                           const GltfBinary& binary, const std::string& binName,
+                           const std::vector<GltfImageFile>& images,
+                           const std::function<void(double)>& progress, double progressFrom);
+
+// Test hook: after this many more bytes, the next write fails as a full disk would
+// (0 = never; the default). Process-wide.
+void setGltfWriteFailureAfter(std::size_t bytes);
+
+} // namespace terrain::detail

@@ -1,0 +1,505 @@
+// glTF export: files read back with tinygltf (counts, bounds, the renderer's mapping, the water at
+// t, quantization and simplification) and atomicity under failures.
+#include <terrain/Error.hpp>
+#include <terrain/GerstnerGrid.hpp>
+#include <terrain/GerstnerGridOutput.hpp>
+#include <terrain/GltfExport.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/TerrainMesh.hpp>
+
+#include "export/GltfFiles.hpp"
+#include "export/GltfGeometry.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace terrain {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh, empty folder per test.
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(TERRAIN_TEST_OUTPUT_DIR) / "gltf" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<char> bytesOf(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::set<std::string> listing(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        names.insert(entry.path().filename().string());
+    }
+    return names;
+}
+
+tinygltf::Model load(const fs::path& path) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err;
+    std::string warn;
+    const bool ok = path.extension() == ".glb"
+                        ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                        : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    EXPECT_TRUE(ok) << err;
+    EXPECT_TRUE(err.empty()) << err;
+    return model;
+}
+
+// Component k of element i of an accessor, decoded to float (normalized integers too).
+float component(const tinygltf::Model& m, int accessorIndex, std::size_t i, int k) {
+    const tinygltf::Accessor& a = m.accessors[std::size_t(accessorIndex)];
+    const tinygltf::BufferView& view = m.bufferViews[std::size_t(a.bufferView)];
+    const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
+    const int count = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+    const std::size_t stride = view.byteStride > 0 ? view.byteStride : std::size_t(size * count);
+    const unsigned char* p = m.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset +
+                             a.byteOffset + i * stride + std::size_t(k * size);
+    switch (a.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t v;
+        std::memcpy(&v, p, 2);
+        return a.normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        std::int8_t v;
+        std::memcpy(&v, p, 1);
+        return a.normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return a.normalized ? float(v) / 65535.0f : float(v);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return float(v);
+    }
+    default:
+        ADD_FAILURE() << "unexpected component type " << a.componentType;
+        return 0.0f;
+    }
+}
+
+glm::vec3 vec3At(const tinygltf::Model& m, int accessor, std::size_t i) {
+    return {component(m, accessor, i, 0), component(m, accessor, i, 1),
+            component(m, accessor, i, 2)};
+}
+
+std::uint32_t indexAt(const tinygltf::Model& m, int accessor, std::size_t i) {
+    return std::uint32_t(component(m, accessor, i, 0));
+}
+
+const tinygltf::Node& nodeNamed(const tinygltf::Model& m, const std::string& name) {
+    for (const auto& n : m.nodes) {
+        if (n.name == name) {
+            return n;
+        }
+    }
+    ADD_FAILURE() << "no node " << name;
+    return m.nodes.front();
+}
+
+// One decoded primitive in world space: the node's translation and uniform scale applied.
+struct WorldPrimitive {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> uvs;
+    std::vector<std::uint32_t> indices;
+    int indexComponentType = 0;
+};
+
+WorldPrimitive decode(const tinygltf::Model& m, const tinygltf::Primitive& p,
+                      const glm::vec3& translation, float scale) {
+    WorldPrimitive out;
+    const int pos = p.attributes.at("POSITION");
+    const int nor = p.attributes.at("NORMAL");
+    const int uv = p.attributes.at("TEXCOORD_0");
+    const std::size_t n = m.accessors[std::size_t(pos)].count;
+    for (std::size_t i = 0; i < n; ++i) {
+        out.positions.push_back(translation + scale * vec3At(m, pos, i));
+        out.normals.push_back(vec3At(m, nor, i));
+        out.uvs.push_back({component(m, uv, i, 0), component(m, uv, i, 1)});
+    }
+    const auto& ia = m.accessors[std::size_t(p.indices)];
+    out.indexComponentType = ia.componentType;
+    for (std::size_t i = 0; i < ia.count; ++i) {
+        out.indices.push_back(indexAt(m, p.indices, i));
+    }
+    return out;
+}
+
+// Every terrain primitive in world space, plain (primitives of the terrain node's mesh) or
+// quantized (one child node per chunk).
+std::vector<WorldPrimitive> terrainPrimitives(const tinygltf::Model& m) {
+    std::vector<WorldPrimitive> out;
+    const tinygltf::Node& terrain = nodeNamed(m, "terrain");
+    if (terrain.mesh >= 0) {
+        for (const auto& p : m.meshes[std::size_t(terrain.mesh)].primitives) {
+            out.push_back(decode(m, p, glm::vec3(0.0f), 1.0f));
+        }
+    }
+    for (int child : terrain.children) {
+        const tinygltf::Node& node = m.nodes[std::size_t(child)];
+        EXPECT_EQ(node.scale.size(), 3u);
+        EXPECT_EQ(node.scale[0], node.scale[1]);
+        EXPECT_EQ(node.scale[0], node.scale[2]);
+        const glm::vec3 t(float(node.translation[0]), float(node.translation[1]),
+                          float(node.translation[2]));
+        for (const auto& p : m.meshes[std::size_t(node.mesh)].primitives) {
+            out.push_back(decode(m, p, t, float(node.scale[0])));
+        }
+    }
+    return out;
+}
+
+// The mesh vertex nearest to a world (x, z) must be found among the exported ones: a lookup by
+// grid position, since the export reorders nothing in plain chunks but quantizes positions.
+const TerrainVertex& meshVertexAt(const TerrainMesh& mesh, const glm::vec3& p, float spacing) {
+    const glm::vec3 origin = mesh.vertices()[0].position;
+    const int c = int(std::lround((p.x - origin.x) / spacing));
+    const int r = int(std::lround((p.z - origin.z) / spacing));
+    EXPECT_TRUE(r >= 0 && r < mesh.rows() && c >= 0 && c < mesh.columns()) << r << "," << c;
+    return mesh
+        .vertices()[std::size_t(std::clamp(r, 0, mesh.rows() - 1)) * std::size_t(mesh.columns()) +
+                    std::size_t(std::clamp(c, 0, mesh.columns() - 1))];
+}
+
+Heightfield island(int size) {
+    return generateIsland({.width = size, .threads = 1});
+}
+
+TEST(GltfExportTest, PlainGlbReadsBackWithTheRenderersMappingAndExactBounds) {
+    const fs::path dir = scratch("plain");
+    const Heightfield field = island(65);
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats = exportGltf(dir / "island.glb", mesh);
+    EXPECT_EQ(stats.terrainVertices, 65u * 65u);
+    EXPECT_EQ(stats.terrainTriangles, 64u * 64u * 2u);
+    EXPECT_EQ(stats.chunks, 1u);
+    EXPECT_EQ(stats.bytes, fs::file_size(dir / "island.glb"));
+    EXPECT_EQ(listing(dir), std::set<std::string>{"island.glb"});
+
+    const tinygltf::Model m = load(dir / "island.glb");
+    ASSERT_EQ(m.scenes.size(), 1u);
+    ASSERT_EQ(m.scenes[0].nodes.size(), 1u);
+    EXPECT_EQ(m.nodes[std::size_t(m.scenes[0].nodes[0])].name, "terrain");
+    const auto prims = terrainPrimitives(m);
+    ASSERT_EQ(prims.size(), 1u);
+    const WorldPrimitive& p = prims[0];
+    ASSERT_EQ(p.positions.size(), mesh.vertexCount());
+    ASSERT_EQ(p.indices.size(), mesh.indexCount());
+    EXPECT_EQ(p.indexComponentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    for (std::size_t i = 0; i < p.positions.size(); ++i) {
+        // Full resolution, one chunk: vertex i is mesh vertex i, bit for bit.
+        const TerrainVertex& v = mesh.vertices()[i];
+        ASSERT_EQ(p.positions[i], v.position) << i;
+        ASSERT_EQ(p.normals[i], v.normal) << i;
+        ASSERT_NEAR(glm::length(p.normals[i]), 1.0f, 1e-5f);
+    }
+    for (std::size_t i = 0; i < p.indices.size(); ++i) {
+        ASSERT_EQ(p.indices[i], mesh.indices()[i]) << i;
+    }
+    EXPECT_EQ(p.positions[64 * 65 + 3], field.position(64, 3));
+    // POSITION min/max are the exact extremes.
+    const auto& pos = m.accessors[std::size_t(
+        m.meshes[std::size_t(nodeNamed(m, "terrain").mesh)].primitives[0].attributes.at(
+            "POSITION"))];
+    ASSERT_EQ(pos.minValues.size(), 3u);
+    EXPECT_EQ(float(pos.minValues[1]), field.minHeight());
+    EXPECT_EQ(float(pos.maxValues[1]), field.maxHeight());
+    EXPECT_EQ(float(pos.maxValues[0]), field.worldWidth());
+    EXPECT_EQ(float(pos.minValues[0]), 0.0f);
+    // Baked procedural colouring: one embedded PNG, texcoords inside it.
+    ASSERT_EQ(m.images.size(), 1u);
+    EXPECT_EQ(m.images[0].mimeType, "image/png");
+    EXPECT_EQ(m.images[0].width, 65);
+    ASSERT_EQ(m.materials.size(), 1u);
+    EXPECT_EQ(m.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
+    EXPECT_EQ(m.materials[0].pbrMetallicRoughness.metallicFactor, 0.0);
+    // The SceneDesc used travels in the scene's extras.
+    ASSERT_TRUE(m.scenes[0].extras.Has("scene"));
+    EXPECT_TRUE(m.scenes[0].extras.Get("scene").Has("water"));
+}
+
+TEST(GltfExportTest, LargeTerrainsSplitIntoUint16ChunksThatShareTheirBorders) {
+    const fs::path dir = scratch("chunks");
+    const Heightfield field = island(300);
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats = exportGltf(dir / "big.glb", mesh, {.textures = false});
+    EXPECT_EQ(stats.chunks, 4u); // 299 quads = 254 + 45 per side
+    EXPECT_EQ(stats.terrainTriangles, mesh.triangleCount());
+    EXPECT_EQ(stats.terrainVertices, (255u + 46u) * (255u + 46u));
+    const tinygltf::Model m = load(dir / "big.glb");
+    EXPECT_TRUE(m.images.empty());
+    const auto prims = terrainPrimitives(m);
+    ASSERT_EQ(prims.size(), 4u);
+    std::size_t triangles = 0;
+    const float s = field.horizontalScale();
+    for (const auto& p : prims) {
+        EXPECT_LE(p.positions.size(), 65535u);
+        EXPECT_EQ(p.indexComponentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        triangles += p.indices.size() / 3;
+        for (std::size_t i = 0; i < p.positions.size(); i += 97) {
+            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], s);
+            EXPECT_EQ(p.positions[i], v.position);
+            EXPECT_EQ(p.uvs[i], v.uv);
+        }
+    }
+    EXPECT_EQ(triangles, mesh.triangleCount());
+}
+
+TEST(GltfExportTest, RegionsAndLodLevelsKeepTheFieldsPositions) {
+    const fs::path dir = scratch("region");
+    const Heightfield field = island(129);
+    const TerrainMesh region(field, {.firstRow = 10, .firstColumn = 20, .rows = 50, .columns = 70});
+    const GltfExportStats stats = exportGltf(dir / "r.gltf", region, {.lodLevel = 2});
+    // Every 4th row/column and the last: 0, 4, ..., 48, 49 -> 14 rows; 0..68, 69 -> 19 columns.
+    EXPECT_EQ(stats.terrainVertices, 14u * 19u);
+    EXPECT_EQ(listing(dir), (std::set<std::string>{"r.bin", "r.gltf", "r-terrain.png"}));
+    const tinygltf::Model m = load(dir / "r.gltf");
+    const auto prims = terrainPrimitives(m);
+    ASSERT_EQ(prims.size(), 1u);
+    ASSERT_EQ(prims[0].positions.size(), 14u * 19u);
+    EXPECT_EQ(prims[0].positions[0], field.position(10, 20));
+    EXPECT_EQ(prims[0].positions[1], field.position(10, 24));
+    EXPECT_EQ(prims[0].positions[18], field.position(10, 89));
+    EXPECT_EQ(prims[0].positions[19], field.position(14, 20));
+    EXPECT_EQ(prims[0].positions.back(), field.position(59, 89));
+    EXPECT_EQ(prims[0].indices.size(), 13u * 18u * 6u);
+}
+
+TEST(GltfExportTest, QuantizedChunksDecodeToTheFieldWithinHalfAStep) {
+    const fs::path dir = scratch("quantized");
+    const Heightfield field = island(300);
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats = exportGltf(dir / "q.glb", mesh, {.quantize = true});
+    const tinygltf::Model m = load(dir / "q.glb");
+    ASSERT_EQ(m.extensionsRequired, std::vector<std::string>{"KHR_mesh_quantization"});
+    const tinygltf::Node& terrain = nodeNamed(m, "terrain");
+    ASSERT_EQ(terrain.children.size(), 4u);
+    const auto prims = terrainPrimitives(m);
+    std::size_t vertices = 0;
+    for (std::size_t k = 0; k < prims.size(); ++k) {
+        const float scale = float(m.nodes[std::size_t(terrain.children[k])].scale[0]);
+        const float tolerance = scale / 32767.0f;
+        const auto& p = prims[k];
+        vertices += p.positions.size();
+        for (std::size_t i = 0; i < p.positions.size(); ++i) {
+            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.horizontalScale());
+            ASSERT_NEAR(p.positions[i].x, v.position.x, tolerance);
+            ASSERT_NEAR(p.positions[i].y, v.position.y, tolerance);
+            ASSERT_NEAR(p.positions[i].z, v.position.z, tolerance);
+            ASSERT_GT(glm::dot(glm::normalize(p.normals[i]), v.normal), 0.999f);
+            // int8 cannot do better than about 1/256 in length; the validator accepts that.
+            ASSERT_NEAR(glm::length(p.normals[i]), 1.0f, 0.005f);
+        }
+    }
+    EXPECT_EQ(vertices, stats.terrainVertices);
+    // int16 xyz + pad, int8 normal + pad, uint16 uv: 16 bytes a vertex, a third of the float size.
+    const std::size_t plain = exportGltf(dir / "p.glb", mesh).bytes;
+    EXPECT_LT(double(stats.bytes), 0.65 * double(plain));
+}
+
+TEST(GltfExportTest, QuantizedNormalsPickTheRoundingClosestToUnitLength) {
+    double worst = 0.0;
+    double naiveWorst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+        const float a = float(i) * 0.618034f;
+        const float b = float(i % 157) / 157.0f;
+        const glm::vec3 n =
+            glm::normalize(glm::vec3(std::cos(a) * (1.0f - b), b + 0.01f, std::sin(a) * (1 - b)));
+        const auto q = detail::quantizeNormal(n);
+        const glm::vec3 d{float(q[0]) / 127.0f, float(q[1]) / 127.0f, float(q[2]) / 127.0f};
+        worst = std::max(worst, double(std::abs(glm::length(d) - 1.0f)));
+        ASSERT_GT(glm::dot(glm::normalize(d), n), 0.999f);
+        const glm::vec3 naive = glm::round(n * 127.0f) / 127.0f;
+        naiveWorst = std::max(naiveWorst, double(std::abs(glm::length(naive) - 1.0f)));
+    }
+    EXPECT_LT(worst, 0.004);
+    EXPECT_LT(worst, naiveWorst);
+}
+
+TEST(GltfExportTest, SimplificationMeetsTheTriangleTargetAndKeepsChunkBorders) {
+    const fs::path dir = scratch("simplified");
+    const Heightfield field = island(257);
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats =
+        exportGltf(dir / "s.glb", mesh, {.maxTriangles = 20000, .quantize = true});
+    EXPECT_LT(stats.terrainTriangles, mesh.triangleCount() / 4);
+    EXPECT_LE(stats.terrainTriangles, 22000u);
+    EXPECT_GT(stats.simplificationError, 0.0f);
+    const GltfExportStats byError = exportGltf(dir / "e.glb", mesh, {.maxError = 0.01f});
+    EXPECT_LT(byError.terrainTriangles, mesh.triangleCount());
+    EXPECT_LE(byError.simplificationError, 0.01f);
+    const tinygltf::Model m = load(dir / "e.glb");
+    for (const auto& p : terrainPrimitives(m)) {
+        for (std::size_t i = 0; i < p.positions.size(); ++i) {
+            // Simplification removes vertices but never moves one.
+            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.horizontalScale());
+            ASSERT_EQ(p.positions[i], v.position);
+        }
+        for (std::uint32_t index : p.indices) {
+            ASSERT_LT(index, p.positions.size());
+        }
+    }
+}
+
+TEST(GltfExportTest, WaterVerticesAreTheGerstnerSurfaceAtTimeT) {
+    const fs::path dir = scratch("water");
+    const TerrainMesh mesh(island(33));
+    GltfExportDesc desc{.water = true, .time = 7.25};
+    desc.scene.water.waves = GerstnerWaves::referencePreset(0.4f);
+    desc.scene.water.grid = 40;
+    const GltfExportStats stats = exportGltf(dir / "w.glb", mesh, desc);
+    EXPECT_EQ(stats.vertices, stats.terrainVertices + 41u * 41u);
+    const tinygltf::Model m = load(dir / "w.glb");
+    ASSERT_EQ(m.scenes[0].nodes.size(), 2u);
+    const tinygltf::Node& waterNode = nodeNamed(m, "water");
+    const WorldPrimitive w =
+        decode(m, m.meshes[std::size_t(waterNode.mesh)].primitives[0], glm::vec3(0.0f), 1.0f);
+    const GerstnerGrid grid{.gridSize = 40, .extent = 400.0f, .level = -1.0f};
+    std::vector<float> x(grid.vertexCount()), y(x.size()), z(x.size()), nx(x.size()), ny(x.size()),
+        nz(x.size());
+    desc.scene.water.waves.evaluateGrid(grid, 7.25, {x, y, z, nx, ny, nz});
+    ASSERT_EQ(w.positions.size(), x.size());
+    bool moved = false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        ASSERT_EQ(w.positions[i], glm::vec3(x[i], y[i], z[i])) << i;
+        ASSERT_EQ(w.normals[i], glm::vec3(nx[i], ny[i], nz[i])) << i;
+        moved = moved || std::abs(y[i] + 1.0f) > 0.1f;
+    }
+    EXPECT_TRUE(moved) << "the waves should displace the surface at t = 7.25";
+    EXPECT_EQ(w.indexComponentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    EXPECT_EQ(w.indices.size(), 40u * 40u * 6u);
+    EXPECT_EQ(m.images.size(), 2u);
+    EXPECT_TRUE(m.materials[1].doubleSided);
+
+    // More than 65535 vertices: uint32 indices.
+    desc.scene.water.grid = 300;
+    exportGltf(dir / "wide.glb", mesh, desc);
+    const tinygltf::Model wide = load(dir / "wide.glb");
+    const auto& p = wide.meshes[std::size_t(nodeNamed(wide, "water").mesh)].primitives[0];
+    EXPECT_EQ(wide.accessors[std::size_t(p.indices)].componentType,
+              TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+}
+
+TEST(GltfExportTest, SeedHeightmapHeightsAndColourTextureSurviveTheRoundTrip) {
+    const fs::path assets = TERRAIN_SEED_ASSETS_DIR;
+    if (!fs::exists(assets / "heightmap.bmp")) {
+        GTEST_SKIP() << "seed assets not present at " << assets;
+    }
+    const fs::path dir = scratch("seed");
+    const Heightfield field = Heightfield::load(assets / "heightmap.bmp");
+    const TerrainMesh mesh(field);
+    GltfExportDesc desc;
+    desc.scene.terrain.colourTexture = assets / "terrain.bmp";
+    desc.scene.water.texture = assets / "water.bmp";
+    desc.water = true;
+    exportGltf(dir / "seed.gltf", mesh, desc);
+    const tinygltf::Model m = load(dir / "seed.gltf");
+    ASSERT_EQ(m.images.size(), 2u);
+    EXPECT_EQ(m.images[0].width, 512); // terrain.bmp, re-encoded as PNG
+    EXPECT_EQ(m.images[1].width, 128); // water.bmp
+    const auto prims = terrainPrimitives(m);
+    ASSERT_EQ(prims.size(), 2u * 2u); // 255 quads a side: 254 + 1
+    for (const auto& p : prims) {
+        for (std::size_t i = 0; i < p.positions.size(); i += 37) {
+            const glm::vec3& q = p.positions[i];
+            const int j = int(std::lround(q.x / field.horizontalScale()));
+            const int r = int(std::lround(q.z / field.horizontalScale()));
+            // The reference heights: 8-bit sample * 5/255 - 2.4, at (j * 0.05, h, i * 0.05).
+            ASSERT_EQ(q, field.position(r, j));
+            ASSERT_NEAR(p.uvs[i].x, field.uv(r, j).x, 1e-6f);
+            ASSERT_NEAR(p.uvs[i].y, field.uv(r, j).y, 1e-6f);
+        }
+    }
+}
+
+TEST(GltfExportTest, AFailedWriteKeepsTheOldFileAndLeavesNoTemporaries) {
+    const fs::path dir = scratch("atomic");
+    const TerrainMesh mesh(island(65));
+    for (const char* name : {"a.glb", "a.gltf"}) {
+        exportGltf(dir / name, TerrainMesh(island(33)), {.water = true});
+        const std::set<std::string> before = listing(dir);
+        std::map<std::string, std::vector<char>> old;
+        for (const auto& f : before) {
+            old[f] = bytesOf(dir / f);
+        }
+        for (std::size_t failAfter : {std::size_t(1), std::size_t(5000), std::size_t(60000)}) {
+            detail::setGltfWriteFailureAfter(failAfter);
+            EXPECT_THROW(exportGltf(dir / name, mesh, {.water = true}), Error) << failAfter;
+            detail::setGltfWriteFailureAfter(0);
+            EXPECT_EQ(listing(dir), before) << name << " after failing at " << failAfter;
+            for (const auto& [f, bytes] : old) {
+                EXPECT_EQ(bytesOf(dir / f), bytes) << f << " changed";
+            }
+        }
+    }
+}
+
+TEST(GltfExportTest, AnUnwritableFolderFailsWithoutTouchingAnything) {
+    const TerrainMesh mesh(island(33));
+    EXPECT_THROW(exportGltf("/nonexistent-folder/x.glb", mesh), Error);
+    if (::geteuid() == 0) {
+        // Root ignores permission bits; /proc refuses new files whatever the user.
+        EXPECT_THROW(exportGltf("/proc/terrain-export-test.glb", mesh), Error);
+        EXPECT_FALSE(fs::exists("/proc/terrain-export-test.glb"));
+        return;
+    }
+    const fs::path dir = scratch("readonly");
+    exportGltf(dir / "x.glb", mesh);
+    const std::vector<char> old = bytesOf(dir / "x.glb");
+    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_THROW(exportGltf(dir / "x.glb", TerrainMesh(island(65))), Error);
+    fs::permissions(dir, fs::perms::owner_all);
+    EXPECT_EQ(bytesOf(dir / "x.glb"), old);
+    EXPECT_EQ(listing(dir), std::set<std::string>{"x.glb"});
+}
+
+TEST(GltfExportTest, InvalidRequestsAreErrorsNamingTheField) {
+    const fs::path dir = scratch("invalid");
+    const TerrainMesh mesh(island(33));
+    auto message = [&](const fs::path& path, const GltfExportDesc& desc) {
+        try {
+            exportGltf(path, mesh, desc);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message(dir / "x.obj", {}).find(".glb or .gltf"), std::string::npos);
+    EXPECT_NE(message(dir / "x.glb", {.lodLevel = 17}).find("lodLevel"), std::string::npos);
+    EXPECT_NE(message(dir / "x.glb", {.maxError = -1.0f}).find("maxError"), std::string::npos);
+    GltfExportDesc badWater;
+    badWater.scene.water.grid = 0;
+    EXPECT_NE(message(dir / "x.glb", badWater).find("water.grid"), std::string::npos);
+    EXPECT_TRUE(listing(dir).empty());
+}
+
+} // namespace
+} // namespace terrain
