@@ -31,7 +31,9 @@ struct FogDesc {
     // Renderer hint: point-sprite diameter in pixels, the same at every distance, as the
     // reference's glPointSize(1000) (the driver clamps it to GL_POINT_SIZE_RANGE).
     float size = 1000.0f;
-    glm::vec4 colour{0.8f, 0.8f, 0.85f, 0.5f}; // linear RGBA; alpha times each particle's alpha
+    // Linear RGBA; alpha times each particle's alpha. Alpha is low because every puff is a
+    // screen-sized billboard and dozens overlap (the reference's glPointSize(1000)).
+    glm::vec4 colour{0.8f, 0.8f, 0.85f, 0.08f};
     // When true the constructor runs the simulation for one lifespan, so fog is there at once
     // (default false, as the reference: the first particle appears after 1 / spawnRate s).
     bool prewarm = false;

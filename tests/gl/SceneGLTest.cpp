@@ -1,0 +1,183 @@
+#include "support/GlTest.hpp"
+#include "support/GoldenImage.hpp"
+
+#include <terrain/Error.hpp>
+#include <terrain/GlObjectCount.hpp>
+#include <terrain/Scene.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <filesystem>
+
+namespace terrain::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneGLTest : public GlTest {
+protected:
+    void SetUp() override {
+        width = 160;
+        height = 120;
+        GlTest::SetUp();
+    }
+
+    // Renders `frames` frames at 1/60 s (the first at `time`) and returns the last.
+    Image render(Scene& scene, Camera& camera, int frames = 1) {
+        for (int i = 0; i < frames; ++i) {
+            if (i > 0) {
+                scene.update(camera, 1.0f / 60.0f);
+            }
+            scene.render(camera);
+        }
+        return context->readPixels();
+    }
+
+    static Camera cameraAt(glm::vec3 position, float yaw, float pitch) {
+        Camera camera;
+        camera.setPose(position, yaw, pitch);
+        return camera;
+    }
+};
+
+TEST_F(SceneGLTest, DefaultIslandMatchesGolden) {
+    const SceneDesc desc;
+    Scene scene(*context, desc);
+    Camera camera(desc.cameraDesc());
+    EXPECT_TRUE(matchesGolden(render(scene, camera), "scene_default", tag()));
+}
+
+TEST_F(SceneGLTest, LodLevelsWireframeMatchesGolden) {
+    Scene scene(*context, {});
+    scene.terrain().setDebugView(TerrainDebugView::LodLevels);
+    Camera camera = cameraAt({-2.0f, 6.0f, -2.0f}, 45.0f, -35.0f);
+    const Image levels = render(scene, camera);
+    EXPECT_TRUE(matchesGolden(levels, "scene_lod_levels", tag()));
+    scene.terrain().setDebugView(TerrainDebugView::Wireframe);
+    EXPECT_TRUE(matchesGolden(render(scene, camera), "scene_wireframe", tag(),
+                              {.meanDifference = 1.0, .outlierFraction = 0.01}));
+}
+
+TEST_F(SceneGLTest, CalmWaterReflectsTheIsland) {
+    SceneDesc desc;
+    desc.weather.enabled = false;
+    Scene scene(*context, desc);
+    Camera camera =
+        cameraAt({-4.0f, -0.4f, 6.4f}, 0.0f, 2.0f); // low over the water, facing the island
+    const Image withReflection = render(scene, camera);
+    EXPECT_TRUE(matchesGolden(withReflection, "scene_calm_water", tag()));
+    desc.reflection.enabled = false;
+    Scene flat(*context, desc);
+    const Image without = render(flat, camera);
+    const ImageDifference d = compareImages(withReflection, without, 8);
+    EXPECT_GT(d.outlierFraction, 0.02) << "the planar reflection must show in the water";
+}
+
+TEST_F(SceneGLTest, WavesAtAFixedTimeMatchGolden) {
+    SceneDesc desc;
+    desc.water.waves = GerstnerWaves::referencePreset(0.3f);
+    Scene scene(*context, desc);
+    scene.setTime(2.5);
+    Camera camera = cameraAt({-6.0f, 1.0f, -6.0f}, 45.0f, -12.0f);
+    const Image waves = render(scene, camera);
+    EXPECT_TRUE(matchesGolden(waves, "scene_waves_t2.5", tag()));
+    scene.water().setWaves(GerstnerWaves::referencePreset(0.0f));
+    const ImageDifference d = compareImages(waves, render(scene, camera), 8);
+    EXPECT_GT(d.outlierFraction, 0.02) << "waves must change the water";
+}
+
+TEST_F(SceneGLTest, WeatherAtAFixedSeedMatchesGolden) {
+    SceneDesc desc;
+    desc.weather.enabled = true;
+    desc.weather.fog.prewarm = true;
+    Scene scene(*context, desc);
+    Camera camera(desc.cameraDesc());
+    const Image rainy = render(scene, camera, 30);
+    EXPECT_TRUE(matchesGolden(rainy, "scene_weather", tag(),
+                              {.meanDifference = 1.0, .outlierFraction = 0.01}));
+    scene.weather().setEnabled(false);
+    const ImageDifference d = compareImages(rainy, render(scene, camera), 8);
+    EXPECT_GT(d.outlierFraction, 0.01) << "weather must show";
+}
+
+TEST_F(SceneGLTest, LightingToggleFallsBackToBaseColour) {
+    Scene scene(*context, {});
+    Camera camera(SceneDesc().cameraDesc());
+    const Image lit = render(scene, camera);
+    scene.setLighting(false);
+    const Image unlit = render(scene, camera);
+    EXPECT_GT(compareImages(lit, unlit, 8).outlierFraction, 0.05);
+    scene.setLightMarker(true);
+    Camera atLight = cameraAt({-6.0f, 5.0f, -6.0f}, 225.0f, 15.0f); // looking toward (-10, 6, -10)
+    const Image marker = render(scene, atLight);
+    scene.setLightMarker(false);
+    EXPECT_GT(compareImages(marker, render(scene, atLight), 8).outlierFraction, 0.005)
+        << "the light cube shows";
+}
+
+TEST_F(SceneGLTest, SurvivesResizes) {
+    Scene scene(*context, {});
+    Camera camera(SceneDesc().cameraDesc());
+    render(scene, camera);
+    context->resize({97, 53});
+    const Image small = render(scene, camera);
+    EXPECT_EQ(small.width(), 97);
+    EXPECT_EQ(small.height(), 53);
+    context->resize({width, height});
+    EXPECT_TRUE(matchesGolden(render(scene, camera), "scene_default", tag()));
+}
+
+TEST_F(SceneGLTest, DestroyingASceneFreesEveryGlObject) {
+    const std::int64_t before = liveGlObjectCount();
+    for (int i = 0; i < 3; ++i) {
+        Scene scene(*context, {});
+        Camera camera;
+        scene.render(camera);
+        EXPECT_GT(liveGlObjectCount(), before);
+    }
+    EXPECT_EQ(liveGlObjectCount(), before);
+}
+
+TEST_F(SceneGLTest, BadDescIsAnErrorNamingTheField) {
+    SceneDesc desc;
+    desc.water.grid = 0;
+    try {
+        Scene scene(*context, desc);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("water.grid"), std::string::npos) << e.what();
+    }
+    desc = {};
+    desc.terrain.heightmap = "/no/such/heightmap.png";
+    try {
+        Scene scene(*context, desc);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/no/such/heightmap.png"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST_F(SceneGLTest, ReferenceSceneMatchesGolden) {
+    const fs::path seed = TERRAIN_SEED_ASSETS_DIR;
+    if (!fs::exists(seed / "heightmap.bmp")) {
+        GTEST_SKIP() << "the reference engine's assets are not at " << seed;
+    }
+    SceneDesc desc;
+    desc.terrain.heightmap = seed / "heightmap.bmp";
+    desc.terrain.colourTexture = seed / "terrain.bmp";
+    desc.terrain.detailTexture = seed / "detail.bmp";
+    desc.water.texture = seed / "water.bmp";
+    desc.skybox = SkyboxDesc::referenceFaces(seed / "skybox");
+    desc.weather.rainTexture = seed / "rain.png";
+    desc.weather.fogTexture = seed / "fog.png";
+    desc.weather.enabled = true;
+    desc.water.waves = GerstnerWaves::referencePreset(0.2f);
+    Scene scene(*context, desc);
+    Camera camera(desc.cameraDesc());
+    EXPECT_TRUE(matchesGolden(render(scene, camera, 10), "scene_reference", tag(),
+                              {.meanDifference = 1.0, .outlierFraction = 0.01}));
+}
+
+} // namespace
+} // namespace terrain::test
