@@ -7,3 +7,12 @@ target_link_libraries(terrain_demo_options PUBLIC terrain PRIVATE terrain_warnin
 add_executable(terrain-demo main.cpp HeadlessRun.cpp WindowRun.cpp)
 target_link_libraries(terrain-demo PRIVATE terrain_demo_options terrain terrain_warnings)
 install(TARGETS terrain-demo RUNTIME DESTINATION bin)
+
+# terrain-export: the glTF exporter CLI. Its parser is a library too, for tests and fuzzers.
+add_library(terrain_export_options STATIC ExportOptions.cpp)
+target_include_directories(terrain_export_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(terrain_export_options PUBLIC terrain PRIVATE terrain_warnings)
+
+add_executable(terrain-export export_main.cpp)
+target_link_libraries(terrain-export PRIVATE terrain_export_options terrain terrain_warnings)
+install(TARGETS terrain-export RUNTIME DESTINATION bin)

@@ -11,6 +11,7 @@ PACKAGES=(
     libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth
+    nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm
 )
 
 ensure_packages() {

@@ -75,3 +75,9 @@ if(TARGET terrain-export AND NODE_EXECUTABLE AND NPM_EXECUTABLE)
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/RunGltfValidation.cmake)
     set_tests_properties(gltf-validator PROPERTIES LABELS "gltf" TIMEOUT 300)
 endif()
+
+# terrain-export's argument parser, tested through the library the program links.
+if(TARGET terrain_export_options)
+    target_link_libraries(terrain_cpu_tests PRIVATE terrain_export_options)
+    target_compile_definitions(terrain_cpu_tests PRIVATE TERRAIN_HAVE_EXPORT_OPTIONS=1)
+endif()

@@ -237,7 +237,7 @@ TEST(GltfExportTest, PlainGlbReadsBackWithTheRenderersMappingAndExactBounds) {
     // Baked procedural colouring: one embedded PNG, texcoords inside it.
     ASSERT_EQ(m.images.size(), 1u);
     EXPECT_EQ(m.images[0].mimeType, "image/png");
-    EXPECT_EQ(m.images[0].width, 65);
+    EXPECT_EQ(m.images[0].width, 64); // the power of two below 65 samples
     ASSERT_EQ(m.materials.size(), 1u);
     EXPECT_EQ(m.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
     EXPECT_EQ(m.materials[0].pbrMetallicRoughness.metallicFactor, 0.0);

@@ -39,6 +39,10 @@ for (const file of files) {
                 `${issues.numInfos} infos, ${issues.numHints} hints; ` +
                 `${info.totalVertexCount ?? '?'} vertices, ${info.totalTriangleCount ?? '?'} ` +
                 `triangles, extensions [${(info.extensionsUsed || []).join(', ')}]`);
+    const infoCodes = new Set(issues.messages.filter((m) => m.severity >= 2).map((m) => m.code));
+    if (infoCodes.size > 0) {
+        console.log(`  infos/hints: ${[...infoCodes].join(', ')}`);
+    }
     for (const message of issues.messages) {
         if (message.severity <= 1) {
             const kind = message.severity === 0 ? 'error' : 'warning';

@@ -36,7 +36,8 @@ struct GltfExportDesc {
     // Time in seconds at which the Gerstner waves and the water texture scroll are evaluated
     // (default 0).
     double time = 0.0;
-    // Largest side of the baked procedural colour texture, pixels (default 0 -> 1024).
+    // Largest side of the baked procedural colour texture, pixels; the texture is the largest
+    // power of two up to this and the mesh's sample count (default 0 -> 1024).
     int bakedTextureSize = 0;
     // Threads that build chunks (default 0 -> std::thread::hardware_concurrency()).
     int threads = 0;

@@ -227,8 +227,16 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     if (procedural) {
         const int size = desc.bakedTextureSize > 0 ? desc.bakedTextureSize
                                                    : GltfExportDesc::kDefaultBakedTextureSize;
-        const int width = std::min(terrain.columns(), size);
-        const int height = std::min(terrain.rows(), size);
+        // Powers of two: WebGL 1 viewers only mipmap those (the validator notes the others).
+        auto pow2 = [size](int n) {
+            int p = 1;
+            while (p * 2 <= std::min(n, size)) {
+                p *= 2;
+            }
+            return std::max(p, 2);
+        };
+        const int width = pow2(terrain.columns());
+        const int height = pow2(terrain.rows());
         const Image baked = bakeTerrainColour(terrain, terrainDesc, width, height);
         if (desc.textures) {
             options.uv = {.baked = true, .textureWidth = width, .textureHeight = height};

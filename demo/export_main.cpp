@@ -1,0 +1,134 @@
+// terrain-export: argument parsing, input loading and the progress display; the export itself is
+// the library's (terrain::exportGltf).
+#include "ExportOptions.hpp"
+
+#include <terrain/Error.hpp>
+#include <terrain/GltfExport.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/SceneDesc.hpp>
+#include <terrain/TerrainMesh.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A progress bar on stderr, only on a terminal and only once the export has run for a moment,
+// so short exports and pipelines print nothing extra.
+class ProgressBar {
+public:
+    ProgressBar()
+        : m_enabled(::isatty(STDERR_FILENO) == 1)
+        , m_start(Clock::now()) {}
+    void update(double fraction) {
+        if (!m_enabled || std::chrono::duration<double>(Clock::now() - m_start).count() < 0.5) {
+            return;
+        }
+        const int width = 40;
+        const int filled = int(std::lround(fraction * width));
+        if (filled == m_last) {
+            return;
+        }
+        m_last = filled;
+        m_shown = true;
+        std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled,
+                     "########################################", width - filled, "",
+                     int(std::lround(fraction * 100.0)));
+        std::fflush(stderr);
+    }
+    void finish() {
+        if (m_shown) {
+            std::fprintf(stderr, "\r%60s\r", "");
+            std::fflush(stderr);
+        }
+    }
+
+private:
+    bool m_enabled;
+    bool m_shown = false;
+    int m_last = -1;
+    Clock::time_point m_start;
+};
+
+terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const terrain::Heightfield& f) {
+    if (!o.region) {
+        return {};
+    }
+    const auto& r = *o.region;
+    const float s = f.horizontalScale();
+    const int j0 = int(std::lround(r[0] / s));
+    const int i0 = int(std::lround(r[1] / s));
+    const int j1 = int(std::lround(r[2] / s));
+    const int i1 = int(std::lround(r[3] / s));
+    if (j0 < 0 || i0 < 0 || j1 > f.width() - 1 || i1 > f.height() - 1 || j1 - j0 < 1 ||
+        i1 - i0 < 1) {
+        throw terrain::Error("--region: the terrain spans x 0.." + std::to_string(f.worldWidth()) +
+                             ", z 0.." + std::to_string(f.worldDepth()) +
+                             "; the region must lie inside and cover at least one sample step");
+    }
+    return {.firstRow = i0, .firstColumn = j0, .rows = i1 - i0 + 1, .columns = j1 - j0 + 1};
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const auto start = Clock::now();
+    demo::ExportOptions options;
+    try {
+        options = demo::parseExportOptions(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const terrain::Error& error) {
+        std::fprintf(stderr, "terrain-export: %s\n", error.what());
+        return 2;
+    }
+    if (options.help) {
+        std::fputs(demo::exportUsage().c_str(), stdout);
+        return 0;
+    }
+    ProgressBar bar;
+    try {
+        terrain::GltfExportDesc desc;
+        if (!options.config.empty()) {
+            desc.scene = terrain::SceneDesc::load(options.config);
+        }
+        if (!options.heightmap.empty()) {
+            desc.scene.terrain.heightmap = options.heightmap;
+        }
+        for (const auto& [key, value] : options.sets) {
+            desc.scene.set(key, value);
+        }
+        desc.scene.validate();
+        const terrain::TerrainDesc& t = desc.scene.terrain;
+        const terrain::Heightfield field =
+            t.heightmap.empty() ? terrain::generateIsland(t.island)
+                                : terrain::Heightfield::load(t.heightmap, t.heightfield);
+        const terrain::TerrainMesh mesh(field, regionOf(options, field));
+        desc.water = options.water;
+        desc.time = options.time;
+        desc.lodLevel = options.lod;
+        desc.maxError = options.maxError;
+        desc.maxTriangles = options.maxTriangles;
+        desc.quantize = options.quantize;
+        desc.textures = options.textures;
+        desc.progress = [&bar](double f) { bar.update(f); };
+        const terrain::GltfExportStats stats = terrain::exportGltf(options.out, mesh, desc);
+        bar.finish();
+        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        std::printf("terrain-export: wrote %s: %zu vertices, %zu triangles, %zu bytes, %.2f s\n",
+                    options.out.string().c_str(), stats.vertices, stats.triangles, stats.bytes,
+                    seconds);
+        return 0;
+    } catch (const terrain::Error& error) {
+        bar.finish();
+        std::fprintf(stderr, "terrain-export: %s\n", error.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        bar.finish();
+        std::fprintf(stderr, "terrain-export: out of memory; try --lod, --region or --quantize\n");
+        return 2;
+    }
+}

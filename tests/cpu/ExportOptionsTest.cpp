@@ -1,0 +1,77 @@
+// terrain-export's command line: every flag, and the bad inputs that must be exit-2 errors.
+#if defined(TERRAIN_HAVE_EXPORT_OPTIONS)
+
+#include "ExportOptions.hpp"
+
+#include <terrain/Error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using demo::parseExportOptions;
+
+std::string errorOf(const std::vector<std::string>& args) {
+    try {
+        parseExportOptions(args);
+    } catch (const terrain::Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(ExportOptionsTest, ParsesEveryFlag) {
+    const demo::ExportOptions o = parseExportOptions(
+        {"--heightmap", "h.png", "--out", "x.GLB", "--water", "--time", "2.5", "--max-triangles",
+         "1000", "--quantize", "--no-textures", "--region", "0,1.5,6,7", "--set", "water.grid=200",
+         "--set", "terrain.island.seed=3"});
+    EXPECT_EQ(o.heightmap, "h.png");
+    EXPECT_EQ(o.out, "x.GLB");
+    EXPECT_TRUE(o.water);
+    EXPECT_EQ(o.time, 2.5);
+    EXPECT_EQ(o.maxTriangles, 1000u);
+    EXPECT_TRUE(o.quantize);
+    EXPECT_FALSE(o.textures);
+    ASSERT_TRUE(o.region.has_value());
+    EXPECT_EQ((*o.region)[1], 1.5f);
+    EXPECT_EQ((*o.region)[3], 7.0f);
+    ASSERT_EQ(o.sets.size(), 2u);
+    EXPECT_EQ(o.sets[0].first, "water.grid");
+    EXPECT_EQ(o.sets[0].second, "200");
+    const demo::ExportOptions lod =
+        parseExportOptions({"--config", "s.json", "--out", "a.gltf", "--lod", "3"});
+    EXPECT_EQ(lod.lod, 3);
+    EXPECT_EQ(lod.config, "s.json");
+    EXPECT_TRUE(lod.textures);
+    EXPECT_EQ(parseExportOptions({"--out", "a.glb", "--max-error", "0.01"}).maxError, 0.01f);
+    EXPECT_TRUE(parseExportOptions({"--help"}).help);
+}
+
+TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {
+    auto has = [](const std::vector<std::string>& args, const std::string& part) {
+        const std::string message = errorOf(args);
+        EXPECT_NE(message.find(part), std::string::npos) << message;
+    };
+    has({}, "--out");
+    has({"--out", "x.obj"}, ".glb or .gltf");
+    has({"--out"}, "needs a value");
+    has({"--out", "x.glb", "--lod", "17"}, "--lod");
+    has({"--out", "x.glb", "--lod", "two"}, "whole number");
+    has({"--out", "x.glb", "--time", "soon"}, "--time");
+    has({"--out", "x.glb", "--time", "inf"}, "--time");
+    has({"--out", "x.glb", "--max-error", "0"}, "--max-error");
+    has({"--out", "x.glb", "--max-triangles", "0"}, "--max-triangles");
+    has({"--out", "x.glb", "--lod", "1", "--max-error", "0.1"}, "exclude");
+    has({"--out", "x.glb", "--config", "a.json", "--heightmap", "h.png"}, "exclude");
+    has({"--out", "x.glb", "--region", "1,2,3"}, "X0,Z0,X1,Z1");
+    has({"--out", "x.glb", "--region", "3,2,1,4"}, "X0 < X1");
+    has({"--out", "x.glb", "--set", "water.grid"}, "key.path=value");
+    has({"--out", "x.glb", "--frobnicate"}, "unknown option");
+}
+
+} // namespace
+
+#endif
