@@ -10,7 +10,7 @@ PACKAGES=(
     libopenimageio-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libmeshoptimizer-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    xvfb xauth
+    xvfb xauth python3 imagemagick
     nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm
 )
 

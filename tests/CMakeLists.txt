@@ -81,3 +81,12 @@ if(TARGET terrain_export_options)
     target_link_libraries(terrain_cpu_tests PRIVATE terrain_export_options)
     target_compile_definitions(terrain_cpu_tests PRIVATE TERRAIN_HAVE_EXPORT_OPTIONS=1)
 endif()
+
+# terrain-demo end to end, once per headless back-end.
+if(TERRAIN_BUILD_APPS)
+    foreach(backend egl osmesa)
+        add_test(NAME cli-demo-${backend}
+                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli.sh $<TARGET_FILE:terrain-demo> ${backend})
+        set_tests_properties(cli-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 300)
+    endforeach()
+endif()

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# End-to-end tests of terrain-demo's command line. Usage: demo_cli.sh TERRAIN_DEMO BACKEND
+set -u
+demo=$1
+backend=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+check() { # check NAME CONDITION...
+    local name=$1
+    shift
+    if "$@"; then
+        passes=$((passes + 1))
+    else
+        echo "FAILED: $name"
+        failures=$((failures + 1))
+    fi
+}
+
+expect_exit() { # expect_exit CODE ARGS...
+    local want=$1
+    shift
+    "$demo" "$@" >"$work/out.txt" 2>"$work/err.txt"
+    local got=$?
+    if [[ $got -ne $want ]]; then
+        echo "  terrain-demo $* exited $got, expected $want; stderr: $(cat "$work/err.txt")"
+        return 1
+    fi
+}
+
+png_size() { identify -format '%wx%h' "$1" 2>/dev/null || python3 -c "import struct,sys;d=open(sys.argv[1],'rb').read(24);print('%dx%d'%struct.unpack('>II',d[16:24]))" "$1"; }
+
+# A headless render with stats.
+check "headless render" expect_exit 0 --headless --backend "$backend" --frames 3 --size 160x120 \
+    --screenshot "$work/out.png" --stats
+check "png written" test -s "$work/out.png"
+check "png size" test "$(png_size "$work/out.png")" = "160x120"
+check "stats are JSON" python3 -c "
+import json, sys
+s = json.loads(open('$work/out.txt').read())
+assert s['frames'] == 3 and s['backend'] == '$backend' and s['median_ms'] > 0 and s['triangles'] > 0, s
+assert 'renderer' in s and s['width'] == 160
+"
+# The PNG is not trivial: many distinct colours.
+check "png not trivial" python3 -c "
+import subprocess
+out = subprocess.run(['identify', '-format', '%k', '$work/out.png'], capture_output=True, text=True).stdout
+assert int(out) > 200, out
+"
+
+# Bad input: exit 2, a one-line message, no file written.
+check "unknown flag" expect_exit 2 --bogus
+check "bad size" expect_exit 2 --headless --size 0x10 --screenshot "$work/bad1.png"
+check "bad camera" expect_exit 2 --headless --camera 1,2,3 --screenshot "$work/bad2.png"
+check "missing heightmap" expect_exit 2 --headless --backend "$backend" --heightmap "$work/none.png" --screenshot "$work/bad3.png"
+check "missing config" expect_exit 2 --headless --config "$work/none.json" --screenshot "$work/bad4.png"
+check "bad set key" expect_exit 2 --headless --set water.gird=3 --screenshot "$work/bad5.png"
+check "bad set value" expect_exit 2 --headless --set water.grid=0 --screenshot "$work/bad6.png"
+check "screenshot into missing folder" expect_exit 2 --headless --screenshot "$work/nofolder/x.png"
+check "screenshot is a directory" expect_exit 2 --headless --screenshot "$work"
+check "screenshot not png" expect_exit 2 --headless --screenshot "$work/x.jpg"
+echo '{"water": {"grid": ' >"$work/broken.json"
+check "broken json" expect_exit 2 --headless --config "$work/broken.json" --screenshot "$work/bad7.png"
+check "one-line message names the key" grep -q "water.gird" <("$demo" --headless --set water.gird=3 2>&1)
+check "no partial files" test -z "$(ls "$work" | grep bad)"
+
+# --print-config fed back with --config renders the same image.
+check "print-config" expect_exit 0 --print-config --set water.grid=64 --set camera.yaw=50
+cp "$work/out.txt" "$work/printed.json"
+check "render from flags" expect_exit 0 --headless --backend "$backend" --size 96x72 --set water.grid=64 \
+    --set camera.yaw=50 --screenshot "$work/a.png"
+check "render from printed config" expect_exit 0 --headless --backend "$backend" --size 96x72 \
+    --config "$work/printed.json" --screenshot "$work/b.png"
+check "same image" cmp -s "$work/a.png" "$work/b.png"
+
+# A camera path plays back.
+printf '# t x y z yaw pitch\n0 -3 3 -3 45 -10\n1 -2 3 -2 50 -12\n' >"$work/path.txt"
+check "camera path" expect_exit 0 --headless --backend "$backend" --size 64x48 --frames 5 --path "$work/path.txt" \
+    --screenshot "$work/path.png"
+printf '0 1 2\n' >"$work/badpath.txt"
+check "bad camera path" expect_exit 2 --headless --path "$work/badpath.txt" --screenshot "$work/badp.png"
+
+check "help" expect_exit 0 --help
+check "help lists flags" grep -q -- "--print-config" "$work/out.txt"
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]
