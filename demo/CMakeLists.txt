@@ -1,6 +1,6 @@
 # terrain-demo: the viewer. Argument parsing lives in its own library so tests (and fuzzers)
 # exercise exactly what the program runs.
-add_library(terrain_demo_options STATIC DemoOptions.cpp CameraPath.cpp)
+add_library(terrain_demo_options STATIC DemoOptions.cpp CameraPath.cpp ViewerControls.cpp)
 target_include_directories(terrain_demo_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(terrain_demo_options PUBLIC terrain PRIVATE terrain_warnings)
 

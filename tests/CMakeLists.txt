@@ -39,6 +39,9 @@ file(GLOB TERRAIN_WINDOW_TESTS CONFIGURE_DEPENDS window/*.cpp)
 if(TERRAIN_HAVE_GLFW AND TERRAIN_WINDOW_TESTS)
     add_executable(terrain_window_tests ${TERRAIN_WINDOW_TESTS})
     target_link_libraries(terrain_window_tests PRIVATE terrain_test_support GTest::gtest_main)
+    if(TERRAIN_BUILD_APPS)
+        target_link_libraries(terrain_window_tests PRIVATE terrain_demo_options)
+    endif()
     if(XVFB_RUN)
         # -noreset: Xvfb would otherwise reset when the last client disconnects, and a window
         # opened during the reset fails.
