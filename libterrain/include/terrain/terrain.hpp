@@ -19,6 +19,9 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/GlfwContext.hpp>
+#include <terrain/GltfExport.hpp>
+#include <terrain/GltfExportDesc.hpp>
+#include <terrain/GltfExportStats.hpp>
 #include <terrain/GroundHeightQuery.hpp>
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/Heightfield.hpp>

@@ -78,8 +78,9 @@ void quantizeChunk(GltfChunk& chunk) {
         std::uint8_t* o = out.data() + i * kQuantizedStride;
         std::int16_t q[3];
         for (int k = 0; k < 3; ++k) {
-            const long value = std::lround((v[i].position[k] - centre[k]) * inv);
-            q[k] = std::int16_t(std::clamp(value, -32767L, 32767L));
+            // Round half away from zero without lround's library call (hot: 17 M vertices).
+            const float x = std::clamp((v[i].position[k] - centre[k]) * inv, -32767.0f, 32767.0f);
+            q[k] = std::int16_t(x >= 0.0f ? int(x + 0.5f) : int(x - 0.5f));
             qmin[std::size_t(k)] = std::min(qmin[std::size_t(k)], int(q[k]));
             qmax[std::size_t(k)] = std::max(qmax[std::size_t(k)], int(q[k]));
         }
@@ -88,7 +89,7 @@ void quantizeChunk(GltfChunk& chunk) {
         std::memcpy(o + 8, nq.data(), 3);
         std::uint16_t uv[2];
         for (int k = 0; k < 2; ++k) {
-            uv[k] = std::uint16_t(std::lround(std::clamp(v[i].uv[k], 0.0f, 1.0f) * 65535.0f));
+            uv[k] = std::uint16_t(int(std::clamp(v[i].uv[k], 0.0f, 1.0f) * 65535.0f + 0.5f));
         }
         std::memcpy(o + 12, uv, 4);
     }
@@ -111,13 +112,13 @@ std::array<std::int8_t, 3> quantizeNormal(const glm::vec3& n) {
     for (int mask = 0; mask < 8; ++mask) {
         glm::vec3 q = f;
         for (int k = 0; k < 3; ++k) {
-            q[k] += float((mask >> k) & 1);
-            q[k] = std::clamp(q[k], -127.0f, 127.0f);
+            q[k] = std::clamp(q[k] + float((mask >> k) & 1), -127.0f, 127.0f);
         }
-        // Length first (the validator's unit check), direction second.
-        const float length = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z) / 127.0f;
+        // Length first (|q|^2 - 127^2 orders the candidates as |q| - 127 does, without a sqrt),
+        // direction second.
         const glm::vec3 d = q - s;
-        const float error = std::abs(length - 1.0f) * 1000.0f + (d.x * d.x + d.y * d.y + d.z * d.z);
+        const float error = std::abs(q.x * q.x + q.y * q.y + q.z * q.z - 16129.0f) * 4.0f +
+                            (d.x * d.x + d.y * d.y + d.z * d.z);
         if (error < bestError) {
             bestError = error;
             best = {std::int8_t(q.x), std::int8_t(q.y), std::int8_t(q.z)};
