@@ -6,7 +6,7 @@ vec3 phong(vec3 normal, vec3 toLight, vec3 toEye, vec3 lightColour, float ambien
     vec3 l = normalize(toLight);
     float lambert = max(dot(n, l), 0.0);
     vec3 r = reflect(-l, n);
-    float highlight = lambert > 0.0 ? pow(max(dot(normalize(toEye), r), 0.0), shininess) : 0.0;
+    float highlight = specular > 0.0 && lambert > 0.0 ? pow(max(dot(normalize(toEye), r), 0.0), shininess) : 0.0;
     // The reference applies shadow to the diffuse term only; ambient stays.
     return lightColour * (ambient + (1.0 - shadow) * (diffuse * lambert + specular * highlight));
 }

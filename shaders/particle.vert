@@ -10,7 +10,9 @@ uniform float uSizeScale;     // pixels times world units: size = uSizeScale / d
 uniform float uMinSize;       // ... clamped to [uMinSize, uMaxSize] pixels
 uniform float uMaxSize;
 uniform float uAspect;        // width / height of the billboard
-uniform int uConstantSize;    // 1: uMaxSize pixels at any distance (fog)
+uniform int uWorldSized;      // 1: uWorldSize units across, at most uMaxSize pixels (fog)
+uniform float uWorldSize;     // billboard diameter in world units when uWorldSized
+uniform float uPixelsPerUnit; // pixels per world unit at distance 1 (projection scale)
 
 out vec2 vUv;
 out float vAlpha;
@@ -19,7 +21,9 @@ out float vDistance;
 void main() {
     vec4 clip = uViewProjection * vec4(aInstance.xyz, 1.0);
     float distanceToEye = distance(uEye, aInstance.xyz);
-    float size = uConstantSize != 0 ? uMaxSize : clamp(uSizeScale / max(distanceToEye, 1e-3), uMinSize, uMaxSize);
+    float near = max(distanceToEye, 1e-3);
+    float size = uWorldSized != 0 ? min(uMaxSize, uWorldSize * uPixelsPerUnit / near)
+                                  : clamp(uSizeScale / near, uMinSize, uMaxSize);
     vec2 offset = aCorner * vec2(size * uAspect, size) * 2.0 / uViewport;
     gl_Position = clip + vec4(offset * clip.w, 0.0, 0.0);
     vUv = aCorner + 0.5;

@@ -1,31 +1,34 @@
 // Shadow lookup shared by terrain and water: PCF over the light's depth map. Returns 0 (lit) to
-// 1 (in shadow). With uShadowEnabled = 0 everything is lit.
+// uShadowStrength (in shadow). With uShadowEnabled = 0 everything is lit. The light-space
+// position comes from the vertex shader (shadow_vertex.glsl): one matrix product per vertex, not
+// per fragment.
 uniform int uShadowEnabled;
 uniform sampler2DShadow uShadowMap;
-uniform mat4 uLightViewProjection;
 uniform float uShadowBias;      // constant depth bias, depth units
 uniform float uShadowSlopeBias; // extra bias times tan(angle to the light)
-uniform int uShadowPcfRadius;   // kernel radius in texels (0 = hard)
+uniform int uShadowPcfRadius;   // kernel radius in texels; each tap is a 2x2 hardware PCF
 uniform float uShadowStrength;  // 1: no diffuse light in shadow
+uniform vec2 uShadowTexel;      // 1 / shadow map size
 
-float shadowAmount(vec3 world, vec3 normal, vec3 toLight) {
+float shadowAmount(vec4 lightClip, vec3 normal, vec3 toLight) {
     if (uShadowEnabled == 0) {
         return 0.0;
     }
-    vec4 light = uLightViewProjection * vec4(world, 1.0);
-    vec3 p = light.xyz / light.w * 0.5 + 0.5;
+    vec3 p = lightClip.xyz / lightClip.w * 0.5 + 0.5;
     if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) {
         return 0.0;
     }
-    float cosTheta = clamp(dot(normalize(normal), normalize(toLight)), 0.05, 1.0);
-    float tanTheta = sqrt(1.0 - cosTheta * cosTheta) / cosTheta;
-    float bias = uShadowBias + uShadowSlopeBias * min(tanTheta, 10.0);
-    vec2 texel = 1.0 / vec2(textureSize(uShadowMap, 0));
+    float cosTheta = clamp(dot(normal, toLight), 0.1, 1.0);
+    float bias = uShadowBias + uShadowSlopeBias * sqrt(1.0 - cosTheta * cosTheta) / cosTheta;
+    float depth = p.z - bias;
+    if (uShadowPcfRadius == 0) {
+        return (1.0 - texture(uShadowMap, vec3(p.xy, depth))) * uShadowStrength;
+    }
     float lit = 0.0;
     float taps = 0.0;
     for (int y = -uShadowPcfRadius; y <= uShadowPcfRadius; ++y) {
         for (int x = -uShadowPcfRadius; x <= uShadowPcfRadius; ++x) {
-            lit += texture(uShadowMap, vec3(p.xy + vec2(x, y) * texel, p.z - bias));
+            lit += texture(uShadowMap, vec3(p.xy + vec2(x, y) * uShadowTexel, depth));
             taps += 1.0;
         }
     }

@@ -1,18 +1,22 @@
 #version 330 core
+#include "shadow_vertex.glsl"
 #include "terrain_patch.glsl"
 
 uniform mat4 uViewProjection;
 uniform vec4 uClipPlane;
 
 out vec3 vWorld;
+out vec3 vNormal;
 out vec2 vUv;
 flat out float vLevel;
 
 void main() {
     PatchVertex v = patchVertex();
     vWorld = v.world;
+    vNormal = v.normal;
     vUv = v.uv;
     vLevel = v.level;
+    passLightClip(v.world);
     gl_ClipDistance[0] = dot(vec4(v.world, 1.0), uClipPlane);
     gl_Position = uViewProjection * vec4(v.world, 1.0);
 }

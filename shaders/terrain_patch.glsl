@@ -10,6 +10,7 @@ uniform vec3 uLodEye;       // the eye the LOD distances are measured from
 
 struct PatchVertex {
     vec3 world;
+    vec3 normal; // full-resolution normal (central differences) at the vertex
     vec2 uv;
     float morph;
     float level;
@@ -28,6 +29,16 @@ PatchVertex patchVertex() {
     float h = texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r;
     PatchVertex v;
     v.world = vec3(mc.x * uScale, h, mc.y * uScale);
+    // Central differences of the heights, one sample apart, as TerrainMesh and
+    // Heightfield::normal use; per vertex, not per fragment, because fragments are what llvmpipe
+    // pays for.
+    vec2 texel = 1.0 / (uFieldMax + 1.0);
+    vec2 at = (mc + 0.5) * texel;
+    float left = texture(uHeights, at - vec2(texel.x, 0.0)).r;
+    float right = texture(uHeights, at + vec2(texel.x, 0.0)).r;
+    float down = texture(uHeights, at - vec2(0.0, texel.y)).r;
+    float up = texture(uHeights, at + vec2(0.0, texel.y)).r;
+    v.normal = normalize(vec3(left - right, 2.0 * uScale, down - up));
     v.uv = mc / uFieldMax;
     v.morph = k;
     v.level = aPatch.w;

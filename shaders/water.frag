@@ -4,6 +4,7 @@
 #include "shadow.glsl"
 
 in vec3 vWorld;
+in vec4 vLightClip;
 in vec3 vNormal;
 in vec2 vUv;
 in vec4 vClip;
@@ -36,7 +37,7 @@ void main() {
     vec3 base = texture(uTexture, vUv).rgb * uTint;
     vec3 lit = base;
     if (uLit != 0) {
-        float shadow = shadowAmount(vWorld, n, uToLight);
+        float shadow = shadowAmount(vLightClip, n, uToLight);
         lit = base * phong(n, uToLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
         // The highlight is the light's colour, not the water's.
         vec3 r = reflect(-normalize(uToLight), n);

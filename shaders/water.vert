@@ -1,4 +1,5 @@
 #version 330 core
+#include "shadow_vertex.glsl"
 #include "gerstner.glsl"
 
 layout(location = 0) in vec2 aRest; // rest-plane position (world x, z)
@@ -24,6 +25,7 @@ void main() {
     // The texture follows the rest position, so it scrolls but does not swim with the waves.
     vUv = (aRest / uExtent + 0.5) * uTextureRepeat + uScroll;
     vClip = uViewProjection * vec4(vWorld, 1.0);
+    passLightClip(vWorld);
     gl_ClipDistance[0] = dot(vec4(vWorld, 1.0), uClipPlane);
     gl_Position = vClip;
 }

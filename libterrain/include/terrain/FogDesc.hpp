@@ -31,6 +31,9 @@ struct FogDesc {
     // Renderer hint: point-sprite diameter in pixels, the same at every distance, as the
     // reference's glPointSize(1000) (the driver clamps it to GL_POINT_SIZE_RANGE).
     float size = 1000.0f;
+    // Puff diameter in world units: nearer puffs are larger, and none is bigger than `size`
+    // pixels (default 8). Far puffs cover less of the screen, which is most of their cost.
+    float worldSize = 8.0f;
     // Linear RGBA; alpha times each particle's alpha. Alpha is low because every puff is a
     // screen-sized billboard and dozens overlap (the reference's glPointSize(1000)).
     glm::vec4 colour{0.8f, 0.8f, 0.85f, 0.08f};

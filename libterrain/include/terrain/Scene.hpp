@@ -1,6 +1,7 @@
 #pragma once
 
 #include <terrain/Camera.hpp>
+#include <terrain/FrameTimings.hpp>
 #include <terrain/GlContext.hpp>
 #include <terrain/ReflectionPass.hpp>
 #include <terrain/SceneDesc.hpp>
@@ -29,6 +30,10 @@ public:
     void update(const Camera& camera, float dt);
     // Draws one frame as seen by `camera` into the context's default framebuffer. Never throws.
     void render(const Camera& camera);
+
+    // Per-pass timing of render() (glFinish between passes; off by default).
+    void setTimingEnabled(bool on);
+    const FrameTimings& lastTimings() const;
 
     double time() const; // seconds of simulated time (sum of update dts)
     void setTime(double seconds);

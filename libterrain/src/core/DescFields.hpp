@@ -211,7 +211,8 @@ void describe(V& v, FogDesc& d) {
     v.field("maxDriftSpeed", d.maxDriftSpeed, "horizontal drift speed up to this, units/s");
     v.field("fadeIn", d.fadeIn, "seconds of fading in");
     v.field("fadeOut", d.fadeOut, "seconds of fading out");
-    v.field("size", d.size, "billboard size, pixels (the reference's point size 1000)");
+    v.field("size", d.size, "largest billboard size, pixels (the reference's point size 1000)");
+    v.field("worldSize", d.worldSize, "puff diameter, world units (nearer puffs are larger)");
     v.field("colour", d.colour, "linear RGBA; alpha times each particle's fade");
     v.field("prewarm", d.prewarm, "start with one lifespan simulated");
     v.field("seed", d.seed, "random seed");

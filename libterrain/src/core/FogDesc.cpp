@@ -21,6 +21,7 @@ void FogDesc::validate() const {
     checkNonNegative("fog.fadeIn", fadeIn);
     checkNonNegative("fog.fadeOut", fadeOut);
     checkNonNegative("fog.size", size);
+    checkPositive("fog.worldSize", worldSize);
     checkFinite("fog.colour", glm::vec3(colour));
     checkFinite("fog.colour.a", colour.a);
 }

@@ -43,29 +43,35 @@ std::string nthLine(const std::string& text, int number) {
     return {};
 }
 
-// Finds the first "<source>:<line>" (Mesa: "0:12(5): error") or "<source>(<line>)" (NVIDIA:
-// "0(12) : error") in the log and quotes that line of the right file (source k is files[k]).
-std::string quoteFailingLine(const std::string& log, const ShaderSource& source,
-                             const std::string& mainText) {
-    static const std::regex kLocation(R"((\d+)[:(](\d+))");
-    std::smatch match;
-    if (!std::regex_search(log, match, kLocation)) {
-        return {};
-    }
-    const std::size_t file = std::stoul(match[1].str());
-    const int line = std::stoi(match[2].str());
-    if (file >= source.files.size()) {
-        return {};
-    }
-    std::string text = mainText;
-    if (file != 0) {
-        try {
-            text = loadShaderFile(source.files[file]);
-        } catch (const Error&) {
-            text.clear();
+// Quotes the source lines the log points at: "<source>:<line>" (Mesa: "0:12(5): error") or
+// "<source>(<line>)" (NVIDIA: "0(12) : error"), where source k is files[k]. Each distinct place
+// is quoted once, at most three, since drivers do not always name the right source string.
+std::string quoteFailingLines(const std::string& log, const ShaderSource& source,
+                              const std::string& mainText) {
+    static const std::regex kLocation(R"((?:^|\n)(\d+)[:(](\d+))");
+    std::string quoted;
+    std::vector<std::pair<std::size_t, int>> seen;
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), kLocation);
+         it != std::sregex_iterator() && seen.size() < 3; ++it) {
+        const std::size_t file = std::stoul((*it)[1].str());
+        const int line = std::stoi((*it)[2].str());
+        if (file >= source.files.size() ||
+            std::find(seen.begin(), seen.end(), std::make_pair(file, line)) != seen.end()) {
+            continue;
         }
+        seen.emplace_back(file, line);
+        std::string text = mainText;
+        if (file != 0) {
+            try {
+                text = loadShaderFile(source.files[file]);
+            } catch (const Error&) {
+                text.clear();
+            }
+        }
+        quoted += "\n  at " + source.files[file] + ":" + std::to_string(line) + ": " +
+                  nthLine(text, line);
     }
-    return "\n  at " + source.files[file] + ":" + std::to_string(line) + ": " + nthLine(text, line);
+    return quoted;
 }
 
 Shader compile(const ShaderStage& stage) {
@@ -84,7 +90,7 @@ Shader compile(const ShaderStage& stage) {
         glGetShaderInfoLog(shader.id(), GLsizei(log.size()), nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
         throw Error("shader '" + stage.name + "' failed to compile:\n" + log +
-                    quoteFailingLine(log, source, mainText));
+                    quoteFailingLines(log, source, mainText));
     }
     return shader;
 }

@@ -7,6 +7,7 @@
 #include "gl/Gl.hpp"
 #include "render/LightMarker.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -36,6 +37,8 @@ struct Scene::Impl {
     detail::LightMarker marker;
     double time = 0.0;
     bool lighting = true;
+    bool timing = false;
+    FrameTimings timings;
     bool lightMarker = false;
 
     Impl(GlContext& c, const SceneDesc& d)
@@ -65,6 +68,8 @@ struct Scene::Impl {
     // Everything that shows in the water's planar reflection (the terrain, once it exists).
     void drawReflected(const RenderView& view) {
         FrameInputs frame = frameFor(view);
+        // Shadows in a rippled half-resolution reflection are not worth their cost.
+        frame.shadow = nullptr;
         terrain.draw(frame);
     }
 };
@@ -89,11 +94,28 @@ void Scene::update(const Camera& camera, float dt) {
 void Scene::render(const Camera& camera) {
     Impl& s = *m_impl;
     s.context.makeCurrent();
+    using Clock = std::chrono::steady_clock;
+    // With timing on, each pass is fenced by glFinish so its time is its own.
+    auto mark = [&s](double* into, Clock::time_point& since) {
+        if (!s.timing) {
+            return;
+        }
+        glFinish();
+        const Clock::time_point now = Clock::now();
+        if (into != nullptr) {
+            *into = std::chrono::duration<double, std::milli>(now - since).count();
+        }
+        since = now;
+    };
+    FrameTimings t;
+    Clock::time_point start = Clock::now();
+    mark(nullptr, start);
+    const Clock::time_point frameStart = start;
+
     const Extent size = s.context.framebufferSize();
     const float aspect = size.height > 0 ? float(size.width) / float(size.height) : 1.0f;
     const glm::mat4 view = camera.viewMatrix();
     const glm::mat4 projection = camera.projectionMatrix(aspect);
-
     RenderView mainView;
     mainView.view = view;
     mainView.projection = projection;
@@ -101,12 +123,14 @@ void Scene::render(const Camera& camera) {
     mainView.viewport = size;
 
     if (s.desc.shadow.enabled) {
-        s.shadow.update(s.terrain, s.desc.light, camera.position());
+        t.shadowRendered = s.shadow.update(s.terrain, s.desc.light, camera.position());
     }
+    mark(&t.shadow, start);
     if (s.desc.reflection.enabled) {
         s.reflection.render(camera, s.desc.water.level, size,
                             [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
     }
+    mark(&t.reflection, start);
 
     glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
     glViewport(0, 0, size.width, size.height);
@@ -121,12 +145,28 @@ void Scene::render(const Camera& camera) {
     FrameInputs frame = s.frameFor(mainView);
     frame.reflection = s.desc.reflection.enabled ? &s.reflection : nullptr;
     s.terrain.draw(frame);
+    mark(&t.terrain, start);
     s.water.draw(frame);
+    mark(&t.water, start);
     if (s.lightMarker) {
         s.marker.draw(projection * view);
     }
     s.skybox.draw(view, projection, frame.fog);
+    mark(&t.sky, start);
     s.weather.draw(frame);
+    mark(&t.particles, start);
+    if (s.timing) {
+        t.total = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
+        s.timings = t;
+    }
+}
+
+void Scene::setTimingEnabled(bool on) {
+    m_impl->timing = on;
+}
+
+const FrameTimings& Scene::lastTimings() const {
+    return m_impl->timings;
 }
 
 double Scene::time() const {

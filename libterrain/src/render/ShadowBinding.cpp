@@ -18,6 +18,7 @@ void bindShadow(const gl::Program& program, const ShadowPass* shadow, GLuint uni
     program.set("uShadowSlopeBias", d.slopeBias);
     program.set("uShadowPcfRadius", d.pcfRadius);
     program.set("uShadowStrength", d.strength);
+    program.set("uShadowTexel", glm::vec2(1.0f / float(d.resolution)));
     shadow->depthTexture().bind(unit);
 }
 

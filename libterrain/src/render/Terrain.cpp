@@ -200,8 +200,10 @@ struct Terrain::Impl {
         std::copy(field.heights().begin(), field.heights().end(), heightImage.f32().begin());
         heights = gl::Texture::create2D(heightImage, {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
         if (!desc.colourTexture.empty()) {
+            // Raw, not sRGB: the shader combines it with the detail texture on the encoded values,
+            // as the reference did, and decodes once.
             colour = gl::Texture::create2D(Image::load(desc.colourTexture),
-                                           {.srgb = true, .wrap = GL_CLAMP_TO_EDGE});
+                                           {.srgb = false, .wrap = GL_CLAMP_TO_EDGE});
             detail = gl::Texture::create2D(desc.detailTexture.empty()
                                                ? detail::detailNoiseTexture(256, 3)
                                                : Image::load(desc.detailTexture));

@@ -139,14 +139,19 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     glDisable(GL_CULL_FACE);
 
     const FogDesc& fog = s.desc.fog;
-    p.set("uConstantSize", 1);
+    p.set("uWorldSized", 1);
+    p.set("uWorldSize", fog.worldSize);
+    // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
+    // height.
+    p.set("uPixelsPerUnit",
+          frame.view.projection[1][1] * 0.5f * float(std::max(1, frame.view.viewport.height)));
     p.set("uMaxSize", fog.size);
     p.set("uAspect", 1.0f);
     p.set("uColour", fog.colour);
     s.drawLayer(s.fogLayer, s.fog.instances());
 
     const RainDesc& rain = s.desc.rain;
-    p.set("uConstantSize", 0);
+    p.set("uWorldSized", 0);
     p.set("uSizeScale", rain.pointSizeScale);
     p.set("uMinSize", rain.minPointSize);
     p.set("uMaxSize", rain.maxPointSize);

@@ -1,0 +1,147 @@
+// Headless frame time of whole scenes at 800x600 with every feature on, along a fixed camera path.
+// Each iteration renders one frame and waits for it (glFinish), so the time is the frame's.
+#include <terrain/Error.hpp>
+#include <terrain/HeadlessContext.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/Scene.hpp>
+
+#include <benchmark/benchmark.h>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace terrain;
+
+GlContext& context() {
+    static std::unique_ptr<GlContext> ctx = createHeadlessContext({.width = 800, .height = 600});
+    return *ctx;
+}
+
+// Every feature on: shadows, reflection, waves, weather (rain, fog particles, distance fog).
+SceneDesc allFeatures(SceneDesc desc) {
+    desc.shadow.enabled = true;
+    desc.reflection.enabled = true;
+    desc.weather.enabled = true;
+    desc.weather.fog.prewarm = true;
+    desc.water.waves = GerstnerWaves::referencePreset(0.2f);
+    return desc;
+}
+
+// The reference engine's scene from its own files, or nothing when they are not here.
+bool referenceDesc(SceneDesc& desc) {
+    const fs::path seed = TERRAIN_SEED_ASSETS_DIR;
+    if (!fs::exists(seed / "heightmap.bmp")) {
+        return false;
+    }
+    desc.terrain.heightmap = seed / "heightmap.bmp";
+    desc.terrain.colourTexture = seed / "terrain.bmp";
+    desc.terrain.detailTexture = seed / "detail.bmp";
+    desc.water.texture = seed / "water.bmp";
+    desc.skybox = SkyboxDesc::referenceFaces(seed / "skybox");
+    desc.weather.rainTexture = seed / "rain.png";
+    desc.weather.fogTexture = seed / "fog.png";
+    return true;
+}
+
+// A slow orbit around the island centre starting at the reference's camera start.
+void poseOnPath(Camera& camera, int frame) {
+    const float angle = glm::radians(225.0f) + float(frame % 600) * 0.002f;
+    const glm::vec3 centre{6.4f, 0.0f, 6.4f};
+    const float radius = 13.6f;
+    const glm::vec3 eye =
+        centre + glm::vec3(std::cos(angle) * radius, 3.0f, std::sin(angle) * radius);
+    const glm::vec3 to = centre - eye;
+    camera.setPose(eye, glm::degrees(std::atan2(to.z, to.x)), -10.0f);
+}
+
+void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
+    Camera camera;
+    scene.setTimingEnabled(perPass);
+    int frame = 0;
+    FrameTimings sum;
+    int shadowRenders = 0;
+    poseOnPath(camera, 0);
+    scene.render(camera); // warm-up: shaders, first shadow map
+    context().finish();
+    for (auto _ : state) {
+        poseOnPath(camera, ++frame);
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+        context().finish();
+        if (perPass) {
+            const FrameTimings& t = scene.lastTimings();
+            sum.shadow += t.shadow;
+            sum.reflection += t.reflection;
+            sum.terrain += t.terrain;
+            sum.water += t.water;
+            sum.sky += t.sky;
+            sum.particles += t.particles;
+            shadowRenders += t.shadowRendered ? 1 : 0;
+        }
+    }
+    if (perPass) {
+        const double n = double(state.iterations());
+        state.counters["shadow_ms"] = sum.shadow / n;
+        state.counters["reflection_ms"] = sum.reflection / n;
+        state.counters["terrain_ms"] = sum.terrain / n;
+        state.counters["water_ms"] = sum.water / n;
+        state.counters["sky_ms"] = sum.sky / n;
+        state.counters["particles_ms"] = sum.particles / n;
+        state.counters["shadow_renders"] = shadowRenders;
+    }
+    state.counters["triangles"] =
+        double(scene.terrain().lastSelection().triangleCount() + scene.water().triangleCount());
+}
+
+void BM_FrameDefaultScene(benchmark::State& state) {
+    Scene scene(context(), allFeatures(SceneDesc()));
+    runFrames(state, scene, state.range(0) != 0);
+}
+BENCHMARK(BM_FrameDefaultScene)
+    ->ArgName("perPass")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_FrameReferenceScene(benchmark::State& state) {
+    SceneDesc desc;
+    if (!referenceDesc(desc)) {
+        state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
+        return;
+    }
+    Scene scene(context(), allFeatures(desc));
+    runFrames(state, scene, state.range(0) != 0);
+}
+BENCHMARK(BM_FrameReferenceScene)
+    ->ArgName("perPass")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same island at growing sample counts, seen from the same camera: LOD keeps the frame cost
+// bounded by the screen. Field generation happens before timing starts.
+void BM_FrameHeightfieldSize(benchmark::State& state) {
+    SceneDesc desc = allFeatures(SceneDesc());
+    desc.terrain.island.width = int(state.range(0));
+    Scene scene(context(), desc);
+    runFrames(state, scene, false);
+    state.counters["samples"] = double(state.range(0)) * double(state.range(0));
+}
+BENCHMARK(BM_FrameHeightfieldSize)
+    ->ArgName("side")
+    ->Arg(257)
+    ->Arg(1025)
+    ->Arg(4097)
+    ->Arg(8193)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(20);
+
+} // namespace
