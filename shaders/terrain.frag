@@ -1,5 +1,6 @@
 #version 330 core
 #include "lighting.glsl"
+#include "light.glsl"
 #include "fog.glsl"
 #include "shadow.glsl"
 
@@ -16,7 +17,6 @@ uniform float uDetailLevel;
 uniform float uCoastHeight;
 uniform float uSnowHeight;
 uniform vec3 uEye;
-uniform vec3 uToLight;
 uniform vec3 uLightColour;
 uniform int uLit;
 uniform float uAmbient;
@@ -64,8 +64,9 @@ void main() {
     vec3 toEye = uEye - vWorld;
     vec3 colour = base;
     if (uLit != 0) {
-        float shadow = shadowAmount(vLightClip, n, uToLight);
-        colour = base * phong(n, uToLight, toEye, uLightColour, uAmbient, uDiffuse, uSpecular, uShininess, shadow);
+        vec3 toLight = toLightAt(vWorld);
+        float shadow = shadowAmount(vLightClip, n, toLight);
+        colour = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, uSpecular, uShininess, shadow);
     }
     fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), 1.0);
 }

@@ -1,5 +1,6 @@
 #version 330 core
 #include "lighting.glsl"
+#include "light.glsl"
 #include "fog.glsl"
 #include "shadow.glsl"
 
@@ -15,7 +16,6 @@ uniform sampler2D uReflection;
 uniform int uHaveReflection;
 uniform vec3 uTint;
 uniform vec3 uEye;
-uniform vec3 uToLight;
 uniform vec3 uLightColour;
 uniform int uLit;
 uniform float uAmbient;
@@ -27,6 +27,22 @@ uniform float uSkyReflection;
 uniform int uFresnel;
 uniform float uFresnelF0;
 uniform float uDistortion;
+uniform int uDepthEffects;
+uniform vec3 uShallowTint;
+uniform float uDepthFalloff;
+uniform float uClarity;
+uniform float uLevel;
+uniform sampler2D uTerrainHeights; // the terrain's R32F world heights
+uniform vec2 uTerrainFieldMax;     // (width - 1, height - 1)
+uniform float uTerrainScale;       // horizontalScale
+
+// Water depth under a world (x, z): rest level minus the terrain there. Off the terrain the
+// ground continues at the border's height (the clamp), so there is no seam at the field's edge.
+float depthBelow(vec2 xz) {
+    vec2 g = clamp(xz / uTerrainScale, vec2(0.0), uTerrainFieldMax);
+    float ground = texture(uTerrainHeights, (g + 0.5) / (uTerrainFieldMax + 1.0)).r;
+    return max(uLevel - ground, 0.0);
+}
 
 out vec4 fragColour;
 
@@ -34,13 +50,18 @@ void main() {
     vec3 n = normalize(vNormal);
     vec3 toEye = uEye - vWorld;
     vec3 v = normalize(toEye);
-    vec3 base = texture(uTexture, vUv).rgb * uTint;
+    float depth = uDepthEffects != 0 ? depthBelow(vWorld.xz) : 1e4;
+    vec3 tint = mix(uShallowTint, uTint, 1.0 - exp(-depth * uDepthFalloff));
+    vec3 base = texture(uTexture, vUv).rgb * tint;
+    // Refraction without distortion: shallow water lets the terrain drawn before it show through.
+    float opacity = 1.0 - exp(-depth * uClarity);
     vec3 lit = base;
     if (uLit != 0) {
-        float shadow = shadowAmount(vLightClip, n, uToLight);
-        lit = base * phong(n, uToLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
+        vec3 toLight = toLightAt(vWorld);
+        float shadow = shadowAmount(vLightClip, n, toLight);
+        lit = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
         // The highlight is the light's colour, not the water's.
-        vec3 r = reflect(-normalize(uToLight), n);
+        vec3 r = reflect(-toLight, n);
         float highlight = pow(max(dot(v, r), 0.0), uShininess) * (1.0 - shadow);
         lit += uLightColour * uSpecular * highlight;
     }
@@ -61,5 +82,6 @@ void main() {
     float fresnel = uFresnelF0 + (1.0 - uFresnelF0) * pow(1.0 - cosView, 5.0);
     float amount = uFresnel != 0 ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
     vec3 colour = mix(lit, reflected, amount);
-    fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), 1.0);
+    // Reflected light is not see-through: the reflected share stays opaque.
+    fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), mix(opacity, 1.0, amount));
 }

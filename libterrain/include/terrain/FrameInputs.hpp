@@ -8,6 +8,7 @@ namespace terrain {
 
 class ReflectionPass;
 class ShadowPass;
+class Terrain;
 
 // What every surface needs to draw itself in one pass of one frame. Scene fills it; programs
 // that drive the components themselves fill it too.
@@ -20,6 +21,7 @@ struct FrameInputs {
     const Skybox* sky = nullptr;                // sky reflections in water
     const ReflectionPass* reflection = nullptr; // planar reflection in water (null: none)
     const ShadowPass* shadow = nullptr;         // shadow map (null: no shadows)
+    const Terrain* terrain = nullptr;           // water depth effects (null: none)
     bool wireframe = false;
 };
 

@@ -43,6 +43,9 @@ public:
     bool lighting() const;
     void setLightMarker(bool on);
     bool lightMarker() const;
+    // Terrain drawn as lines (a debug view; see also terrain().setDebugView for LOD colours).
+    void setWireframe(bool on);
+    bool wireframe() const;
 
     const SceneDesc& desc() const;
 

@@ -10,6 +10,10 @@
 
 namespace terrain {
 
+namespace gl {
+class Texture;
+}
+
 // The heightfield terrain, drawn with chunked level of detail (CDLOD, see LodQuadtree.hpp): the
 // heights live in a float texture and every patch is one instance of a fixed grid whose vertices
 // morph between levels in the vertex shader, so the cost follows the screen, not the data.
@@ -37,6 +41,9 @@ public:
     TerrainDebugView debugView() const;
 
     const Heightfield& heightfield() const;
+    // The heights as an R32F texture (row 0 first), for effects that need the ground, such as
+    // water depth.
+    const gl::Texture& heightTexture() const;
     const TerrainDesc& desc() const;
     // The selection of the last draw (patches, culled nodes, triangle count).
     const LodSelection& lastSelection() const;

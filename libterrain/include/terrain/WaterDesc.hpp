@@ -37,6 +37,14 @@ struct WaterDesc {
     // Screen-space distortion of the planar reflection by the wave normal (0 = mirror-flat).
     float reflectionDistortion = 0.02f;
     glm::vec3 tint{0.55f, 0.75f, 0.85f}; // multiplies the texture colour (linear RGB)
+    // Depth tint and refraction, from the terrain's heights under each water fragment: shallow
+    // water takes shallowTint and lets the terrain below show through (the terrain is drawn
+    // first; the water is blended over it, undistorted), deep water takes the plain tint and is
+    // opaque. Off: the reference's uniform, opaque water.
+    bool depthEffects = true;
+    glm::vec3 shallowTint{0.6f, 0.85f, 0.8f}; // tint where the water is shallow (linear RGB)
+    float depthFalloff = 3.0f; // per world unit of depth: how fast the tint turns deep
+    float clarity = 3.0f;      // per world unit of depth: how fast the water turns opaque
 
     // Throws Error naming the field ("water.grid must be in 1..4096, got 0").
     void validate() const;

@@ -85,7 +85,12 @@ void describe(V& v, WaterDesc& d) {
     v.field("fresnelF0", d.fresnelF0, "reflectance at normal incidence");
     v.field("reflectionDistortion", d.reflectionDistortion,
             "screen-space ripple of the reflection by the wave normal");
-    v.field("tint", d.tint, "multiplies the water texture, linear RGB");
+    v.field("tint", d.tint, "multiplies the water texture (deep water), linear RGB");
+    v.field("depthEffects", d.depthEffects,
+            "tint by depth and let shallow water show the terrain below");
+    v.field("shallowTint", d.shallowTint, "tint of shallow water, linear RGB");
+    v.field("depthFalloff", d.depthFalloff, "per unit of depth: how fast the tint turns deep");
+    v.field("clarity", d.clarity, "per unit of depth: how fast the water turns opaque");
 }
 
 template <class V>

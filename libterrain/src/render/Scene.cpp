@@ -62,6 +62,7 @@ struct Scene::Impl {
         frame.sky = &skybox;
         frame.shadow = desc.shadow.enabled ? &shadow : nullptr;
         frame.fog = weather.fogState();
+        frame.terrain = &terrain;
         return frame;
     }
 
@@ -186,6 +187,12 @@ void Scene::setLightMarker(bool on) {
 }
 bool Scene::lightMarker() const {
     return m_impl->lightMarker;
+}
+void Scene::setWireframe(bool on) {
+    m_impl->terrain.setDebugView(on ? TerrainDebugView::Wireframe : TerrainDebugView::None);
+}
+bool Scene::wireframe() const {
+    return m_impl->terrain.debugView() == TerrainDebugView::Wireframe;
 }
 const SceneDesc& Scene::desc() const {
     return m_impl->desc;

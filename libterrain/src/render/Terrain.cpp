@@ -307,6 +307,9 @@ TerrainDebugView Terrain::debugView() const {
 const Heightfield& Terrain::heightfield() const {
     return m_impl->field;
 }
+const gl::Texture& Terrain::heightTexture() const {
+    return m_impl->heights;
+}
 const TerrainDesc& Terrain::desc() const {
     return m_impl->desc;
 }

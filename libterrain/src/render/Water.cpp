@@ -1,5 +1,6 @@
 #include <terrain/Error.hpp>
 #include <terrain/ReflectionPass.hpp>
+#include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
 
 #include "core/ProceduralTextures.hpp"
@@ -46,6 +47,18 @@ void WaterDesc::validate() const {
     unit("fresnelF0", fresnelF0);
     if (!(shininess >= 1.0f && shininess <= 4096.0f)) {
         throw Error("water.shininess must be in 1..4096, got " + std::to_string(shininess));
+    }
+    if (!(depthFalloff >= 0.0f) || !finite(depthFalloff)) {
+        throw Error("water.depthFalloff must be finite and >= 0, got " +
+                    std::to_string(depthFalloff));
+    }
+    if (!(clarity >= 0.0f) || !finite(clarity)) {
+        throw Error("water.clarity must be finite and >= 0, got " + std::to_string(clarity));
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!(shallowTint[i] >= 0.0f) || !finite(shallowTint[i])) {
+            throw Error("water.shallowTint components must be finite and >= 0");
+        }
     }
     if (!(reflectionDistortion >= 0.0f && reflectionDistortion <= 1.0f)) {
         throw Error("water.reflectionDistortion must be in 0..1, got " +
@@ -152,10 +165,25 @@ void Water::draw(const FrameInputs& frame) const {
     if (haveReflection) {
         frame.reflection->colourTexture().bind(2);
     }
+    const bool depthEffects = d.depthEffects && frame.terrain != nullptr;
+    p.set("uDepthEffects", depthEffects ? 1 : 0);
+    p.set("uShallowTint", d.shallowTint);
+    p.set("uDepthFalloff", d.depthFalloff);
+    p.set("uClarity", d.clarity);
+    if (depthEffects) {
+        const Heightfield& field = frame.terrain->heightfield();
+        p.set("uTerrainHeights", 4);
+        p.set("uTerrainFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
+        p.set("uTerrainScale", field.horizontalScale());
+        frame.terrain->heightTexture().bind(4);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    }
     glDisable(GL_CULL_FACE); // steep waves show their back faces
     s.vao.bind();
     glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    glDisable(GL_BLEND);
 }
 
 void Water::stepWaveAmplitude(int steps) {
