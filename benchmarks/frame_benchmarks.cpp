@@ -4,6 +4,8 @@
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/Scene.hpp>
+#include <terrain/ShadowPass.hpp>
+#include <terrain/Terrain.hpp>
 
 #include <benchmark/benchmark.h>
 #include <glm/trigonometric.hpp>
@@ -143,5 +145,49 @@ BENCHMARK(BM_FrameHeightfieldSize)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(20);
+
+} // namespace
+
+namespace {
+
+// One re-render of the shadow map (2048^2 by default) for the default island, forced each
+// iteration; steady frames skip it entirely (see shadow_renders in BM_FrameDefaultScene).
+void BM_ShadowPassRerender(benchmark::State& state) {
+    Terrain terrain(context(), TerrainDesc{});
+    ShadowPass pass(context(), ShadowDesc{.resolution = int(state.range(0))});
+    const LightDesc light;
+    for (auto _ : state) {
+        pass.invalidate();
+        pass.update(terrain, light, {-3.0f, 3.0f, -3.0f});
+        context().finish();
+    }
+}
+BENCHMARK(BM_ShadowPassRerender)->ArgName("resolution")->Arg(1024)->Arg(2048)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The first frame of a 4097^2 16-bit PNG heightfield: load, upload, LOD tree, shaders, one
+// rendered frame with every feature on. The file is written once before timing.
+void BM_FirstFrame4097PngU16(benchmark::State& state) {
+    const fs::path path = fs::temp_directory_path() / "terrain-bench-4097-u16.png";
+    if (!fs::exists(path)) {
+        const Heightfield island = generateIsland({.width = 4097});
+        Image image(4097, 4097, 1, PixelType::U16);
+        auto out = image.u16();
+        const float lo = island.minHeight();
+        const float span = island.maxHeight() - lo;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            out[i] = std::uint16_t((island.heights()[i] - lo) / span * 65535.0f + 0.5f);
+        }
+        image.save(path);
+    }
+    SceneDesc desc = allFeatures(SceneDesc());
+    desc.terrain.heightmap = path;
+    for (auto _ : state) {
+        Scene scene(context(), desc);
+        Camera camera(desc.cameraDesc());
+        scene.render(camera);
+        context().finish();
+    }
+}
+BENCHMARK(BM_FirstFrame4097PngU16)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 } // namespace
