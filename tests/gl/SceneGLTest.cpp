@@ -115,6 +115,30 @@ TEST_F(SceneGLTest, LightingToggleFallsBackToBaseColour) {
         << "the light cube shows";
 }
 
+TEST_F(SceneGLTest, PointLightLightsTheSideItIsOn) {
+    // From (16, 4, 16) we see the island's +x+z side, away from the default sun at (-10, 6, -10).
+    Camera camera = cameraAt({16.0f, 4.0f, 16.0f}, 225.0f, -12.0f);
+    auto centreBrightness = [&](const Image& image) {
+        long sum = 0;
+        // The island's slopes fill this part of the frame (rows 42%-70%, columns 38%-62%).
+        for (int y = height * 42 / 100; y < height * 70 / 100; ++y) {
+            for (int x = width * 38 / 100; x < width * 62 / 100; ++x) {
+                const std::size_t i = (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
+                sum += image.u8()[i] + image.u8()[i + 1] + image.u8()[i + 2];
+            }
+        }
+        return sum;
+    };
+    SceneDesc desc;
+    Scene sun(*context, desc);
+    const long sunSide = centreBrightness(render(sun, camera));
+    desc.light.directional = false;
+    desc.light.position = {14.0f, 3.0f, 14.0f};
+    Scene point(*context, desc);
+    const long pointSide = centreBrightness(render(point, camera));
+    EXPECT_GT(pointSide, sunSide * 13 / 10) << "the point light faces the slopes we see";
+}
+
 TEST_F(SceneGLTest, SurvivesResizes) {
     Scene scene(*context, {});
     Camera camera(SceneDesc().cameraDesc());

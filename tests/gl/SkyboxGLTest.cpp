@@ -21,8 +21,9 @@ protected:
         width = 64;
         height = 64;
         GlTest::SetUp();
-        dir = fs::temp_directory_path() / ("terrain-skybox-" + tag() + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = fs::temp_directory_path() /
+              ("terrain-skybox-" + tag() + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir);
     }
     void TearDown() override {
@@ -52,7 +53,8 @@ protected:
         sky.draw(glm::lookAt(glm::vec3(0.0f), forward, up),
                  glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f), {});
         const Image frame = context->readPixels();
-        const std::size_t centre = (std::size_t(height / 2) * std::size_t(width) + std::size_t(width / 2)) * 4;
+        const std::size_t centre =
+            (std::size_t(height / 2) * std::size_t(width) + std::size_t(width / 2)) * 4;
         return {frame.u8()[centre], frame.u8()[centre + 1], frame.u8()[centre + 2]};
     }
 
@@ -63,7 +65,12 @@ TEST_F(SkyboxGLTest, SixFacesLandOnTheirDirections) {
     SkyboxDesc desc;
     desc.scaleRatio = {1.0f, 1.0f, 1.0f};
     const std::array<std::array<std::uint8_t, 3>, 6> colours = {{
-        {255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}, {0, 255, 255}, {255, 0, 255},
+        {255, 0, 0},
+        {0, 255, 0},
+        {0, 0, 255},
+        {255, 255, 0},
+        {0, 255, 255},
+        {255, 0, 255},
     }};
     for (std::size_t i = 0; i < 6; ++i) {
         desc.faces[i] = writeFace("face" + std::to_string(i) + ".png", 8, colours[i]);
@@ -74,7 +81,8 @@ TEST_F(SkyboxGLTest, SixFacesLandOnTheirDirections) {
         const glm::vec3 up = i == 2 || i == 3 ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
         const auto seen = look(sky, axes[i], up);
         for (int c = 0; c < 3; ++c) {
-            EXPECT_NEAR(seen[std::size_t(c)], colours[i][std::size_t(c)], 2) << "face " << i << " channel " << c;
+            EXPECT_NEAR(seen[std::size_t(c)], colours[i][std::size_t(c)], 2)
+                << "face " << i << " channel " << c;
         }
     }
 }
@@ -88,7 +96,8 @@ TEST_F(SkyboxGLTest, SkyDepthIsTheFarPlane) {
         glClearColor(0, 0, 0, 1);
         glClearDepth(clearDepth);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        sky.draw(glm::lookAt(glm::vec3(5.0f, 1.0f, 2.0f), glm::vec3(6.0f, 1.0f, 2.0f), glm::vec3(0, 1, 0)),
+        sky.draw(glm::lookAt(glm::vec3(5.0f, 1.0f, 2.0f), glm::vec3(6.0f, 1.0f, 2.0f),
+                             glm::vec3(0, 1, 0)),
                  glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f), {});
         const Image frame = context->readPixels();
         int drawn = 0;
@@ -130,6 +139,39 @@ TEST_F(SkyboxGLTest, ProceduralSunSitsAtTheLight) {
     EXPECT_GT(away[2], away[0]);
 }
 
+TEST_F(SkyboxGLTest, EquirectangularPanoramaMapsUpToTheTopRow) {
+    // Top half red, bottom half blue, a green column at longitude 0 (+X).
+    Image panorama(64, 32, 3, PixelType::F32);
+    auto p = panorama.f32();
+    for (int y = 0; y < 32; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            float* px = &p[(std::size_t(y) * 64 + std::size_t(x)) * 3];
+            const bool prime = x >= 30 && x <= 33;
+            px[0] = y < 16 && !prime ? 1.0f : 0.0f;
+            px[1] = prime ? 1.0f : 0.0f;
+            px[2] = y >= 16 && !prime ? 1.0f : 0.0f;
+        }
+    }
+    const fs::path path = dir / "panorama.exr";
+    panorama.save(path);
+    SkyboxDesc desc;
+    desc.panorama = path;
+    desc.scaleRatio = {1.0f, 1.0f, 1.0f};
+    desc.bakedFaceSize = 32;
+    const Skybox sky(*context, desc, {0, 1, 0});
+    EXPECT_FALSE(sky.isProcedural());
+    const auto up = look(sky, {0, 1, 0}, {0, 0, 1});
+    const auto down = look(sky, {0, -1, 0}, {0, 0, 1});
+    const auto side = look(sky, {-1, 0.2f, 0}, {0, 1, 0});
+    EXPECT_GT(up[0], 200);
+    EXPECT_LT(up[2], 30);
+    EXPECT_GT(down[2], 200);
+    EXPECT_LT(down[0], 30);
+    EXPECT_GT(side[0], 200) << "slightly above the horizon is the top half";
+    const auto prime = look(sky, {1, 0, 0}, {0, 1, 0});
+    EXPECT_GT(prime[1], 200) << "longitude 0 of the panorama faces +X";
+}
+
 TEST_F(SkyboxGLTest, ProceduralSkyMatchesGolden) {
     context->resize({160, 90});
     width = 160;
@@ -139,7 +181,8 @@ TEST_F(SkyboxGLTest, ProceduralSkyMatchesGolden) {
     glViewport(0, 0, width, height);
     glEnable(GL_FRAMEBUFFER_SRGB);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    sky.draw(glm::lookAt(glm::vec3(0.0f), glm::normalize(glm::vec3(1.0f, 0.25f, 1.0f)), glm::vec3(0, 1, 0)),
+    sky.draw(glm::lookAt(glm::vec3(0.0f), glm::normalize(glm::vec3(1.0f, 0.25f, 1.0f)),
+                         glm::vec3(0, 1, 0)),
              glm::perspective(glm::radians(70.0f), 160.0f / 90.0f, 0.1f, 100.0f), {});
     EXPECT_TRUE(matchesGolden(context->readPixels(), "skybox_procedural", tag()));
 }
