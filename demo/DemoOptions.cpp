@@ -114,6 +114,17 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& args) {
             o.path = value();
         } else if (flag == "--record") {
             o.record = value();
+        } else if (flag == "--debug-view") {
+            const std::string& text = value();
+            if (text == "none") {
+                o.debugView = terrain::TerrainDebugView::None;
+            } else if (text == "wireframe") {
+                o.debugView = terrain::TerrainDebugView::Wireframe;
+            } else if (text == "lod") {
+                o.debugView = terrain::TerrainDebugView::LodLevels;
+            } else {
+                throw Error("--debug-view: '" + text + "' is not none, wireframe or lod");
+            }
         } else {
             throw Error("unknown option '" + flag + "' (see --help)");
         }
@@ -163,6 +174,8 @@ Options:
   --print-config          write the effective configuration as JSON to stdout and exit
   --path FILE             play back a recorded camera path (one "t x y z yaw pitch" per line)
   --record FILE           window mode: record the camera path to FILE
+  --debug-view none|wireframe|lod
+                          draw the terrain as lines or coloured by LOD level
   --help                  this text
 
 Exit status: 0 on success, 2 on bad arguments or input.

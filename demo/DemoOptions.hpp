@@ -33,6 +33,7 @@ struct DemoOptions {
     bool printConfig = false;                              // --print-config
     std::filesystem::path path;                            // --path FILE: camera path to play back
     std::filesystem::path record; // --record FILE: window mode records a camera path
+    terrain::TerrainDebugView debugView = terrain::TerrainDebugView::None; // --debug-view
 };
 
 // Parses argv (without the program name). Throws terrain::Error with a one-line message naming

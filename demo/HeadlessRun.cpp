@@ -69,6 +69,7 @@ int runHeadless(const DemoOptions& options) {
                         : terrain::createHeadlessContext(contextDesc);
     terrain::Scene scene(*context, desc);
     terrain::Camera camera(desc.cameraDesc());
+    scene.terrain().setDebugView(options.debugView);
     if (options.camera) {
         camera.setPose({options.camera->x, options.camera->y, options.camera->z},
                        options.camera->yaw, options.camera->pitch);

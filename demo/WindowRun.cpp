@@ -22,6 +22,7 @@ int runWindow(const DemoOptions& options) {
     terrain::GlfwContext window(contextDesc);
     auto scene = std::make_unique<terrain::Scene>(window, desc);
     terrain::Camera camera(desc.cameraDesc());
+    scene->terrain().setDebugView(options.debugView);
     if (options.camera) {
         camera.setPose({options.camera->x, options.camera->y, options.camera->z},
                        options.camera->yaw, options.camera->pitch);

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images/ with the project's own headless renderer.
+# The reference scene needs the reference engine's assets in ../shared/seed/assets (skipped
+# otherwise; those files are never committed, only pictures made from them).
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ensure_packages
+configure_and_build release terrain-demo
+cd "$ROOT"
+demo=build/release/demo/terrain-demo
+out=docs/images
+mkdir -p "$out"
+shot() { # shot NAME ARGS...
+    local name=$1
+    shift
+    "$demo" --headless --size 800x450 --screenshot "$out/$name.png" "$@"
+}
+shot default-scene
+shot default-scene-side --camera 20,5,-5,140,-15
+shot lod-levels --camera -6,9,-6,45,-35 --debug-view lod
+shot wireframe --camera -2,6,-2,45,-35 --debug-view wireframe
+shot waves --camera -6,1,-6,45,-12 --set 'water.waves=[{"direction":[1,0],"amplitude":0.3},{"direction":[0,1],"amplitude":0.3}]' --time 2.5
+shot weather --frames 60 --set weather.enabled=true --set weather.fog.prewarm=true
+shot shallow-water --camera -3,2.5,4,10,-30
+seed=../shared/seed/assets
+if [[ -f $seed/heightmap.bmp ]]; then
+    faces="[\"$seed/skybox/SkyBox1.bmp\",\"$seed/skybox/SkyBox3.bmp\",\"$seed/skybox/SkyBox4.bmp\",\"$seed/skybox/SkyBox4.bmp\",\"$seed/skybox/SkyBox0.bmp\",\"$seed/skybox/SkyBox2.bmp\"]"
+    shot reference-scene --frames 10 --set terrain.heightmap=$seed/heightmap.bmp \
+        --set terrain.colourTexture=$seed/terrain.bmp --set terrain.detailTexture=$seed/detail.bmp \
+        --set water.texture=$seed/water.bmp --set "skybox.faces=$faces"
+fi
+echo "pictures written to $out"
