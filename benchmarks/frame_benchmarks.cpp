@@ -40,13 +40,7 @@ bool referenceDesc(SceneDesc& desc) {
     if (!fs::exists(seed / "heightmap.bmp")) {
         return false;
     }
-    desc.terrain.heightmap = seed / "heightmap.bmp";
-    desc.terrain.colourTexture = seed / "terrain.bmp";
-    desc.terrain.detailTexture = seed / "detail.bmp";
-    desc.water.texture = seed / "water.bmp";
-    desc.skybox = SkyboxDesc::referenceFaces(seed / "skybox");
-    desc.weather.rainTexture = seed / "rain.png";
-    desc.weather.fogTexture = seed / "fog.png";
+    desc = SceneDesc::referenceAssets(seed);
     return true;
 }
 
@@ -162,7 +156,13 @@ void BM_ShadowPassRerender(benchmark::State& state) {
         context().finish();
     }
 }
-BENCHMARK(BM_ShadowPassRerender)->ArgName("resolution")->Arg(1024)->Arg(2048)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ShadowPassRerender)
+    ->ArgName("resolution")
+    ->Arg(1024)
+    ->Arg(2048)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The first frame of a 4097^2 16-bit PNG heightfield: load, upload, LOD tree, shaders, one
 // rendered frame with every feature on. The file is written once before timing.

@@ -1,5 +1,7 @@
 #include "DemoOptions.hpp"
 
+#include "CliParse.hpp"
+
 #include <terrain/Error.hpp>
 
 #include <charconv>
@@ -11,41 +13,8 @@ namespace {
 
 using terrain::Error;
 
-double parseNumber(const std::string& flag, const std::string& text) {
-    double value = 0.0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
-        throw Error(flag + ": '" + text + "' is not a number");
-    }
-    return value;
-}
-
 int parseInt(const std::string& flag, const std::string& text, int low, int high) {
-    long long value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end) {
-        throw Error(flag + ": '" + text + "' is not a whole number");
-    }
-    if (value < low || value > high) {
-        throw Error(flag + ": " + text + " is out of range " + std::to_string(low) + ".." +
-                    std::to_string(high));
-    }
-    return int(value);
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    std::string part;
-    std::istringstream in(text);
-    while (std::getline(in, part, separator)) {
-        parts.push_back(part);
-    }
-    if (!text.empty() && text.back() == separator) {
-        parts.emplace_back();
-    }
-    return parts;
+    return int(parseWhole(flag, text, low, high));
 }
 
 } // namespace

@@ -187,14 +187,7 @@ TEST_F(SceneGLTest, ReferenceSceneMatchesGolden) {
     if (!fs::exists(seed / "heightmap.bmp")) {
         GTEST_SKIP() << "the reference engine's assets are not at " << seed;
     }
-    SceneDesc desc;
-    desc.terrain.heightmap = seed / "heightmap.bmp";
-    desc.terrain.colourTexture = seed / "terrain.bmp";
-    desc.terrain.detailTexture = seed / "detail.bmp";
-    desc.water.texture = seed / "water.bmp";
-    desc.skybox = SkyboxDesc::referenceFaces(seed / "skybox");
-    desc.weather.rainTexture = seed / "rain.png";
-    desc.weather.fogTexture = seed / "fog.png";
+    SceneDesc desc = SceneDesc::referenceAssets(seed);
     desc.weather.enabled = true;
     desc.water.waves = GerstnerWaves::referencePreset(0.2f);
     Scene scene(*context, desc);

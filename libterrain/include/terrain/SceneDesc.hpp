@@ -29,6 +29,10 @@ struct SceneDesc {
     WeatherDesc weather{};
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
 
+    // The reference engine's scene from its data files in `folder` (heightmap.bmp, terrain.bmp,
+    // detail.bmp, water.bmp, skybox/SkyBox0..4.bmp, rain.png, fog.png), with its defaults.
+    static SceneDesc referenceAssets(const std::filesystem::path& folder);
+
     // The camera desc with collision's water level taken from water.level.
     CameraDesc cameraDesc() const;
 

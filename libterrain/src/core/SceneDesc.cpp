@@ -2,6 +2,18 @@
 
 namespace terrain {
 
+SceneDesc SceneDesc::referenceAssets(const std::filesystem::path& folder) {
+    SceneDesc desc;
+    desc.terrain.heightmap = folder / "heightmap.bmp";
+    desc.terrain.colourTexture = folder / "terrain.bmp";
+    desc.terrain.detailTexture = folder / "detail.bmp";
+    desc.water.texture = folder / "water.bmp";
+    desc.skybox = SkyboxDesc::referenceFaces(folder / "skybox");
+    desc.weather.rainTexture = folder / "rain.png";
+    desc.weather.fogTexture = folder / "fog.png";
+    return desc;
+}
+
 CameraDesc SceneDesc::cameraDesc() const {
     CameraDesc desc = camera;
     desc.waterLevel = water.level;
