@@ -50,7 +50,10 @@ target_compile_definitions(terrain PRIVATE
     $<$<CONFIG:Debug>:TERRAIN_GL_DEBUG=1>)
 # Only the window-system libraries are linked; GL entry points come from get-proc-address.
 if(TERRAIN_HAVE_EGL)
-    target_link_libraries(terrain PRIVATE OpenGL::EGL)
+    # libEGL alone: the OpenGL::EGL target would also pull in libOpenGL, whose symbols the
+    # library never uses (GL comes through eglGetProcAddress).
+    target_link_libraries(terrain PRIVATE $<BUILD_INTERFACE:${OPENGL_egl_LIBRARY}> $<INSTALL_INTERFACE:EGL>)
+    target_include_directories(terrain PRIVATE ${OPENGL_EGL_INCLUDE_DIRS})
 endif()
 if(TERRAIN_HAVE_OSMESA)
     target_link_libraries(terrain PRIVATE PkgConfig::OSMesa)
