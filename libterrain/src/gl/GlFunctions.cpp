@@ -5,7 +5,7 @@
 namespace terrain::gl {
 
 namespace detail {
-thread_local const Functions* t_current = nullptr;
+constinit thread_local const Functions* t_current = nullptr;
 } // namespace detail
 
 std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const char*, void*))(),

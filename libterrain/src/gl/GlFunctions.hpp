@@ -34,7 +34,9 @@ bool isLoaded(const Functions& table, const char* name);
 
 namespace detail {
 // The table of the context current on this thread; set by GlContext::makeCurrent().
-extern thread_local const Functions* t_current;
+// constinit: statically initialised, so other files reach it without a TLS wrapper call (which
+// UBSan also misreads as a null load).
+extern constinit thread_local const Functions* t_current;
 } // namespace detail
 
 } // namespace terrain::gl
