@@ -16,8 +16,9 @@ class ImageTest : public ::testing::Test {
 protected:
     void SetUp() override {
         dir = fs::temp_directory_path() /
-              ("terrain-image-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-               "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+              ("terrain-image-test-" +
+               std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
@@ -31,7 +32,8 @@ Image gradient(int w, int h, int channels, PixelType type) {
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             for (int c = 0; c < channels; ++c) {
-                p[(std::size_t(y) * w + x) * channels + c] = float(x + y * w + c * 7) / float(w * h + 30);
+                p[(std::size_t(y) * w + x) * channels + c] =
+                    float(x + y * w + c * 7) / float(w * h + 30);
             }
         }
     }
@@ -122,7 +124,8 @@ TEST_F(ImageTest, TruncatedPngIsAnError) {
     gradient(64, 64, 3, PixelType::U8).save(dir / "full.png");
     std::ifstream in(dir / "full.png", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::ofstream(dir / "cut.png", std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+    std::ofstream(dir / "cut.png", std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size() / 2));
     try {
         Image::load(dir / "cut.png");
         FAIL() << "no error";

@@ -62,7 +62,8 @@ TEST_F(ObjectGLTest, EveryKindIsCounted) {
         const gl::Framebuffer fb = gl::Framebuffer::create();
         const gl::Texture depth = gl::Texture::createDepth(8, 8, true);
         const Image face(2, 2, 3, PixelType::U8);
-        const gl::Texture cube = gl::Texture::createCube({&face, &face, &face, &face, &face, &face}, false);
+        const gl::Texture cube =
+            gl::Texture::createCube({&face, &face, &face, &face, &face, &face}, false);
         const gl::Program program = gl::Program::fromFiles("mesh.vert", "mesh.frag");
         EXPECT_EQ(liveGlObjectCount(), before + 6);
         EXPECT_EQ(cube.target(), GLenum(GL_TEXTURE_CUBE_MAP));
@@ -107,7 +108,8 @@ TEST_F(ObjectGLTest, IncompleteFramebufferNamesItsStatus) {
         EXPECT_NE(message.find("empty target"), std::string::npos) << message;
         EXPECT_NE(message.find("missing attachment"), std::string::npos) << message;
     }
-    const gl::Texture colour = gl::Texture::createStorage2D(8, 8, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+    const gl::Texture colour =
+        gl::Texture::createStorage2D(8, 8, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
     fb.attach(GL_COLOR_ATTACHMENT0, colour);
     EXPECT_NO_THROW(fb.checkComplete("colour target"));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -56,11 +56,12 @@ Image renderFoundationScene(GlContext& context) {
     vao.floatAttribute(0, 3, sizeof(Vertex), offsetof(Vertex, position));
     vao.floatAttribute(1, 3, sizeof(Vertex), offsetof(Vertex, normal));
     vao.floatAttribute(2, 2, sizeof(Vertex), offsetof(Vertex, uv));
-    const gl::Texture checkerTexture =
-        gl::Texture::create2D(checker(), {.mipmaps = false, .minFilter = GL_NEAREST, .magFilter = GL_NEAREST});
+    const gl::Texture checkerTexture = gl::Texture::create2D(
+        checker(), {.mipmaps = false, .minFilter = GL_NEAREST, .magFilter = GL_NEAREST});
 
     // Pass 1: the checker, unlit and tinted, into a 64x64 render target.
-    const gl::Texture target = gl::Texture::createStorage2D(64, 64, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+    const gl::Texture target =
+        gl::Texture::createStorage2D(64, 64, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
     const gl::Framebuffer framebuffer = gl::Framebuffer::create();
     framebuffer.attach(GL_COLOR_ATTACHMENT0, target);
     framebuffer.checkComplete("foundation pass 1");
@@ -101,8 +102,8 @@ Image renderFoundationScene(GlContext& context) {
     target.bind(0);
     const glm::mat4 models[2] = {
         glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), glm::vec3(0, 1, 0)),
-        glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, -0.2f, 0.0f)), glm::radians(-40.0f),
-                    glm::vec3(0, 1, 0)),
+        glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, -0.2f, 0.0f)),
+                    glm::radians(-40.0f), glm::vec3(0, 1, 0)),
     };
     const glm::vec4 tints[2] = {glm::vec4(1.0f), glm::vec4(0.6f, 1.0f, 0.7f, 1.0f)};
     for (int i = 0; i < 2; ++i) {

@@ -49,7 +49,8 @@ std::string writeTestOutput(const Image& image, const std::string& fileName) {
 
 ::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
                                          const std::string& tag, const Tolerance& tolerance) {
-    const std::filesystem::path golden = std::filesystem::path(TERRAIN_GOLDEN_DIR) / (name + ".png");
+    const std::filesystem::path golden =
+        std::filesystem::path(TERRAIN_GOLDEN_DIR) / (name + ".png");
     const char* bless = std::getenv("TERRAIN_BLESS");
     if (bless != nullptr && std::string(bless) == "1") {
         actual.save(golden);
@@ -90,8 +91,8 @@ std::string writeTestOutput(const Image& image, const std::string& fileName) {
     }
     const std::string actualPath = writeTestOutput(actual, name + "." + tag + ".actual.png");
     const std::string diffPath = writeTestOutput(d.diff, name + "." + tag + ".diff.png");
-    return ::testing::AssertionFailure() << summary.str() << "\n  actual: " << actualPath
-                                         << "\n  diff:   " << diffPath;
+    return ::testing::AssertionFailure()
+           << summary.str() << "\n  actual: " << actualPath << "\n  diff:   " << diffPath;
 }
 
 } // namespace terrain::test

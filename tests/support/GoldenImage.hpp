@@ -11,7 +11,7 @@ namespace terrain::test {
 // Rasterisers differ at edges, so goldens are compared per channel (0..255) with a maximum and a
 // mean tolerance over all pixels.
 struct Tolerance {
-    int maxDifference = 24;     // largest allowed difference of any channel of any pixel
+    int maxDifference = 24;      // largest allowed difference of any channel of any pixel
     double meanDifference = 0.5; // largest allowed mean difference over all channels
     // Pixels allowed to exceed maxDifference (fraction of all pixels), for edge coverage noise.
     double outlierFraction = 0.001;

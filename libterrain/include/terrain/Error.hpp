@@ -9,7 +9,8 @@ namespace terrain {
 // and what would fix it. Per-frame calls never throw; loading, validation and creation do.
 class Error : public std::runtime_error {
 public:
-    explicit Error(const std::string& message) : std::runtime_error(message) {}
+    explicit Error(const std::string& message)
+        : std::runtime_error(message) {}
 };
 
 } // namespace terrain

@@ -48,7 +48,7 @@ public:
     // The default framebuffer's colour as an 8-bit RGBA image, top row first.
     Image readPixels();
 
-    std::string rendererName() const; // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string versionString() const; // GL_VERSION
     const gl::Functions& functions() const { return *m_functions; }
 

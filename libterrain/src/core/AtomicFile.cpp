@@ -10,7 +10,8 @@
 
 namespace terrain {
 
-AtomicFile::AtomicFile(const std::filesystem::path& destination) : m_destination(destination) {
+AtomicFile::AtomicFile(const std::filesystem::path& destination)
+    : m_destination(destination) {
     std::error_code ec;
     const std::string name = destination.string();
     if (destination.empty() || destination.filename().empty()) {

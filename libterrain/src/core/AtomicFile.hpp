@@ -17,7 +17,8 @@ public:
 
     const std::filesystem::path& temporaryPath() const { return m_temporary; }
     const std::filesystem::path& destination() const { return m_destination; }
-    // Flushes the temporary file to disk and renames it onto the destination; throws Error on failure.
+    // Flushes the temporary file to disk and renames it onto the destination; throws Error on
+    // failure.
     void commit();
 
 private:

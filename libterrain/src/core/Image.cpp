@@ -24,7 +24,8 @@ OIIO::TypeDesc toOiio(PixelType type) {
     return OIIO::TypeDesc::UINT8;
 }
 
-// Integer files keep their depth; everything else (half, float, 32-bit int, signed) is read as float.
+// Integer files keep their depth; everything else (half, float, 32-bit int, signed) is read as
+// float.
 PixelType fromOiio(OIIO::TypeDesc format) {
     if (format == OIIO::TypeDesc::UINT8) {
         return PixelType::U8;
@@ -72,7 +73,8 @@ Image::Image(int width, int height, int channels, PixelType type)
                     " is negative");
     }
     if (channels < 1 || channels > 4) {
-        throw Error("Image: " + std::to_string(channels) + " channels requested; 1 to 4 are supported");
+        throw Error("Image: " + std::to_string(channels) +
+                    " channels requested; 1 to 4 are supported");
     }
     m_data.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels) *
                   bytesPerChannel(type));
@@ -95,8 +97,8 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto input = OIIO::ImageInput::open(name, &config);
     if (!input) {
-        throw Error("image '" + name + "': cannot be read as an image: " +
-                    describeOiioError(OIIO::geterror()));
+        throw Error("image '" + name +
+                    "': cannot be read as an image: " + describeOiioError(OIIO::geterror()));
     }
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
@@ -106,14 +108,13 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     }
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = fromOiio(spec.format);
-    const double bytes = double(spec.width) * double(spec.height) * double(channels) *
-                         double(bytesPerChannel(type));
+    const double bytes =
+        double(spec.width) * double(spec.height) * double(channels) * double(bytesPerChannel(type));
     if (bytes > double(options.maxBytes)) {
         throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
                     std::to_string(spec.height) + " would need " +
-                    std::to_string(std::uint64_t(bytes / (1 << 20))) +
-                    " MiB, over the limit of " + std::to_string(options.maxBytes >> 20) +
-                    " MiB (ImageLoadOptions::maxBytes)");
+                    std::to_string(std::uint64_t(bytes / (1 << 20))) + " MiB, over the limit of " +
+                    std::to_string(options.maxBytes >> 20) + " MiB (ImageLoadOptions::maxBytes)");
     }
     Image image(spec.width, spec.height, channels, type);
     if (!input->read_image(0, 0, 0, channels, toOiio(type), image.m_data.data())) {
@@ -131,15 +132,15 @@ void Image::save(const std::filesystem::path& path) const {
     }
     auto output = OIIO::ImageOutput::create(name);
     if (!output) {
-        throw Error("image '" + name + "': no writer for this file extension: " +
-                    describeOiioError(OIIO::geterror()));
+        throw Error("image '" + name +
+                    "': no writer for this file extension: " + describeOiioError(OIIO::geterror()));
     }
     AtomicFile file(path);
     OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
     spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are not premultiplied
     if (!output->open(file.temporaryPath().string(), spec)) {
-        throw Error("image '" + name + "': cannot be written: " +
-                    describeOiioError(output->geterror()));
+        throw Error("image '" + name +
+                    "': cannot be written: " + describeOiioError(output->geterror()));
     }
     if (!output->write_image(toOiio(m_type), m_data.data())) {
         const std::string why = output->geterror();
@@ -147,8 +148,8 @@ void Image::save(const std::filesystem::path& path) const {
         throw Error("image '" + name + "': writing failed: " + describeOiioError(why));
     }
     if (!output->close()) {
-        throw Error("image '" + name + "': writing failed: " +
-                    describeOiioError(output->geterror()));
+        throw Error("image '" + name +
+                    "': writing failed: " + describeOiioError(output->geterror()));
     }
     file.commit();
 }
@@ -182,9 +183,9 @@ std::span<const float> Image::f32() const {
 }
 
 float Image::normalized(int x, int y, int c) const {
-    const std::size_t i = (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) *
-                              std::size_t(m_channels) +
-                          std::size_t(c);
+    const std::size_t i =
+        (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * std::size_t(m_channels) +
+        std::size_t(c);
     switch (m_type) {
     case PixelType::U8:
         return float(std::to_integer<std::uint8_t>(m_data[i])) / 255.0f;
@@ -204,7 +205,8 @@ float Image::normalized(int x, int y, int c) const {
 
 Image Image::flippedVertically() const {
     Image out(m_width, m_height, m_channels, m_type);
-    const std::size_t row = std::size_t(m_width) * std::size_t(m_channels) * bytesPerChannel(m_type);
+    const std::size_t row =
+        std::size_t(m_width) * std::size_t(m_channels) * bytesPerChannel(m_type);
     for (int y = 0; y < m_height; ++y) {
         std::memcpy(out.m_data.data() + std::size_t(m_height - 1 - y) * row,
                     m_data.data() + std::size_t(y) * row, row);
@@ -214,7 +216,8 @@ Image Image::flippedVertically() const {
 
 Image Image::converted(PixelType type) const {
     Image out(m_width, m_height, m_channels, type);
-    const std::size_t count = std::size_t(m_width) * std::size_t(m_height) * std::size_t(m_channels);
+    const std::size_t count =
+        std::size_t(m_width) * std::size_t(m_height) * std::size_t(m_channels);
     for (std::size_t i = 0; i < count; ++i) {
         const int c = int(i % std::size_t(m_channels));
         const std::size_t p = i / std::size_t(m_channels);

@@ -93,13 +93,15 @@ bool initialise(EGLDisplay display, std::string& why) {
 bool openDevice(bool requireHardware, OpenedDisplay& out, std::string& why) {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!hasExtension(client, "EGL_EXT_platform_device") ||
-        (!hasExtension(client, "EGL_EXT_device_enumeration") && !hasExtension(client, "EGL_EXT_device_base"))) {
+        (!hasExtension(client, "EGL_EXT_device_enumeration") &&
+         !hasExtension(client, "EGL_EXT_device_base"))) {
         why = "the EGL library has no device platform (EGL_EXT_platform_device)";
         return false;
     }
-    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto queryDeviceString =
-        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    auto queryDevices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+        eglGetProcAddress("eglQueryDeviceStringEXT"));
     if (queryDevices == nullptr || queryDeviceString == nullptr) {
         why = "eglQueryDevicesEXT is missing";
         return false;
@@ -198,7 +200,8 @@ struct EglContext::Impl {
     gl::OffscreenTarget target;
 };
 
-EglContext::EglContext(const ContextDesc& desc, EglPlatform platform) : m_impl(std::make_unique<Impl>()) {
+EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
+    : m_impl(std::make_unique<Impl>()) {
     gl::checkTargetSize({desc.width, desc.height}, "EGL context");
     const OpenedDisplay opened = openDisplay(platform);
     m_impl->display = opened.display;
@@ -214,14 +217,25 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform) : m_impl(s
             throw Error("EGL: desktop OpenGL is not available (eglBindAPI: " +
                         eglErrorName(eglGetError()) + ")");
         }
-        const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                           EGL_OPENGL_BIT,   EGL_RED_SIZE,    8,
-                                           EGL_GREEN_SIZE,   8,               EGL_BLUE_SIZE,
-                                           8,                EGL_ALPHA_SIZE,  8,
-                                           EGL_DEPTH_SIZE,   24,              EGL_NONE};
+        const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
+                                           EGL_PBUFFER_BIT,
+                                           EGL_RENDERABLE_TYPE,
+                                           EGL_OPENGL_BIT,
+                                           EGL_RED_SIZE,
+                                           8,
+                                           EGL_GREEN_SIZE,
+                                           8,
+                                           EGL_BLUE_SIZE,
+                                           8,
+                                           EGL_ALPHA_SIZE,
+                                           8,
+                                           EGL_DEPTH_SIZE,
+                                           24,
+                                           EGL_NONE};
         EGLConfig config = nullptr;
         EGLint configCount = 0;
-        if (eglChooseConfig(m_impl->display, configAttributes, &config, 1, &configCount) != EGL_TRUE ||
+        if (eglChooseConfig(m_impl->display, configAttributes, &config, 1, &configCount) !=
+                EGL_TRUE ||
             configCount == 0) {
             if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
                 throw Error("EGL: no RGBA8 + depth 24 OpenGL config (" +
@@ -238,7 +252,8 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform) : m_impl(s
                                             EGL_CONTEXT_OPENGL_DEBUG,
                                             desc.debug ? EGL_TRUE : EGL_FALSE,
                                             EGL_NONE};
-        m_impl->context = eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
+        m_impl->context =
+            eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
         if (m_impl->context == EGL_NO_CONTEXT) {
             throw Error("EGL: cannot create an OpenGL 3.3 core context (" +
                         eglErrorName(eglGetError()) + ")");
@@ -276,7 +291,8 @@ void EglContext::makeCurrentImpl() {
     if (!wasLastCurrent() && eglGetCurrentContext() == m_impl->context) {
         eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
-    if (eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_impl->context) != EGL_TRUE) {
+    if (eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_impl->context) !=
+        EGL_TRUE) {
         throw Error("EGL: eglMakeCurrent failed (" + eglErrorName(eglGetError()) + ")");
     }
 }

@@ -22,7 +22,8 @@ void APIENTRY debugMessage(GLenum /*source*/, GLenum type, GLuint id, GLenum sev
         level = LogLevel::Warning;
     }
     std::string text = "GL debug (id " + std::to_string(id) + "): ";
-    text.append(message, length < 0 ? std::char_traits<char>::length(message) : std::size_t(length));
+    text.append(message,
+                length < 0 ? std::char_traits<char>::length(message) : std::size_t(length));
     log(level, text);
 }
 
@@ -76,7 +77,8 @@ void GlContext::finishCreation(bool debugOutput) {
             list += (i ? ", " : "") + missing[i];
         }
         throw Error(who + ": the driver lacks " + std::to_string(missing.size()) +
-                    " required GL 3.3 entry points (" + list + (missing.size() > 8 ? ", ..." : "") + ")");
+                    " required GL 3.3 entry points (" + list + (missing.size() > 8 ? ", ..." : "") +
+                    ")");
     }
     m_functions = std::move(table);
     gl::detail::t_current = m_functions.get();

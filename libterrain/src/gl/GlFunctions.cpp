@@ -12,7 +12,7 @@ std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const ch
                                        void* user) {
     std::vector<std::string> missing;
 #define TERRAIN_GL_FN(Type, name)                                                                  \
-    table.name = reinterpret_cast<Type>(load(#name, user));                                       \
+    table.name = reinterpret_cast<Type>(load(#name, user));                                        \
     if (table.name == nullptr) {                                                                   \
         missing.emplace_back(#name);                                                               \
     }
@@ -20,8 +20,8 @@ std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const ch
 #include "gl/GlFunctionList.inc"
 #undef TERRAIN_GL_FN
 #undef TERRAIN_GL_FN_OPTIONAL
-    table.hasDebugOutput = table.glDebugMessageCallback != nullptr &&
-                           table.glDebugMessageControl != nullptr;
+    table.hasDebugOutput =
+        table.glDebugMessageCallback != nullptr && table.glDebugMessageControl != nullptr;
     return missing;
 }
 

@@ -22,7 +22,6 @@ struct Functions {
     bool hasDebugOutput = false; // KHR_debug / GL 4.3 entry points resolved
 };
 
-
 // Fills `table` through `load`; returns the names of required entry points that did not resolve.
 std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const char*, void*))(),
                                        void* user);

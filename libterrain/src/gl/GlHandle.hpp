@@ -18,7 +18,8 @@ template <class Deleter>
 class GlHandle {
 public:
     GlHandle() = default;
-    explicit GlHandle(GLuint id) : m_id(id) {
+    explicit GlHandle(GLuint id)
+        : m_id(id) {
         if (m_id != 0) {
             detail::countCreated();
         }
@@ -26,7 +27,8 @@ public:
     ~GlHandle() { reset(); }
     GlHandle(const GlHandle&) = delete;
     GlHandle& operator=(const GlHandle&) = delete;
-    GlHandle(GlHandle&& other) noexcept : m_id(std::exchange(other.m_id, 0)) {}
+    GlHandle(GlHandle&& other) noexcept
+        : m_id(std::exchange(other.m_id, 0)) {}
     GlHandle& operator=(GlHandle&& other) noexcept {
         if (this != &other) {
             reset();

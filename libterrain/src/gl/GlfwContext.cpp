@@ -118,7 +118,8 @@ struct GlfwContext::Impl {
     int windowedHeight = 0;
 };
 
-GlfwContext::GlfwContext(const ContextDesc& desc) : m_impl(std::make_unique<Impl>()) {
+GlfwContext::GlfwContext(const ContextDesc& desc)
+    : m_impl(std::make_unique<Impl>()) {
     if (desc.width < 1 || desc.height < 1) {
         throw Error("GLFW window: size " + std::to_string(desc.width) + "x" +
                     std::to_string(desc.height) + " is invalid");
@@ -143,7 +144,8 @@ GlfwContext::GlfwContext(const ContextDesc& desc) : m_impl(std::make_unique<Impl
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_STENCIL_BITS, 8);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
-    m_impl->window = glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
+    m_impl->window =
+        glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
     if (m_impl->window == nullptr) {
         const std::string why = t_lastGlfwError;
         std::lock_guard lock(g_glfwMutex);
@@ -156,7 +158,7 @@ GlfwContext::GlfwContext(const ContextDesc& desc) : m_impl(std::make_unique<Impl
     glfwSetKeyCallback(m_impl->window, [](GLFWwindow* w, int key, int, int action, int) {
         GlfwContext* self = ownerOf(w);
         if (self->onKey) {
-            const KeyAction a = action == GLFW_PRESS     ? KeyAction::Press
+            const KeyAction a = action == GLFW_PRESS    ? KeyAction::Press
                                 : action == GLFW_REPEAT ? KeyAction::Repeat
                                                         : KeyAction::Release;
             self->onKey(translateKey(key), a);
@@ -277,7 +279,8 @@ bool GlfwContext::isKeyDown(Key key) const {
 }
 
 void GlfwContext::setCursorCaptured(bool captured) {
-    glfwSetInputMode(m_impl->window, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+    glfwSetInputMode(m_impl->window, GLFW_CURSOR,
+                     captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
 }
 
 } // namespace terrain

@@ -22,7 +22,8 @@ std::unique_ptr<GlContext> createContext(Backend backend, const ContextDesc& des
 }
 
 std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc) {
-    if (const char* forced = std::getenv("TERRAIN_GL_BACKEND"); forced != nullptr && *forced != '\0') {
+    if (const char* forced = std::getenv("TERRAIN_GL_BACKEND");
+        forced != nullptr && *forced != '\0') {
         const Backend backend = parseBackend(forced);
         try {
             return createContext(backend, desc);

@@ -13,7 +13,8 @@ void checkTargetSize(Extent size, const char* what) {
     }
 }
 
-OffscreenTarget::OffscreenTarget(Extent size) : m_size(size) {
+OffscreenTarget::OffscreenTarget(Extent size)
+    : m_size(size) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (size.width > maxSize || size.height > maxSize) {

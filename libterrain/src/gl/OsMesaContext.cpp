@@ -26,7 +26,8 @@ struct OsMesaContext::Impl {
     gl::OffscreenTarget target;
 };
 
-OsMesaContext::OsMesaContext(const ContextDesc& desc) : m_impl(std::make_unique<Impl>()) {
+OsMesaContext::OsMesaContext(const ContextDesc& desc)
+    : m_impl(std::make_unique<Impl>()) {
     gl::checkTargetSize({desc.width, desc.height}, "OSMesa context");
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
@@ -69,7 +70,8 @@ OsMesaContext::~OsMesaContext() {
 }
 
 void OsMesaContext::makeCurrentImpl() {
-    if (OSMesaMakeCurrent(m_impl->context, m_impl->buffer.data(), GL_UNSIGNED_BYTE, 1, 1) != GL_TRUE) {
+    if (OSMesaMakeCurrent(m_impl->context, m_impl->buffer.data(), GL_UNSIGNED_BYTE, 1, 1) !=
+        GL_TRUE) {
         throw Error("OSMesa: OSMesaMakeCurrent failed");
     }
 }

@@ -51,7 +51,9 @@ public:
     const std::string& name() const { return m_name; }
 
 private:
-    Program(GLuint id, std::string name) : GlHandle(id), m_name(std::move(name)) {}
+    Program(GLuint id, std::string name)
+        : GlHandle(id)
+        , m_name(std::move(name)) {}
     std::string m_name;
     mutable std::unordered_map<std::string, GLint> m_locations;
 };

@@ -53,7 +53,8 @@ void expand(const std::string& name, const std::string& text, ShaderSource& out,
             first == std::string::npos ? std::string_view() : std::string_view(line).substr(first);
         if (trimmed.starts_with("#version")) {
             out.text += line + "\n";
-            out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
+            out.text +=
+                "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
             continue;
         }
         if (trimmed.starts_with("#include")) {
@@ -67,7 +68,8 @@ void expand(const std::string& name, const std::string& text, ShaderSource& out,
             if (std::find(out.files.begin(), out.files.end(), included) == out.files.end()) {
                 expand(included, loadShaderFile(included), out, depth + 1);
             }
-            out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
+            out.text +=
+                "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
             continue;
         }
         out.text += line + "\n";

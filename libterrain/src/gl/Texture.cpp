@@ -114,7 +114,8 @@ Texture Texture::createCube(const std::array<const Image*, 6>& faces, bool srgb)
                         "); all six faces need the same size and format");
         }
     }
-    Texture texture(generate(GL_TEXTURE_CUBE_MAP), GL_TEXTURE_CUBE_MAP, first.width(), first.height());
+    Texture texture(generate(GL_TEXTURE_CUBE_MAP), GL_TEXTURE_CUBE_MAP, first.width(),
+                    first.height());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (std::size_t i = 0; i < faces.size(); ++i) {
         const TextureFormat f = textureFormatFor(*faces[i], srgb);

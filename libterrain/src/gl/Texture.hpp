@@ -13,8 +13,8 @@ struct TextureDeleter {
 };
 
 struct TextureOptions {
-    bool srgb = false;    // colour data stored in sRGB (decoded to linear when sampled)
-    bool mipmaps = true;  // build a mipmap chain and filter trilinearly
+    bool srgb = false;   // colour data stored in sRGB (decoded to linear when sampled)
+    bool mipmaps = true; // build a mipmap chain and filter trilinearly
     GLenum wrap = GL_REPEAT;
     GLenum minFilter = 0; // 0: GL_LINEAR_MIPMAP_LINEAR with mipmaps, else GL_LINEAR
     GLenum magFilter = GL_LINEAR;
@@ -28,9 +28,9 @@ public:
     // 2D texture from an image of 1-4 channels at its pixel type (8-bit, 16-bit or float).
     static Texture create2D(const Image& image, const TextureOptions& options = {});
     // Uninitialised 2D storage, e.g. a colour render target.
-    static Texture createStorage2D(int width, int height, GLenum internalFormat, GLenum format,
-                                   GLenum type, const TextureOptions& options = {.mipmaps = false,
-                                                                                 .wrap = GL_CLAMP_TO_EDGE});
+    static Texture
+    createStorage2D(int width, int height, GLenum internalFormat, GLenum format, GLenum type,
+                    const TextureOptions& options = {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
     // Depth texture for shadow maps; `compare` enables hardware depth comparison (sampler2DShadow).
     static Texture createDepth(int width, int height, bool compare);
     // Cube map from six faces in GL order +X, -X, +Y, -Y, +Z, -Z; all faces square and equal.

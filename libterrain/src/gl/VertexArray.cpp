@@ -8,8 +8,8 @@ VertexArray VertexArray::create() {
     return VertexArray(id);
 }
 
-void VertexArray::floatAttribute(GLuint index, GLint components, GLsizei stride,
-                                 std::size_t offset, GLuint divisor) const {
+void VertexArray::floatAttribute(GLuint index, GLint components, GLsizei stride, std::size_t offset,
+                                 GLuint divisor) const {
     glBindVertexArray(id());
     glEnableVertexAttribArray(index);
     // GL takes buffer offsets as pointers; this cast is the API's convention.

@@ -25,7 +25,8 @@ SkyboxDesc SkyboxDesc::referenceFaces(const std::filesystem::path& folder) {
 
 void SkyboxDesc::validate() const {
     if (bakedFaceSize < 1 || bakedFaceSize > 8192) {
-        throw Error("skybox.bakedFaceSize must be in 1..8192, got " + std::to_string(bakedFaceSize));
+        throw Error("skybox.bakedFaceSize must be in 1..8192, got " +
+                    std::to_string(bakedFaceSize));
     }
     if (!(sunAngularRadius > 0.0f && sunAngularRadius < 1.5f)) {
         throw Error("skybox.sunAngularRadius must be in (0, 1.5) radians, got " +
@@ -55,9 +56,12 @@ namespace {
 std::array<float, 108> cubeVertices() {
     std::array<float, 108> v{};
     static constexpr int kFaces[6][4][3] = {
-        {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},     {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}},
-        {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},     {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}},
-        {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},     {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
+        {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
+        {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}},
+        {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},
+        {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}},
+        {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
+        {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
     };
     static constexpr int kCorners[6] = {0, 1, 2, 0, 2, 3};
     std::size_t n = 0;
@@ -159,33 +163,38 @@ Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
         for (std::size_t i = 0; i < 6; ++i) {
             if (faces[i].width() != faces[0].width() || faces[i].height() != faces[0].height() ||
                 faces[i].width() != faces[i].height()) {
-                throw Error("skybox face '" + desc.faces[i].string() + "': " +
-                            std::to_string(faces[i].width()) + "x" + std::to_string(faces[i].height()) +
-                            " does not match face '" + desc.faces[0].string() + "' (" +
-                            std::to_string(faces[0].width()) + "x" + std::to_string(faces[0].height()) +
+                throw Error("skybox face '" + desc.faces[i].string() +
+                            "': " + std::to_string(faces[i].width()) + "x" +
+                            std::to_string(faces[i].height()) + " does not match face '" +
+                            desc.faces[0].string() + "' (" + std::to_string(faces[0].width()) +
+                            "x" + std::to_string(faces[0].height()) +
                             "); all faces must be square and the same size");
             }
-            if (faces[i].channels() != faces[0].channels() || faces[i].pixelType() != faces[0].pixelType()) {
+            if (faces[i].channels() != faces[0].channels() ||
+                faces[i].pixelType() != faces[0].pixelType()) {
                 faces[i] = faces[i].converted(faces[0].pixelType());
             }
         }
-        s.cube = gl::Texture::createCube({&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]},
-                                         faces[0].pixelType() == PixelType::U8);
+        s.cube = gl::Texture::createCube(
+            {&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]},
+            faces[0].pixelType() == PixelType::U8);
     } else {
         s.cube = gl::Texture::createCubeStorage(desc.bakedFaceSize, GL_RGBA16F);
         s.procedural = desc.panorama.empty();
         if (!s.procedural) {
-            s.panorama = gl::Texture::create2D(Image::load(desc.panorama),
-                                               {.srgb = true, .mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+            s.panorama =
+                gl::Texture::create2D(Image::load(desc.panorama),
+                                      {.srgb = true, .mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
         }
-        s.bakeProgram = gl::Program::fromFiles("fullscreen.vert",
-                                               s.procedural ? "sky_procedural.frag" : "sky_panorama.frag");
+        s.bakeProgram = gl::Program::fromFiles(
+            "fullscreen.vert", s.procedural ? "sky_procedural.frag" : "sky_panorama.frag");
         s.emptyVao = gl::VertexArray::create();
         s.bake(toSun);
     }
     s.drawProgram = gl::Program::fromFiles("skybox.vert", "skybox.frag");
     const auto cube = cubeVertices();
-    s.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(cube.data(), cube.size()));
+    s.vertices =
+        gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(cube.data(), cube.size()));
     s.vao = gl::VertexArray::create();
     s.vao.floatAttribute(0, 3, 3 * sizeof(float), 0);
 }
