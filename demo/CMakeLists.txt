@@ -19,3 +19,8 @@ target_link_libraries(terrain_export_options PUBLIC terrain terrain_cli_parse PR
 add_executable(terrain-export export_main.cpp)
 target_link_libraries(terrain-export PRIVATE terrain_export_options terrain terrain_warnings)
 install(TARGETS terrain-export RUNTIME DESTINATION bin)
+
+# terrain-make-assets: regenerates assets/ (the project's own default inputs).
+add_executable(terrain-make-assets make_assets_main.cpp)
+target_include_directories(terrain-make-assets PRIVATE ${PROJECT_SOURCE_DIR}/libterrain/src)
+target_link_libraries(terrain-make-assets PRIVATE terrain terrain_warnings)
