@@ -9,6 +9,20 @@ target_link_libraries(terrain_demo_options PUBLIC terrain terrain_cli_parse PRIV
 
 add_executable(terrain-demo main.cpp HeadlessRun.cpp WindowRun.cpp)
 target_link_libraries(terrain-demo PRIVATE terrain_demo_options terrain terrain_warnings)
+
+# The help overlay / live-parameter panel (H, F1) uses Dear ImGui when it is installed.
+pkg_check_modules(imgui IMPORTED_TARGET imgui)
+if(imgui_FOUND AND TERRAIN_HAVE_GLFW)
+    add_library(terrain_help_panel STATIC HelpPanel.cpp)
+    target_include_directories(terrain_help_panel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(terrain_help_panel PUBLIC terrain terrain_demo_options PRIVATE PkgConfig::imgui glfw ${CMAKE_DL_LIBS})
+    target_compile_definitions(terrain_help_panel PRIVATE GLFW_INCLUDE_NONE)
+    target_link_libraries(terrain-demo PRIVATE terrain_help_panel)
+    target_compile_definitions(terrain-demo PRIVATE TERRAIN_DEMO_HAVE_IMGUI=1)
+    message(STATUS "terrain-demo: help panel with Dear ImGui")
+else()
+    message(STATUS "terrain-demo: no Dear ImGui (libimgui-dev); H prints the help to the terminal")
+endif()
 install(TARGETS terrain-demo RUNTIME DESTINATION bin)
 
 # terrain-export: the glTF exporter CLI. Its parser is a library too, for tests and fuzzers.

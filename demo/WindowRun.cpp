@@ -2,6 +2,10 @@
 #include "Runs.hpp"
 #include "ViewerControls.hpp"
 
+#ifdef TERRAIN_DEMO_HAVE_IMGUI
+#include "HelpPanel.hpp"
+#endif
+
 #include <terrain/Error.hpp>
 #include <terrain/GlfwContext.hpp>
 #include <terrain/Scene.hpp>
@@ -59,7 +63,12 @@ int runWindow(const DemoOptions& options) {
                          error.what());
         }
     };
+#ifdef TERRAIN_DEMO_HAVE_IMGUI
+    HelpPanel panel(window);
+    actions.help = [&] { panel.setVisible(!panel.visible()); };
+#else
     actions.help = [] { std::fputs(demoUsage().c_str(), stderr); };
+#endif
     controls = std::make_unique<ViewerControls>(*scene, camera, actions);
 
     window.setCursorCaptured(true);
@@ -78,6 +87,9 @@ int runWindow(const DemoOptions& options) {
         camera.update(dt);
         scene->update(camera, dt);
         scene->render(camera);
+#ifdef TERRAIN_DEMO_HAVE_IMGUI
+        panel.draw(*scene, camera, dt);
+#endif
         window.swapBuffers();
         window.pollEvents();
         if (!options.record.empty()) {

@@ -9,7 +9,7 @@ PACKAGES=(
     g++ cmake ninja-build pkg-config ccache
     libopenimageio-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libmeshoptimizer-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev
-    libgtest-dev libgmock-dev libbenchmark-dev
+    libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev
     xvfb xauth python3 imagemagick
     nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm
 )

@@ -42,6 +42,13 @@ if(TERRAIN_HAVE_GLFW AND TERRAIN_WINDOW_TESTS)
     if(TERRAIN_BUILD_APPS)
         target_link_libraries(terrain_window_tests PRIVATE terrain_demo_options)
     endif()
+    if(TARGET terrain_help_panel)
+        target_link_libraries(terrain_window_tests PRIVATE terrain_help_panel)
+    else()
+        # Without Dear ImGui there is no panel to test.
+        list(FILTER TERRAIN_WINDOW_TESTS EXCLUDE REGEX "HelpPanelTest")
+        set_property(TARGET terrain_window_tests PROPERTY SOURCES ${TERRAIN_WINDOW_TESTS})
+    endif()
     if(XVFB_RUN)
         # -noreset: Xvfb would otherwise reset when the last client disconnects, and a window
         # opened during the reset fails.

@@ -35,6 +35,9 @@ public:
     bool isKeyDown(Key key) const;
     // Hides the cursor and reports unbounded motion (mouse look).
     void setCursorCaptured(bool captured);
+    // The GLFWwindow*, for libraries that attach to the window themselves (Dear ImGui's GLFW
+    // back-end); null when libterrain was built without GLFW.
+    void* nativeWindow() const;
 
     std::function<void(Key, KeyAction)> onKey;
     std::function<void(double x, double y)> onCursor; // cursor position in screen pixels

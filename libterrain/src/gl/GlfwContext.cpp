@@ -278,6 +278,10 @@ bool GlfwContext::isKeyDown(Key key) const {
     return glfwGetKey(m_impl->window, code) == GLFW_PRESS;
 }
 
+void* GlfwContext::nativeWindow() const {
+    return m_impl->window;
+}
+
 void GlfwContext::setCursorCaptured(bool captured) {
     glfwSetInputMode(m_impl->window, GLFW_CURSOR,
                      captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
@@ -317,6 +321,9 @@ bool GlfwContext::isKeyDown(Key) const {
     return false;
 }
 void GlfwContext::setCursorCaptured(bool) {}
+void* GlfwContext::nativeWindow() const {
+    return nullptr;
+}
 
 } // namespace terrain
 

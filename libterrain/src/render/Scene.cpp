@@ -156,6 +156,8 @@ void Scene::render(const Camera& camera) {
     mark(&t.sky, start);
     s.weather.draw(frame);
     mark(&t.particles, start);
+    // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.
+    glDisable(GL_FRAMEBUFFER_SRGB);
     if (s.timing) {
         t.total = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         s.timings = t;
