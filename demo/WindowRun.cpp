@@ -26,6 +26,9 @@ int runWindow(const DemoOptions& options) {
     terrain::GlfwContext window(contextDesc);
     auto scene = std::make_unique<terrain::Scene>(window, desc);
     terrain::Camera camera(desc.cameraDesc());
+    // camera.collision keeps the eye above the terrain (and the water, from cameraDesc()).
+    camera.setGroundHeightQuery(
+        [&scene](float x, float z) { return scene->terrain().heightfield().heightAt(x, z); });
     scene->terrain().setDebugView(options.debugView);
     if (options.camera) {
         camera.setPose({options.camera->x, options.camera->y, options.camera->z},
