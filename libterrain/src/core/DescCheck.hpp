@@ -56,6 +56,21 @@ inline void checkNonNegative(std::string_view field, float value) {
     }
 }
 
+inline void checkNonNegative(std::string_view field, const glm::vec3& value) {
+    if (!(value.x >= 0.0f && value.y >= 0.0f && value.z >= 0.0f) ||
+        !std::isfinite(value.x + value.y + value.z)) {
+        failField(field, "finite and >= 0 in every component", value);
+    }
+}
+
+// lo <= value <= hi (a NaN fails).
+template <typename T>
+void checkRange(std::string_view field, T value, T lo, T hi) {
+    if (!(value >= lo && value <= hi)) {
+        failField(field, "in " + formatValue(lo) + ".." + formatValue(hi), value);
+    }
+}
+
 inline void checkPositive(std::string_view field, int value) {
     if (value <= 0) {
         failField(field, "> 0", value);

@@ -3,6 +3,7 @@
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/Terrain.hpp>
 
+#include "core/DescCheck.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Program.hpp"
@@ -20,24 +21,14 @@ void TerrainDesc::validate() const {
     if (heightmap.empty()) {
         island.validate();
     }
-    if (!(detailLevel > 0.0f) || !std::isfinite(detailLevel)) {
-        throw Error("terrain.detailLevel must be > 0, got " + std::to_string(detailLevel));
-    }
-    auto unit = [](const char* name, float v) {
-        if (!(v >= 0.0f && v <= 1.0f)) {
-            throw Error(std::string("terrain.") + name + " must be in 0..1, got " +
-                        std::to_string(v));
-        }
-    };
-    unit("ambient", ambient);
-    unit("diffuse", diffuse);
-    unit("specular", specular);
-    if (!(shininess >= 1.0f && shininess <= 4096.0f)) {
-        throw Error("terrain.shininess must be in 1..4096, got " + std::to_string(shininess));
-    }
-    if (!std::isfinite(coastHeight) || !std::isfinite(snowHeight)) {
-        throw Error("terrain.coastHeight and terrain.snowHeight must be finite");
-    }
+    using namespace detail;
+    checkPositive("terrain.detailLevel", detailLevel);
+    checkRange("terrain.ambient", ambient, 0.0f, 1.0f);
+    checkRange("terrain.diffuse", diffuse, 0.0f, 1.0f);
+    checkRange("terrain.specular", specular, 0.0f, 1.0f);
+    checkRange("terrain.shininess", shininess, 1.0f, 4096.0f);
+    checkFinite("terrain.coastHeight", coastHeight);
+    checkFinite("terrain.snowHeight", snowHeight);
     lodTree.validate();
     lod.validate();
 }

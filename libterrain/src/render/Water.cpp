@@ -3,6 +3,7 @@
 #include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
 
+#include "core/DescCheck.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Program.hpp"
@@ -17,58 +18,24 @@
 namespace terrain {
 
 void WaterDesc::validate() const {
-    auto finite = [](float v) { return std::isfinite(v); };
-    if (!finite(level)) {
-        throw Error("water.level must be finite");
-    }
-    if (!(horizontalScale > 0.0f) || !finite(horizontalScale)) {
-        throw Error("water.horizontalScale must be > 0, got " + std::to_string(horizontalScale));
-    }
-    if (grid < 1 || grid > 4096) {
-        throw Error("water.grid must be in 1..4096, got " + std::to_string(grid));
-    }
-    if (!finite(speed)) {
-        throw Error("water.speed must be finite");
-    }
-    if (!(textureRepeat > 0.0f) || !finite(textureRepeat)) {
-        throw Error("water.textureRepeat must be > 0, got " + std::to_string(textureRepeat));
-    }
-    auto unit = [](const char* name, float v) {
-        if (!(v >= 0.0f && v <= 1.0f)) {
-            throw Error(std::string("water.") + name + " must be in 0..1, got " +
-                        std::to_string(v));
-        }
-    };
-    unit("ambient", ambient);
-    unit("diffuse", diffuse);
-    unit("specular", specular);
-    unit("terrainReflectionStrength", terrainReflectionStrength);
-    unit("skyboxReflectionStrength", skyboxReflectionStrength);
-    unit("fresnelF0", fresnelF0);
-    if (!(shininess >= 1.0f && shininess <= 4096.0f)) {
-        throw Error("water.shininess must be in 1..4096, got " + std::to_string(shininess));
-    }
-    if (!(depthFalloff >= 0.0f) || !finite(depthFalloff)) {
-        throw Error("water.depthFalloff must be finite and >= 0, got " +
-                    std::to_string(depthFalloff));
-    }
-    if (!(clarity >= 0.0f) || !finite(clarity)) {
-        throw Error("water.clarity must be finite and >= 0, got " + std::to_string(clarity));
-    }
-    for (int i = 0; i < 3; ++i) {
-        if (!(shallowTint[i] >= 0.0f) || !finite(shallowTint[i])) {
-            throw Error("water.shallowTint components must be finite and >= 0");
-        }
-    }
-    if (!(reflectionDistortion >= 0.0f && reflectionDistortion <= 1.0f)) {
-        throw Error("water.reflectionDistortion must be in 0..1, got " +
-                    std::to_string(reflectionDistortion));
-    }
-    for (int i = 0; i < 3; ++i) {
-        if (!(tint[i] >= 0.0f) || !finite(tint[i])) {
-            throw Error("water.tint components must be finite and >= 0");
-        }
-    }
+    using namespace detail;
+    checkFinite("water.level", level);
+    checkPositive("water.horizontalScale", horizontalScale);
+    checkRange("water.grid", grid, 1, 4096);
+    checkFinite("water.speed", speed);
+    checkPositive("water.textureRepeat", textureRepeat);
+    checkRange("water.ambient", ambient, 0.0f, 1.0f);
+    checkRange("water.diffuse", diffuse, 0.0f, 1.0f);
+    checkRange("water.specular", specular, 0.0f, 1.0f);
+    checkRange("water.terrainReflectionStrength", terrainReflectionStrength, 0.0f, 1.0f);
+    checkRange("water.skyboxReflectionStrength", skyboxReflectionStrength, 0.0f, 1.0f);
+    checkRange("water.fresnelF0", fresnelF0, 0.0f, 1.0f);
+    checkRange("water.shininess", shininess, 1.0f, 4096.0f);
+    checkNonNegative("water.depthFalloff", depthFalloff);
+    checkNonNegative("water.clarity", clarity);
+    checkNonNegative("water.shallowTint", shallowTint);
+    checkRange("water.reflectionDistortion", reflectionDistortion, 0.0f, 1.0f);
+    checkNonNegative("water.tint", tint);
     try {
         waves.validate();
     } catch (const Error& e) {
