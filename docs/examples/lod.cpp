@@ -24,15 +24,16 @@ int main() {
 
     terrain::LodSelection selection; // keep it between frames: no allocation once grown
     tree.select(viewProjection, camera.position(), {.morphFraction = 0.3f}, selection);
+    std::size_t triangles = 0;
     for (const terrain::LodPatch& patch : selection.patches) {
         // Draw a patch.quads x patch.quads grid at sample patch.origin, one vertex every
         // patch.step samples, morphing over [patch.morphStart, patch.morphEnd].
-        (void)patch;
+        triangles += 2 * std::size_t(patch.quads) * std::size_t(patch.quads);
     }
     // [lod-select]
     example::check(tree.levels() == 5, "513^2 with 32-quad patches has 5 levels");
-    example::check(!selection.patches.empty() && selection.triangleCount() > 0,
-                   "the island in view selects patches");
+    example::check(!selection.patches.empty() && triangles == selection.triangleCount(),
+                   "the island in view selects patches of 2 * quads^2 triangles each");
     example::check(selection.levelRange.size() == std::size_t(tree.levels()),
                    "one range per level");
     std::printf("%zu patches, %zu culled, %zu triangles\n", selection.patches.size(),
