@@ -27,9 +27,14 @@ set_tests_properties(cpu PROPERTIES LABELS "cpu")
 file(GLOB TERRAIN_GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
 add_executable(terrain_gl_tests ${TERRAIN_GL_TESTS})
 target_link_libraries(terrain_gl_tests PRIVATE terrain_test_support GTest::gtest_main)
+# The soak test (10000 frames) has its own entries, labelled `soak`: scripts/test.sh leaves them
+# out unless asked (-L soak); CI runs them.
 foreach(backend egl osmesa)
-    add_test(NAME gl-${backend} COMMAND terrain_gl_tests --gtest_brief=1)
+    add_test(NAME gl-${backend} COMMAND terrain_gl_tests --gtest_brief=1 --gtest_filter=-*Soak*)
     set_tests_properties(gl-${backend} PROPERTIES LABELS "gl-${backend}"
+        ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")
+    add_test(NAME soak-${backend} COMMAND terrain_gl_tests --gtest_brief=1 --gtest_filter=*Soak*)
+    set_tests_properties(soak-${backend} PROPERTIES LABELS "soak" TIMEOUT 1800
         ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")
 endforeach()
 

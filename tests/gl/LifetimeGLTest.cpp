@@ -1,0 +1,142 @@
+// Resource lifetime and isolation: a Scene frees every GL object it made, however often it is
+// recreated; two Scenes on two contexts do not share hidden state. The soak test (ctest label
+// `soak`, its own entry) renders for a long time and checks memory and GL objects stay flat.
+#include "support/GlTest.hpp"
+#include "support/GoldenImage.hpp"
+
+#include <terrain/GlObjectCount.hpp>
+#include <terrain/Scene.hpp>
+
+#include <fstream>
+#include <string>
+
+namespace terrain::test {
+namespace {
+
+// Every feature that owns GL objects or per-frame state: shadows, reflection, waves, weather.
+SceneDesc everyFeature() {
+    SceneDesc desc;
+    desc.shadow.enabled = true;
+    desc.shadow.resolution = 256;
+    desc.reflection.enabled = true;
+    desc.weather.enabled = true;
+    desc.water.waves = GerstnerWaves::referencePreset(0.2f);
+    return desc;
+}
+
+Image renderFrames(GlContext& context, Scene& scene, Camera& camera, int frames) {
+    for (int i = 0; i < frames; ++i) {
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+    }
+    return context.readPixels();
+}
+
+class LifetimeGLTest : public GlTest {
+protected:
+    void SetUp() override {
+        width = 64;
+        height = 48;
+        GlTest::SetUp();
+    }
+};
+
+TEST_F(LifetimeGLTest, RecreatingASceneAHundredTimesLeavesNoGlObject) {
+    const std::int64_t before = liveGlObjectCount();
+    std::int64_t whileAlive = -1;
+    for (int i = 0; i < 100; ++i) {
+        Scene scene(*context, everyFeature());
+        Camera camera(scene.desc().cameraDesc());
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+        const std::int64_t live = liveGlObjectCount();
+        ASSERT_GT(live, before) << "the scene made no GL object: the count cannot prove anything";
+        if (whileAlive < 0) {
+            whileAlive = live;
+        }
+        // Each incarnation owns the same objects: a growing count would be a leak per frame or
+        // per scene even before the scene is destroyed.
+        ASSERT_EQ(live, whileAlive) << "at recreation " << i;
+    }
+    EXPECT_EQ(liveGlObjectCount(), before);
+}
+
+TEST_F(LifetimeGLTest, TwoScenesOnTwoContextsRenderAsIfAlone) {
+    SceneDesc calm;
+    SceneDesc stormy = everyFeature();
+    stormy.weather.rain.seed = 7;
+    // Each scene alone on a fresh context: what it must look like when interleaved.
+    auto alone = [&](const SceneDesc& desc, int w, int h) {
+        auto ctx = makeContext(w, h);
+        Scene scene(*ctx, desc);
+        Camera camera(desc.cameraDesc());
+        return renderFrames(*ctx, scene, camera, 3);
+    };
+    const Image calmAlone = alone(calm, 64, 48);
+    const Image stormyAlone = alone(stormy, 80, 60);
+
+    auto first = makeContext(64, 48);
+    auto second = makeContext(80, 60);
+    Scene a(*first, calm);
+    Scene b(*second, stormy);
+    Camera cameraA(calm.cameraDesc());
+    Camera cameraB(stormy.cameraDesc());
+    Image calmTogether;
+    Image stormyTogether;
+    // Interleaved frame by frame, so any state one scene leaves bound would show in the other.
+    for (int i = 0; i < 3; ++i) {
+        calmTogether = renderFrames(*first, a, cameraA, 1);
+        stormyTogether = renderFrames(*second, b, cameraB, 1);
+    }
+    ASSERT_EQ(stormyTogether.width(), 80);
+    const Tolerance exact{.maxDifference = 0, .meanDifference = 0.0, .outlierFraction = 0.0};
+    const ImageDifference dA = compareImages(calmTogether, calmAlone, exact.maxDifference);
+    const ImageDifference dB = compareImages(stormyTogether, stormyAlone, exact.maxDifference);
+    EXPECT_EQ(dA.maxDifference, 0) << writeTestOutput(calmTogether, "two_scenes_calm.png");
+    EXPECT_EQ(dB.maxDifference, 0) << writeTestOutput(stormyTogether, "two_scenes_stormy.png");
+    // The two descs must give different pictures, or the comparison above proves nothing.
+    auto sameSize = makeContext(64, 48);
+    Scene c(*sameSize, stormy);
+    Camera cameraC(stormy.cameraDesc());
+    const Image stormySmall = renderFrames(*sameSize, c, cameraC, 3);
+    EXPECT_GT(compareImages(stormySmall, calmAlone, 0).meanDifference, 1.0);
+}
+
+// Resident set size of this process in bytes, from /proc/self/statm (pages).
+long long residentBytes() {
+    std::ifstream statm("/proc/self/statm");
+    long long size = 0;
+    long long resident = 0;
+    statm >> size >> resident;
+    return resident * 4096;
+}
+
+// Not part of the quick gl-* runs: ctest's soak-<backend> entries select it by name.
+TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
+    Scene scene(*context, everyFeature());
+    Camera camera(scene.desc().cameraDesc());
+    // Warm-up: particle pools fill, driver caches and the allocator settle.
+    renderFrames(*context, scene, camera, 500);
+    const long long rssAfterWarmUp = residentBytes();
+    const std::int64_t objectsAfterWarmUp = liveGlObjectCount();
+    constexpr int kFrames = 10000;
+    for (int frame = 0; frame < kFrames; ++frame) {
+        // A slow turn keeps the LOD selection, shadow cache and reflection changing.
+        camera.setPose(camera.position(), camera.yaw() + 0.05f, camera.pitch());
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+        if (frame % 1000 == 999) {
+            context->finish();
+            ASSERT_EQ(liveGlObjectCount(), objectsAfterWarmUp) << "at frame " << frame;
+        }
+    }
+    context->finish();
+    const long long growth = residentBytes() - rssAfterWarmUp;
+    RecordProperty("rss_growth_bytes", std::to_string(growth));
+    EXPECT_LE(growth, 1 << 20) << "resident memory grew by " << growth << " bytes over " << kFrames
+                               << " frames";
+    EXPECT_EQ(liveGlObjectCount(), objectsAfterWarmUp);
+}
+
+} // namespace
+} // namespace terrain::test
