@@ -22,8 +22,10 @@ SERIES = {
         r"^BM_MeshBuild/auto_threads/(\d+)(/|$)"),
     "mesh build, one thread (BM_MeshBuild/one_thread)": re.compile(
         r"^BM_MeshBuild/one_thread/(\d+)(/|$)"),
+    # perPass:1 runs fence every pass with glFinish (per-pass timings), so their totals are
+    # slower than a real frame: only the unfenced runs (perPass:0, or no such argument) count.
     "frame with LOD, every feature on (BM_FrameHeightfieldSize)": re.compile(
-        r"^BM_FrameHeightfieldSize/side:(\d+)(/|$)"),
+        r"^BM_FrameHeightfieldSize/side:(\d+)(?!.*perPass:1)(/|$)"),
 }
 # The frame series is required, and at least one mesh build series.
 REQUIRED = [["mesh build, all threads (BM_MeshBuild/auto_threads)",
