@@ -86,7 +86,8 @@ def main(argv):
         problems.append(f"region '{name}' ({found[name][0]}) is quoted nowhere in api.md")
     for header in sorted(HEADERS.glob("*.hpp")):
         if header.name != "terrain.hpp" and f"`{header.name}`" not in markdown:
-            problems.append(f"public header {header.name} is not described in api.md")
+            problems.append(f"public header {header.name} is not described in docs/api.md: add "
+                            f"a paragraph naming `{header.name}` and an example region")
     if argv == ["--update"]:
         API_MD.write_text(expected)
     elif expected != markdown:
