@@ -46,7 +46,8 @@ struct SceneDesc {
     // The same from text; `sourceName` names it in errors, `baseDir` anchors relative paths.
     static SceneDesc fromJson(std::string_view json, const std::string& sourceName = "config",
                               const std::filesystem::path& baseDir = {});
-    // Every key with its value, as JSON (pretty-printed). fromJson(toJson()) == *this.
+    // Every key with its value, as JSON (pretty-printed). fromJson(toJson()) == *this. Throws
+    // Error naming the key of a path that is not UTF-8 (JSON text cannot hold it).
     std::string toJson() const;
     // Writes toJson() atomically (temporary file + rename). Throws Error naming the path.
     void save(const std::filesystem::path& path) const;

@@ -329,6 +329,32 @@ json parse(std::string_view text, const std::string& source) {
     }
 }
 
+// JSON text is UTF-8 but a path on Linux is any bytes: nlohmann throws its own type_error when
+// it meets a string that is not UTF-8. This names the first such string by its key path ("" for
+// j itself), or gives nullopt when every string is UTF-8.
+std::optional<std::string> firstNonUtf8(const json& j, const std::string& path) {
+    if (j.is_string()) {
+        try {
+            (void)j.dump();
+        } catch (const json::type_error&) {
+            return path;
+        }
+    } else if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+            if (auto found = firstNonUtf8(value, path.empty() ? key : path + "." + key)) {
+                return found;
+            }
+        }
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            if (auto found = firstNonUtf8(j[i], path + "[" + std::to_string(i) + "]")) {
+                return found;
+            }
+        }
+    }
+    return std::nullopt;
+}
+
 SceneDesc read(const json& j, const std::string& source, const fs::path& baseDir) {
     SceneDesc desc;
     JsonReader reader(j, source, "", baseDir);
@@ -371,6 +397,10 @@ std::string SceneDesc::toJson() const {
     json j;
     JsonWriter writer(j);
     detail::describe(writer, const_cast<SceneDesc&>(*this)); // the writer only reads
+    if (const auto key = firstNonUtf8(j, "")) {
+        throw Error("SceneDesc: " + *key +
+                    ": the path is not UTF-8 text, which a JSON configuration cannot hold");
+    }
     return j.dump(2) + "\n";
 }
 
@@ -397,6 +427,9 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
         parsed = json::parse(value.begin(), value.end());
     } catch (const json::parse_error&) {
         parsed = std::string(value); // a bare word is a string (a file path, say)
+    }
+    if (firstNonUtf8(parsed, "")) {
+        throw Error("--set " + std::string(keyPath) + ": the value is not UTF-8 text");
     }
     json whole = json::parse(toJson());
     json* node = &whole;
