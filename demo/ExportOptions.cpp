@@ -60,8 +60,15 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
             ++detailFlags;
         } else if (flag == "--quantize") {
             o.quantize = true;
+        } else if (flag == "--compress") {
+            // Compressing float attributes saves little; the codecs are meant for quantized
+            // data, so --compress always writes both extensions.
+            o.compress = true;
+            o.quantize = true;
         } else if (flag == "--no-textures") {
             o.textures = false;
+        } else if (flag == "--no-sync") {
+            o.sync = false;
         } else if (flag == "--region") {
             const std::string& text = value();
             const auto parts = split(text, ',');
@@ -126,7 +133,12 @@ Output:
   --max-error E           simplify until the geometric error E, world units (meshoptimizer)
   --max-triangles N       simplify to about N terrain triangles
   --quantize              KHR_mesh_quantization: int16 positions, int8 normals, uint16 uvs
+  --compress              --quantize plus EXT_meshopt_compression (smallest; needs a viewer
+                          that decodes it, e.g. three.js with MeshoptDecoder)
   --no-textures           no images; materials get a flat average colour
+  --no-sync               do not fsync the files before renaming them into place: faster for
+                          large files; a power loss right after may leave a new file empty
+                          (never a partial file otherwise; docs/export.md)
   --help                  this text
 
 Prints one line: vertices, triangles, bytes, seconds (and a progress bar on a terminal).

@@ -21,8 +21,10 @@ struct ExportOptions {
     int lod = 0;                     // --lod N
     float maxError = 0.0f;           // --max-error E, world units (0: off)
     std::size_t maxTriangles = 0;    // --max-triangles N (0: off)
-    bool quantize = false;           // --quantize
+    bool quantize = false;           // --quantize (also set by --compress)
+    bool compress = false;           // --compress: EXT_meshopt_compression of quantized data
     bool textures = true;            // --no-textures turns off
+    bool sync = true;                // --no-sync turns off the fsync before the renames
     // --region X0,Z0,X1,Z1: world rectangle (x0 < x1, z0 < z1), snapped to samples.
     std::optional<std::array<float, 4>> region;
     // --set key.path=value, in the order given.

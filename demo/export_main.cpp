@@ -113,7 +113,10 @@ int main(int argc, char** argv) {
         desc.maxError = options.maxError;
         desc.maxTriangles = options.maxTriangles;
         desc.quantize = options.quantize;
+        desc.compression = options.compress ? terrain::GltfExportDesc::Compression::Meshopt
+                                            : terrain::GltfExportDesc::Compression::None;
         desc.textures = options.textures;
+        desc.syncToDisk = options.sync;
         desc.progress = [&bar](double f) { bar.update(f); };
         const terrain::GltfExportStats stats = terrain::exportGltf(options.out, mesh, desc);
         bar.finish();

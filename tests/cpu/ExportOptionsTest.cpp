@@ -34,6 +34,7 @@ TEST(ExportOptionsTest, ParsesEveryFlag) {
     EXPECT_EQ(o.time, 2.5);
     EXPECT_EQ(o.maxTriangles, 1000u);
     EXPECT_TRUE(o.quantize);
+    EXPECT_FALSE(o.compress);
     EXPECT_FALSE(o.textures);
     ASSERT_TRUE(o.region.has_value());
     EXPECT_EQ((*o.region)[1], 1.5f);
@@ -48,6 +49,13 @@ TEST(ExportOptionsTest, ParsesEveryFlag) {
     EXPECT_TRUE(lod.textures);
     EXPECT_EQ(parseExportOptions({"--out", "a.glb", "--max-error", "0.01"}).maxError, 0.01f);
     EXPECT_TRUE(parseExportOptions({"--help"}).help);
+    // --compress writes quantized data; --quantize alone stays uncompressed.
+    const demo::ExportOptions compressed = parseExportOptions({"--out", "c.glb", "--compress"});
+    EXPECT_TRUE(compressed.compress);
+    EXPECT_TRUE(compressed.quantize);
+    EXPECT_FALSE(parseExportOptions({"--out", "q.glb", "--quantize"}).compress);
+    EXPECT_TRUE(compressed.sync);
+    EXPECT_FALSE(parseExportOptions({"--out", "n.glb", "--no-sync"}).sync);
 }
 
 TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {

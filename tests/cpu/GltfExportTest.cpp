@@ -14,6 +14,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <cmath>
@@ -189,6 +191,107 @@ const TerrainVertex& meshVertexAt(const TerrainMesh& mesh, const glm::vec3& p, f
                     std::size_t(std::clamp(c, 0, mesh.columns() - 1))];
 }
 
+std::uint32_t u32At(const std::vector<char>& bytes, std::size_t offset) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + offset, 4);
+    return v;
+}
+
+// Decodes an EXT_meshopt_compression file with meshoptimizer's decoder into the same asset
+// without the extension, written beside it as NAME-decoded.gltf (buffers as NAME-decoded-I.bin),
+// and returns that path: the usual tinygltf read-back then checks the decoded data.
+fs::path decodeMeshopt(const fs::path& path) {
+    using nlohmann::json;
+    const std::vector<char> file = bytesOf(path);
+    json doc;
+    std::vector<char> bin;
+    if (path.extension() == ".glb") {
+        EXPECT_EQ(u32At(file, 0), 0x46546C67u);
+        const std::size_t jsonLength = u32At(file, 12);
+        doc = json::parse(file.begin() + 20, file.begin() + 20 + std::ptrdiff_t(jsonLength));
+        const std::size_t binAt = 20 + jsonLength;
+        if (binAt + 8 <= file.size()) {
+            EXPECT_EQ(u32At(file, binAt + 4), 0x004E4942u);
+            bin.assign(file.begin() + std::ptrdiff_t(binAt + 8),
+                       file.begin() + std::ptrdiff_t(binAt + 8 + u32At(file, binAt)));
+        }
+    } else {
+        doc = json::parse(file.begin(), file.end());
+    }
+    std::vector<std::vector<char>> buffers;
+    for (json& buffer : doc["buffers"]) {
+        if (buffer.contains("extensions")) {
+            // The placeholder: no data of its own, the decoded views go here.
+            EXPECT_FALSE(buffer.contains("uri"));
+            EXPECT_TRUE(buffer["extensions"]["EXT_meshopt_compression"]["fallback"].get<bool>());
+            buffers.emplace_back(buffer["byteLength"].get<std::size_t>(), '\0');
+            buffer.erase("extensions");
+        } else if (buffer.contains("uri")) {
+            buffers.push_back(bytesOf(path.parent_path() / buffer["uri"].get<std::string>()));
+        } else {
+            buffers.push_back(bin);
+        }
+    }
+    for (json& view : doc["bufferViews"]) {
+        if (!view.contains("extensions")) {
+            continue;
+        }
+        const json ext = view["extensions"]["EXT_meshopt_compression"];
+        view.erase("extensions");
+        const auto* source = reinterpret_cast<const unsigned char*>(
+            buffers[ext["buffer"].get<std::size_t>()].data() + ext.value("byteOffset", 0));
+        const std::size_t sourceLength = ext["byteLength"].get<std::size_t>();
+        const std::size_t count = ext["count"].get<std::size_t>();
+        const std::size_t stride = ext["byteStride"].get<std::size_t>();
+        EXPECT_EQ(view["byteLength"].get<std::size_t>(), count * stride);
+        EXPECT_FALSE(ext.contains("filter"));
+        char* target = buffers[view["buffer"].get<std::size_t>()].data() +
+                       view.value("byteOffset", std::size_t(0));
+        const std::string mode = ext["mode"].get<std::string>();
+        if (mode == "ATTRIBUTES") {
+            EXPECT_EQ(source[0], 0xa0) << "vertex codec version 0";
+            EXPECT_EQ(meshopt_decodeVertexBuffer(target, count, stride, source, sourceLength), 0);
+        } else {
+            EXPECT_EQ(mode, "TRIANGLES");
+            EXPECT_EQ(source[0], 0xe1) << "index codec version 1";
+            EXPECT_EQ(meshopt_decodeIndexBuffer(target, count, stride, source, sourceLength), 0);
+        }
+    }
+    for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
+        json kept = json::array();
+        for (const json& e : doc[key]) {
+            if (e != "EXT_meshopt_compression") {
+                kept.push_back(e);
+            }
+        }
+        doc[key] = kept;
+    }
+    const std::string stem = path.stem().string() + "-decoded";
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+        const std::string name = stem + "-" + std::to_string(i) + ".bin";
+        std::ofstream(path.parent_path() / name, std::ios::binary)
+            .write(buffers[i].data(), std::streamsize(buffers[i].size()));
+        doc["buffers"][i]["uri"] = name;
+    }
+    const fs::path decoded = path.parent_path() / (stem + ".gltf");
+    std::ofstream(decoded) << doc.dump();
+    return decoded;
+}
+
+// Triangle t of b is triangle t of a, up to a rotation of its indices (the index codec may
+// rotate; the winding stays).
+void expectSameTriangles(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t t = 0; t < a.size(); t += 3) {
+        bool same = false;
+        for (std::size_t r = 0; r < 3; ++r) {
+            same = same || (b[t] == a[t + r] && b[t + 1] == a[t + (r + 1) % 3] &&
+                            b[t + 2] == a[t + (r + 2) % 3]);
+        }
+        ASSERT_TRUE(same) << "triangle " << t / 3;
+    }
+}
+
 Heightfield island(int size) {
     return generateIsland({.width = size, .threads = 1});
 }
@@ -323,6 +426,96 @@ TEST(GltfExportTest, QuantizedChunksDecodeToTheFieldWithinHalfAStep) {
     // int16 xyz + pad, int8 normal + pad, uint16 uv: 16 bytes a vertex, a third of the float size.
     const std::size_t plain = exportGltf(dir / "p.glb", mesh).bytes;
     EXPECT_LT(double(stats.bytes), 0.65 * double(plain));
+}
+
+TEST(GltfExportTest, MeshoptCompressedFilesDecodeToTheUncompressedExportsData) {
+    const fs::path dir = scratch("meshopt");
+    const Heightfield field = island(300);
+    const TerrainMesh mesh(field);
+    GltfExportDesc desc{.quantize = true, .water = true};
+    desc.scene.water.grid = 300; // > 65535 vertices: uint32 indices, the codec's 4-byte mode
+    const GltfExportStats quantized = exportGltf(dir / "q.glb", mesh, desc);
+    desc.compression = GltfExportDesc::Compression::Meshopt;
+    const GltfExportStats compressed = exportGltf(dir / "c.glb", mesh, desc);
+    EXPECT_EQ(compressed.terrainVertices, quantized.terrainVertices);
+    EXPECT_EQ(compressed.triangles, quantized.triangles);
+    EXPECT_LT(double(compressed.bytes), 0.4 * double(quantized.bytes));
+
+    const tinygltf::Model q = load(dir / "q.glb");
+    const tinygltf::Model c = load(decodeMeshopt(dir / "c.glb"));
+    EXPECT_EQ(c.extensionsRequired, std::vector<std::string>{"KHR_mesh_quantization"});
+    ASSERT_EQ(c.nodes.size(), q.nodes.size());
+    for (std::size_t i = 0; i < q.nodes.size(); ++i) {
+        EXPECT_EQ(c.nodes[i].translation, q.nodes[i].translation) << i;
+        EXPECT_EQ(c.nodes[i].scale, q.nodes[i].scale) << i;
+    }
+    ASSERT_EQ(c.accessors.size(), q.accessors.size());
+    for (std::size_t i = 0; i < q.accessors.size(); ++i) {
+        EXPECT_EQ(c.accessors[i].count, q.accessors[i].count) << i;
+        EXPECT_EQ(c.accessors[i].componentType, q.accessors[i].componentType) << i;
+        EXPECT_EQ(c.accessors[i].minValues, q.accessors[i].minValues) << i;
+        EXPECT_EQ(c.accessors[i].maxValues, q.accessors[i].maxValues) << i;
+    }
+    const auto cp = terrainPrimitives(c);
+    const auto qp = terrainPrimitives(q);
+    ASSERT_EQ(cp.size(), 4u);
+    ASSERT_EQ(cp.size(), qp.size());
+    for (std::size_t k = 0; k < cp.size(); ++k) {
+        // Lossless: the decoded attributes are the quantized export's, bit for bit.
+        ASSERT_EQ(cp[k].positions, qp[k].positions) << k;
+        ASSERT_EQ(cp[k].normals, qp[k].normals) << k;
+        ASSERT_EQ(cp[k].uvs, qp[k].uvs) << k;
+        expectSameTriangles(qp[k].indices, cp[k].indices);
+        for (std::size_t i = 0; i < cp[k].positions.size(); i += 101) {
+            const TerrainVertex& v =
+                meshVertexAt(mesh, cp[k].positions[i], field.horizontalScale());
+            ASSERT_NEAR(cp[k].positions[i].y, v.position.y, 0.01f) << k << ":" << i;
+        }
+    }
+    const auto& cw = c.meshes[std::size_t(nodeNamed(c, "water").mesh)].primitives[0];
+    const auto& qw = q.meshes[std::size_t(nodeNamed(q, "water").mesh)].primitives[0];
+    const WorldPrimitive cwp = decode(c, cw, glm::vec3(0.0f), 1.0f);
+    const WorldPrimitive qwp = decode(q, qw, glm::vec3(0.0f), 1.0f);
+    EXPECT_EQ(cwp.indexComponentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    ASSERT_EQ(cwp.positions, qwp.positions);
+    ASSERT_EQ(cwp.normals, qwp.normals);
+    expectSameTriangles(qwp.indices, cwp.indices);
+    // The images are the same PNGs, uncompressed.
+    ASSERT_EQ(c.images.size(), 2u);
+    EXPECT_EQ(c.images[0].image, q.images[0].image);
+}
+
+TEST(GltfExportTest, MeshoptCompressionOfFloatGltfFilesIsLossless) {
+    // Compression without quantization, .gltf with a .bin: positions stay the mesh's floats.
+    const fs::path dir = scratch("meshopt-float");
+    const Heightfield field = island(65);
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats =
+        exportGltf(dir / "f.gltf", mesh, {.compression = GltfExportDesc::Compression::Meshopt});
+    EXPECT_LT(stats.bytes, exportGltf(dir / "p.gltf", mesh).bytes);
+    const fs::path decoded = decodeMeshopt(dir / "f.gltf");
+    const tinygltf::Model m = load(decoded);
+    EXPECT_TRUE(m.extensionsRequired.empty());
+    const auto prims = terrainPrimitives(m);
+    ASSERT_EQ(prims.size(), 1u);
+    ASSERT_EQ(prims[0].positions.size(), mesh.vertexCount());
+    for (std::size_t i = 0; i < prims[0].positions.size(); ++i) {
+        ASSERT_EQ(prims[0].positions[i], mesh.vertices()[i].position) << i;
+        ASSERT_EQ(prims[0].normals[i], mesh.vertices()[i].normal) << i;
+    }
+    std::vector<std::uint32_t> meshIndices(mesh.indices().begin(), mesh.indices().end());
+    expectSameTriangles(meshIndices, prims[0].indices);
+}
+
+TEST(GltfExportTest, MeshoptCompressedQuantizedTerrainTakesAtMost14BytesAVertex) {
+    // Issue #7's size target, indices, JSON and the baked texture included.
+    const fs::path dir = scratch("meshopt-size");
+    const TerrainMesh mesh(island(513));
+    const GltfExportStats stats =
+        exportGltf(dir / "s.glb", mesh,
+                   {.quantize = true, .compression = GltfExportDesc::Compression::Meshopt});
+    EXPECT_LE(double(stats.bytes) / double(stats.terrainVertices), 14.0);
+    EXPECT_EQ(stats.bytes, fs::file_size(dir / "s.glb"));
 }
 
 TEST(GltfExportTest, QuantizedNormalsPickTheRoundingClosestToUnitLength) {
@@ -460,6 +653,25 @@ TEST(GltfExportTest, AFailedWriteKeepsTheOldFileAndLeavesNoTemporaries) {
             }
         }
     }
+}
+
+TEST(GltfExportTest, WithoutTheFlushTheFilesAreTheSameAndStillReplacedAtomically) {
+    const fs::path dir = scratch("unsynced");
+    const TerrainMesh mesh(island(65));
+    exportGltf(dir / "s.gltf", mesh, {.water = true});
+    exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = false});
+    exportGltf(dir / "u.gltf", mesh, {.water = true, .syncToDisk = false});
+    EXPECT_EQ(bytesOf(dir / "u.bin"), bytesOf(dir / "s.bin"));
+    EXPECT_EQ(bytesOf(dir / "u-water.png"), bytesOf(dir / "s-water.png"));
+    EXPECT_EQ(listing(dir),
+              (std::set<std::string>{"s.bin", "s.gltf", "s-terrain.png", "s-water.png", "u.bin",
+                                     "u.gltf", "u-terrain.png", "u-water.png"}));
+    const std::vector<char> old = bytesOf(dir / "u.bin");
+    detail::setGltfWriteFailureAfter(5000);
+    EXPECT_THROW(exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = false}), Error);
+    detail::setGltfWriteFailureAfter(0);
+    EXPECT_EQ(bytesOf(dir / "u.bin"), old);
+    EXPECT_EQ(listing(dir).size(), 8u);
 }
 
 TEST(GltfExportTest, AnUnwritableFolderFailsWithoutTouchingAnything) {

@@ -5,15 +5,20 @@
 # SEED_ASSETS (optional folder with heightmap.bmp, terrain.bmp, water.bmp).
 cmake_minimum_required(VERSION 3.22)
 
-if(NOT EXISTS "${NODE_DIR}/node_modules/gltf-validator/package.json")
-    file(MAKE_DIRECTORY "${NODE_DIR}")
-    execute_process(COMMAND "${NPM}" install --prefix "${NODE_DIR}" --no-audit --no-fund
-                            --loglevel=error gltf-validator@2.0.0-dev.3.10
-                    RESULT_VARIABLE npm_result)
-    if(NOT npm_result EQUAL 0)
-        message(FATAL_ERROR "npm install gltf-validator into ${NODE_DIR} failed (${npm_result})")
+# gltf-validator checks the files; meshoptimizer's JavaScript decoder (the one three.js uses)
+# decodes the EXT_meshopt_compression variants so that their decoded data is validated too.
+foreach(package gltf-validator@2.0.0-dev.3.10 meshoptimizer@0.22.0)
+    string(REGEX REPLACE "@[^@]*$" "" name "${package}")
+    if(NOT EXISTS "${NODE_DIR}/node_modules/${name}/package.json")
+        file(MAKE_DIRECTORY "${NODE_DIR}")
+        execute_process(COMMAND "${NPM}" install --prefix "${NODE_DIR}" --no-audit --no-fund
+                                --loglevel=error ${package}
+                        RESULT_VARIABLE npm_result)
+        if(NOT npm_result EQUAL 0)
+            message(FATAL_ERROR "npm install ${package} into ${NODE_DIR} failed (${npm_result})")
+        endif()
     endif()
-endif()
+endforeach()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -25,6 +30,7 @@ set(waves "--water|--time|3.5|--set|water.grid=60|--set|water.waves=[{\"amplitud
 set(variants
     "plain-glb|${small}|--out|plain.glb"
     "plain-gltf|${small}|--out|plain.gltf"
+    "unsynced-glb|${small}|--no-sync|--out|unsynced.glb"
     "water-glb|${small}|${waves}|--out|water.glb"
     "water-gltf|${small}|${waves}|--out|water.gltf"
     "chunks-glb|${medium}|--out|chunks.glb"
@@ -36,12 +42,20 @@ set(variants
     "lod-glb|${medium}|--lod|2|--water|--out|lod.glb"
     "region-gltf|${medium}|--region|2,3,9.5,8|--out|region.gltf"
     "untextured-glb|${small}|--no-textures|--water|--out|untextured.glb"
-    "untextured-quantized-gltf|${medium}|--no-textures|--quantize|--water|--out|untextured-quantized.gltf")
+    "untextured-quantized-gltf|${medium}|--no-textures|--quantize|--water|--out|untextured-quantized.gltf"
+    # EXT_meshopt_compression: validate.mjs also decodes these and validates the decoded asset;
+    # the same exports without compression are the quantized variants above.
+    "compressed-glb|${medium}|--compress|--out|compressed.glb"
+    "compressed-water-gltf|${medium}|--compress|${waves}|--out|compressed-water.gltf"
+    "compressed-wide-water-glb|${small}|--compress|--water|--set|water.grid=300|--out|compressed-wide-water.glb"
+    "compressed-simplified-glb|${medium}|--max-error|0.02|--compress|--out|compressed-simplified.glb"
+    "compressed-lod-untextured-gltf|${medium}|--lod|1|--no-textures|--compress|--water|--out|compressed-lod.gltf")
 if(SEED_ASSETS AND EXISTS "${SEED_ASSETS}/heightmap.bmp")
     set(seed "--heightmap|${SEED_ASSETS}/heightmap.bmp|--set|terrain.colourTexture=\"${SEED_ASSETS}/terrain.bmp\"|--set|water.texture=\"${SEED_ASSETS}/water.bmp\"")
     list(APPEND variants
         "seed-textured-glb|${seed}|--water|--out|seed.glb"
-        "seed-textured-quantized-gltf|${seed}|--water|--quantize|--out|seed-quantized.gltf")
+        "seed-textured-quantized-gltf|${seed}|--water|--quantize|--out|seed-quantized.gltf"
+        "seed-textured-compressed-glb|${seed}|--water|--compress|--out|seed-compressed.glb")
 else()
     message(STATUS "seed assets not found at '${SEED_ASSETS}': textured seed variants skipped")
 endif()

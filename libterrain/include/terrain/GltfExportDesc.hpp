@@ -28,6 +28,12 @@ struct GltfExportDesc {
     // dequantizing translation and scale), int8 normals, uint16 texture coordinates
     // (default false: float attributes).
     bool quantize = false;
+    // How vertex and index bufferViews are stored. Meshopt: EXT_meshopt_compression
+    // (meshoptimizer's vertex and triangle codecs, lossless, no filters), required by the file,
+    // whose fallback buffer holds no data: only viewers that decode the extension open it. It
+    // applies to whatever quantize chose; with quantize it makes the smallest files.
+    enum class Compression { None, Meshopt };
+    Compression compression = Compression::None;
     // Embed textures (the colour texture, or the baked procedural colouring, and the water
     // texture); false: materials carry a flat average colour only (default true).
     bool textures = true;
@@ -41,6 +47,12 @@ struct GltfExportDesc {
     int bakedTextureSize = 0;
     // Threads that build chunks (default 0 -> std::thread::hardware_concurrency()).
     int threads = 0;
+    // fsync every file before it is renamed into place, so that after a power loss the
+    // destination is the old or the new file, complete (default true). False skips the flush:
+    // readers, errors and kills still never see a partial file (temporary + rename), but a
+    // crash soon after the export may leave the new name empty or short where the file system
+    // does not order the data before the rename (docs/export.md: ext4 does for replacements).
+    bool syncToDisk = true;
     // Called now and then with the share of the work done, 0..1, from the calling thread
     // (default none).
     std::function<void(double)> progress{};

@@ -49,17 +49,20 @@ AtomicFile::~AtomicFile() {
     }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit(bool syncToDisk) {
     const std::string name = m_destination.string();
-    const int fd = ::open(m_temporary.c_str(), O_RDONLY);
-    if (fd < 0) {
-        throw Error("output '" + name + "': temporary file vanished: " + std::strerror(errno));
-    }
-    const bool synced = ::fsync(fd) == 0;
-    const int syncErrno = errno;
-    ::close(fd);
-    if (!synced) {
-        throw Error("output '" + name + "': flushing to disk failed: " + std::strerror(syncErrno));
+    if (syncToDisk) {
+        const int fd = ::open(m_temporary.c_str(), O_RDONLY);
+        if (fd < 0) {
+            throw Error("output '" + name + "': temporary file vanished: " + std::strerror(errno));
+        }
+        const bool synced = ::fsync(fd) == 0;
+        const int syncErrno = errno;
+        ::close(fd);
+        if (!synced) {
+            throw Error("output '" + name +
+                        "': flushing to disk failed: " + std::strerror(syncErrno));
+        }
     }
     std::error_code ec;
     std::filesystem::rename(m_temporary, m_destination, ec);

@@ -17,9 +17,10 @@ public:
 
     const std::filesystem::path& temporaryPath() const { return m_temporary; }
     const std::filesystem::path& destination() const { return m_destination; }
-    // Flushes the temporary file to disk and renames it onto the destination; throws Error on
-    // failure.
-    void commit();
+    // Flushes the temporary file to disk (unless syncToDisk is false: then only the rename's
+    // atomicity for readers remains, see docs/export.md) and renames it onto the destination;
+    // throws Error on failure.
+    void commit(bool syncToDisk = true);
 
 private:
     std::filesystem::path m_destination;

@@ -8,6 +8,7 @@
 #include "export/GltfFiles.hpp"
 #include "export/GltfGeometry.hpp"
 #include "export/GltfImages.hpp"
+#include "export/GltfMeshopt.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,9 @@ void GltfExportDesc::validate() const {
     }
     if (bakedTextureSize != 0 && (bakedTextureSize < 2 || bakedTextureSize > 16384)) {
         fail("bakedTextureSize", std::to_string(bakedTextureSize) + " must be 0 or 2..16384");
+    }
+    if (compression != Compression::None && compression != Compression::Meshopt) {
+        fail("compression", "must be None or Meshopt");
     }
     if (threads < 0) {
         fail("threads", "must be 0 (automatic) or a positive count");
@@ -108,6 +112,36 @@ public:
         }
         return push("bufferViews", std::move(view));
     }
+
+    // EXT_meshopt_compression: `compressed` goes into the real buffer (0), while the view
+    // itself describes the decoded layout (`count` elements of `stride` bytes) inside the
+    // fallback buffer (1), which has no data.
+    int compressedView(std::vector<std::uint8_t>&& compressed, std::size_t count, int stride,
+                       bool indices) {
+        const std::size_t length = compressed.size();
+        const std::size_t offset = binary.append(std::move(compressed));
+        const std::size_t rawLength = count * std::size_t(stride);
+        json view = {{"buffer", 1},
+                     {"byteOffset", fallbackSize},
+                     {"byteLength", rawLength},
+                     {"target", indices ? kElementArrayBuffer : kArrayBuffer},
+                     {"extensions",
+                      {{"EXT_meshopt_compression",
+                        {{"buffer", 0},
+                         {"byteOffset", offset},
+                         {"byteLength", length},
+                         {"byteStride", stride},
+                         {"count", count},
+                         {"mode", indices ? "TRIANGLES" : "ATTRIBUTES"}}}}}};
+        if (!indices) {
+            view["byteStride"] = stride; // index views must not have one
+        }
+        fallbackSize += (rawLength + 3) & ~std::size_t(3);
+        return push("bufferViews", std::move(view));
+    }
+
+    // Bytes the decoded compressed views take in the fallback buffer.
+    std::size_t fallbackSize = 0;
 
     int accessor(int view, std::size_t offset, int componentType, bool normalized,
                  std::size_t count, const char* type) {
@@ -221,6 +255,12 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     // Terrain material: the colour texture, else the baked procedural colouring.
     detail::GltfChunkOptions options;
     options.quantize = desc.quantize;
+    options.compress = desc.compression == GltfExportDesc::Compression::Meshopt;
+    if (options.compress) {
+        // Index codec version 1, the one EXT_meshopt_compression specifies (header 0xe1); set
+        // before the workers start since it is meshoptimizer's global state.
+        detail::setMeshoptIndexVersion();
+    }
     options.maxError = desc.maxError;
     glm::vec3 terrainFactor(1.0f);
     const bool procedural = terrainDesc.colourTexture.empty();
@@ -311,9 +351,19 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     Document d;
     GltfExportStats stats;
     d.doc["asset"] = {{"version", "2.0"}, {"generator", "libterrain glTF export"}};
+    json extensions = json::array();
     if (desc.quantize) {
-        d.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
-        d.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+        extensions.push_back("KHR_mesh_quantization");
+    }
+    if (options.compress) {
+        extensions.push_back("EXT_meshopt_compression");
+    }
+    if (!extensions.empty()) {
+        // Both are required: quantized attributes mean nothing to a reader without
+        // KHR_mesh_quantization, and the compressed file has no uncompressed data to fall
+        // back on.
+        d.doc["extensionsUsed"] = extensions;
+        d.doc["extensionsRequired"] = extensions;
     }
     const int terrainTexture = desc.textures ? 0 : -1;
     d.push("materials", material("terrain", terrainFactor, terrainTexture, 1.0f, false));
@@ -330,8 +380,14 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
             continue; // nothing left of it (cannot happen with locked borders, but stay valid)
         }
         const int stride = int(desc.quantize ? detail::kQuantizedStride : detail::kFloatStride);
-        const int vertexView = d.bufferView(std::move(chunk.vertexBytes), stride, kArrayBuffer);
-        const int indexView = d.bufferView(std::move(chunk.indexBytes), 0, kElementArrayBuffer);
+        const int vertexView =
+            options.compress
+                ? d.compressedView(std::move(chunk.meshoptVertices), vertexCount, stride, false)
+                : d.bufferView(std::move(chunk.vertexBytes), stride, kArrayBuffer);
+        const int indexView =
+            options.compress
+                ? d.compressedView(std::move(chunk.meshoptIndices), indexCount, 2, true)
+                : d.bufferView(std::move(chunk.indexBytes), 0, kElementArrayBuffer);
         if (desc.quantize) {
             // Each quantized chunk needs its own dequantizing transform, hence its own node.
             json primitives = json::array();
@@ -368,6 +424,7 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
                              {"maxError", desc.maxError},
                              {"maxTriangles", desc.maxTriangles},
                              {"quantized", desc.quantize},
+                             {"compression", options.compress ? "meshopt" : "none"},
                              {"colouring", procedural ? "baked procedural" : "colour texture"}};
     json sceneNodes = json::array();
     sceneNodes.push_back(d.push("nodes", terrainNode));
@@ -391,9 +448,23 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         }
         const int waterMaterial =
             d.push("materials", material("water", factor, texture, 0.1f, true));
-        const int vertexView =
-            d.bufferView(std::move(water.vertexBytes), int(detail::kFloatStride), kArrayBuffer);
-        const int indexView = d.bufferView(std::move(water.indexBytes), 0, kElementArrayBuffer);
+        const int stride = int(detail::kFloatStride);
+        const std::size_t indexSize = water.wideIndices ? 4 : 2;
+        int vertexView = 0;
+        int indexView = 0;
+        if (options.compress) {
+            vertexView =
+                d.compressedView(detail::encodeMeshoptVertices(water.vertexBytes, water.vertexCount,
+                                                               detail::kFloatStride),
+                                 water.vertexCount, stride, false);
+            indexView =
+                d.compressedView(detail::encodeMeshoptTriangles(water.indexBytes, water.indexCount,
+                                                                indexSize, water.vertexCount),
+                                 water.indexCount, int(indexSize), true);
+        } else {
+            vertexView = d.bufferView(std::move(water.vertexBytes), stride, kArrayBuffer);
+            indexView = d.bufferView(std::move(water.indexBytes), 0, kElementArrayBuffer);
+        }
         json primitives = json::array();
         addPrimitiveJson(d, primitives, vertexView, indexView, water.vertexCount, water.indexCount,
                          false, water.wideIndices, water.min, water.max, waterMaterial);
@@ -434,6 +505,13 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         }
         d.doc["buffers"] = json::array({buffer});
     }
+    if (d.fallbackSize > 0) {
+        // No uri and not the GLB chunk: a placeholder, as EXT_meshopt_compression allows for
+        // files that require the extension.
+        d.doc["buffers"].push_back(
+            {{"byteLength", d.fallbackSize},
+             {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+    }
     for (const char* key :
          {"accessors", "bufferViews", "meshes", "materials", "images", "textures", "samplers"}) {
         if (d.doc[key].empty()) {
@@ -451,13 +529,14 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
                                         {"maxError", desc.maxError},
                                         {"maxTriangles", desc.maxTriangles},
                                         {"quantize", desc.quantize},
+                                        {"compression", options.compress ? "meshopt" : "none"},
                                         {"textures", desc.textures}}}}}}});
     d.doc["scene"] = 0;
     if (progress) {
         progress(0.6);
     }
-    const detail::GltfWritten written =
-        detail::writeGltfFiles(path, glb, d.doc, d.binary, binName, imageFiles, progress, 0.6);
+    const detail::GltfWritten written = detail::writeGltfFiles(
+        path, glb, d.doc, d.binary, binName, imageFiles, desc.syncToDisk, progress, 0.6);
     stats.files = written.files;
     stats.bytes = written.bytes;
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -19,11 +19,18 @@ namespace {
 
 std::atomic<std::size_t> g_failAfter{0};
 
+// Bytes written between two writeback starts (see OutputFile).
+constexpr std::size_t kWritebackSlice = std::size_t(32) << 20;
+
 // A file opened for writing with POSIX calls: large sequential writes without stdio's copy.
+// With startWriteback, the disk starts writing each 32 MB slice as soon as it is in the page
+// cache (sync_file_range, no waiting), so the fsync of the commit finds most of the file
+// already written instead of starting on all of it.
 class OutputFile {
 public:
-    explicit OutputFile(const std::filesystem::path& path, std::string displayName)
-        : m_name(std::move(displayName)) {
+    OutputFile(const std::filesystem::path& path, std::string displayName, bool startWriteback)
+        : m_name(std::move(displayName))
+        , m_startWriteback(startWriteback) {
         m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         if (m_fd < 0) {
             throw Error("output '" + m_name + "': cannot create: " + std::strerror(errno));
@@ -60,6 +67,12 @@ public:
             p += written;
             size -= std::size_t(written);
             m_bytes += std::size_t(written);
+            if (m_startWriteback && m_bytes - m_writebackFrom >= kWritebackSlice) {
+                // Only a hint: an error here shows again, and is reported, at the fsync.
+                ::sync_file_range(m_fd, off64_t(m_writebackFrom),
+                                  off64_t(m_bytes - m_writebackFrom), SYNC_FILE_RANGE_WRITE);
+                m_writebackFrom = m_bytes;
+            }
         }
     }
     void close() {
@@ -73,8 +86,10 @@ public:
 
 private:
     std::string m_name;
+    bool m_startWriteback = false;
     int m_fd = -1;
     std::size_t m_bytes = 0;
+    std::size_t m_writebackFrom = 0;
 };
 
 void putU32(std::uint8_t* out, std::uint32_t v) {
@@ -125,7 +140,7 @@ void setGltfWriteFailureAfter(std::size_t bytes) {
 
 GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nlohmann::json& doc,
                            const GltfBinary& binary, const std::string& binName,
-                           const std::vector<GltfImageFile>& images,
+                           const std::vector<GltfImageFile>& images, bool syncToDisk,
                            const std::function<void(double)>& progress, double progressFrom) {
     GltfWritten result;
     std::string json = doc.dump();
@@ -141,7 +156,7 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
                         "--quantize, --lod or simplification");
         }
         pending.push_back(std::make_unique<AtomicFile>(path));
-        OutputFile file(pending.back()->temporaryPath(), path.string());
+        OutputFile file(pending.back()->temporaryPath(), path.string(), syncToDisk);
         std::uint8_t header[20];
         putU32(header, 0x46546C67U); // "glTF"
         putU32(header + 4, 2);
@@ -164,7 +179,7 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
         if (binary.size() > 0) {
             const std::filesystem::path binPath = folder / binName;
             pending.push_back(std::make_unique<AtomicFile>(binPath));
-            OutputFile file(pending.back()->temporaryPath(), binPath.string());
+            OutputFile file(pending.back()->temporaryPath(), binPath.string(), syncToDisk);
             writePieces(file, binary, progress, progressFrom);
             file.close();
             result.bytes += file.bytes();
@@ -172,20 +187,20 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
         for (const GltfImageFile& image : images) {
             const std::filesystem::path imagePath = folder / image.fileName;
             pending.push_back(std::make_unique<AtomicFile>(imagePath));
-            OutputFile file(pending.back()->temporaryPath(), imagePath.string());
+            OutputFile file(pending.back()->temporaryPath(), imagePath.string(), syncToDisk);
             file.write(image.bytes.data(), image.bytes.size());
             file.close();
             result.bytes += file.bytes();
         }
         // The .gltf last: a reader that finds it finds everything it names.
         pending.push_back(std::make_unique<AtomicFile>(path));
-        OutputFile file(pending.back()->temporaryPath(), path.string());
+        OutputFile file(pending.back()->temporaryPath(), path.string(), syncToDisk);
         file.write(json.data(), json.size());
         file.close();
         result.bytes += file.bytes();
     }
     for (const auto& file : pending) {
-        file->commit();
+        file->commit(syncToDisk);
         result.files.push_back(file->destination());
     }
     if (progress) {

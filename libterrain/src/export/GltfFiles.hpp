@@ -39,15 +39,15 @@ std::string uriEncode(const std::string& name);
 
 // Writes the asset: for .glb one file (JSON chunk + BIN chunk); for .gltf the JSON, `binName`
 // (when the buffer is not empty) and the images. All files are written to temporary names first
-// and renamed only after every one succeeded. Progress goes from `progressFrom` to 1. Returns the
-// files and their total size.
+// and renamed only after every one succeeded, each flushed to disk first when syncToDisk.
+// Progress goes from `progressFrom` to 1. Returns the files and their total size.
 struct GltfWritten {
     std::vector<std::filesystem::path> files;
     std::size_t bytes = 0;
 };
 GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nlohmann::json& doc,
                            const GltfBinary& binary, const std::string& binName,
-                           const std::vector<GltfImageFile>& images,
+                           const std::vector<GltfImageFile>& images, bool syncToDisk,
                            const std::function<void(double)>& progress, double progressFrom);
 
 // Test hook: after this many more bytes, the next write fails as a full disk would

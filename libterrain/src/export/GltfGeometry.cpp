@@ -1,5 +1,7 @@
 #include "export/GltfGeometry.hpp"
 
+#include "export/GltfMeshopt.hpp"
+
 #include <terrain/Error.hpp>
 #include <terrain/GerstnerGrid.hpp>
 #include <terrain/GerstnerGridOutput.hpp>
@@ -221,6 +223,14 @@ void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfC
     floatBounds(out, n, chunk.min, chunk.max);
     if (options.quantize) {
         quantizeChunk(chunk);
+    }
+    if (options.compress) {
+        const std::size_t stride = options.quantize ? kQuantizedStride : kFloatStride;
+        chunk.meshoptVertices = encodeMeshoptVertices(chunk.vertexBytes, n, stride);
+        chunk.meshoptIndices = encodeMeshoptTriangles(chunk.indexBytes, chunk.indexCount, 2, n);
+        // The streams replace the raw bytes: at 4097^2 that frees 500 MB before writing.
+        chunk.vertexBytes = {};
+        chunk.indexBytes = {};
     }
 }
 

@@ -45,6 +45,7 @@ struct GltfUvMapping {
 struct GltfChunkOptions {
     GltfUvMapping uv{};
     bool quantize = false;
+    bool compress = false;      // EXT_meshopt_compression streams (GltfChunk::meshopt*)
     float maxError = 0.0f;      // world units, 0: no error target
     double triangleRatio = 0.0; // keep this share of triangles, 0: no count target
 };
@@ -54,6 +55,10 @@ struct GltfChunk {
     int firstRow = 0, lastRow = 0, firstColumn = 0, lastColumn = 0; // grid rows/columns, inclusive
     std::vector<std::uint8_t> vertexBytes; // stride kFloatStride or kQuantizedStride
     std::vector<std::uint8_t> indexBytes;  // uint16
+    // Compressed: the meshopt-encoded vertex and index streams; vertexBytes and indexBytes are
+    // released then (their lengths follow from the counts and the stride).
+    std::vector<std::uint8_t> meshoptVertices;
+    std::vector<std::uint8_t> meshoptIndices;
     std::size_t vertexCount = 0;
     std::size_t indexCount = 0;
     // POSITION bounds as stored: world floats, or the int16 values when quantized.

@@ -1,0 +1,63 @@
+#include "export/GltfMeshopt.hpp"
+
+#include <terrain/Error.hpp>
+
+#include <meshoptimizer.h>
+
+#include <cstring>
+#include <string>
+
+namespace terrain::detail {
+
+void setMeshoptIndexVersion() {
+    meshopt_encodeIndexVersion(1);
+}
+
+std::vector<std::uint8_t> encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes,
+                                                std::size_t count, std::size_t stride) {
+    if (stride % 4 != 0 || bytes.size() < count * stride) {
+        throw Error("glTF export: meshopt vertex stream of " + std::to_string(bytes.size()) +
+                    " bytes does not hold " + std::to_string(count) + " vertices of stride " +
+                    std::to_string(stride));
+    }
+    std::vector<std::uint8_t> out(meshopt_encodeVertexBufferBound(count, stride));
+    const std::size_t size =
+        meshopt_encodeVertexBuffer(out.data(), out.size(), bytes.data(), count, stride);
+    if (size == 0) {
+        throw Error("glTF export: meshopt vertex encoding failed");
+    }
+    out.resize(size);
+    return out;
+}
+
+std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes,
+                                                 std::size_t indexCount, std::size_t indexSize,
+                                                 std::size_t vertexCount) {
+    if ((indexSize != 2 && indexSize != 4) || indexCount % 3 != 0 ||
+        bytes.size() < indexCount * indexSize) {
+        throw Error("glTF export: meshopt index stream of " + std::to_string(bytes.size()) +
+                    " bytes is not a triangle list of " + std::to_string(indexCount) +
+                    " indices of " + std::to_string(indexSize) + " bytes");
+    }
+    // The encoder takes 32-bit indices whatever the stored size.
+    std::vector<unsigned int> indices(indexCount);
+    if (indexSize == 4) {
+        std::memcpy(indices.data(), bytes.data(), indexCount * 4);
+    } else {
+        for (std::size_t i = 0; i < indexCount; ++i) {
+            std::uint16_t v;
+            std::memcpy(&v, bytes.data() + 2 * i, 2);
+            indices[i] = v;
+        }
+    }
+    std::vector<std::uint8_t> out(meshopt_encodeIndexBufferBound(indexCount, vertexCount));
+    const std::size_t size =
+        meshopt_encodeIndexBuffer(out.data(), out.size(), indices.data(), indexCount);
+    if (size == 0) {
+        throw Error("glTF export: meshopt index encoding failed");
+    }
+    out.resize(size);
+    return out;
+}
+
+} // namespace terrain::detail

@@ -1,0 +1,28 @@
+#pragma once
+
+// EXT_meshopt_compression encoding of the export's bufferViews: meshoptimizer's vertex codec for
+// vertex streams ("ATTRIBUTES" mode, the bytes as they are, no filter) and its index codec for
+// triangle lists ("TRIANGLES" mode). Decoding gives the very bytes that were encoded, except
+// that the index codec may rotate a triangle's three indices (winding kept).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace terrain::detail {
+
+// Selects the index codec version EXT_meshopt_compression specifies (1, header byte 0xe1).
+// meshoptimizer keeps it as global state: call before encoding threads start.
+void setMeshoptIndexVersion();
+
+// `bytes` holds `count` vertices of `stride` bytes (a multiple of 4, as the extension requires).
+std::vector<std::uint8_t> encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes,
+                                                std::size_t count, std::size_t stride);
+
+// `bytes` holds `indexCount` indices of `indexSize` (2 or 4) bytes, a triangle list over
+// `vertexCount` vertices.
+std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes,
+                                                 std::size_t indexCount, std::size_t indexSize,
+                                                 std::size_t vertexCount);
+
+} // namespace terrain::detail
