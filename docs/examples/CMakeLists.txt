@@ -31,6 +31,22 @@ foreach(name IN LISTS TERRAIN_GL_EXAMPLES)
     endforeach()
 endforeach()
 
+# The README's program has no checks of its own: it passes when it builds, runs without an
+# exception and writes frame.png. It runs on each compiled-in back-end (it cannot skip).
+add_executable(example_quickstart quickstart.cpp)
+target_link_libraries(example_quickstart PRIVATE terrain terrain_warnings)
+foreach(backend egl osmesa)
+    string(TOUPPER ${backend} upper) # TERRAIN_HAVE_EGL, TERRAIN_HAVE_OSMESA
+    if(TERRAIN_HAVE_${upper})
+        add_test(NAME example-quickstart-${backend}
+                 COMMAND ${CMAKE_COMMAND} -E chdir ${TERRAIN_EXAMPLE_OUTPUT}/quickstart-${backend}
+                         $<TARGET_FILE:example_quickstart>)
+        set_tests_properties(example-quickstart-${backend} PROPERTIES LABELS "examples"
+            ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")
+        file(MAKE_DIRECTORY ${TERRAIN_EXAMPLE_OUTPUT}/quickstart-${backend})
+    endif()
+endforeach()
+
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME example-snippets
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/api_snippets.py --check)

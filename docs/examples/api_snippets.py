@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Keeps docs/api.md's code blocks identical to the example programs beside this script.
+"""Keeps the code blocks of docs/api.md and README.md identical to the example programs here.
 
-A region of an example is the lines between two `// [name]` marker lines. In api.md, a line
+A region of an example is the lines between two `// [name]` marker lines. In those files, a line
 `<!-- example: name -->` must be followed by a ```cpp block holding exactly that region
 (dedented). `--update` rewrites those blocks from the files; `--check` (the ctest
 `example-snippets`) fails when a block differs, a marker names no region, a region is quoted
@@ -15,6 +15,7 @@ import textwrap
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
 API_MD = ROOT / "docs" / "api.md"
+README_MD = ROOT / "README.md"
 HEADERS = ROOT / "libterrain" / "include" / "terrain"
 
 MARKER = re.compile(r"^\s*// \[([a-z0-9-]+)\]\s*$")
@@ -61,10 +62,10 @@ def render(markdown, found):
         name = match.group(1)
         quoted.append(name)
         if name not in found:
-            problems.append(f"api.md quotes '{name}', which no example defines")
+            problems.append(f"quotes '{name}', which no example defines")
             continue
         if i >= len(lines) or lines[i] != "```cpp":
-            problems.append(f"api.md: the quote of '{name}' must be followed by a ```cpp block")
+            problems.append(f"the quote of '{name}' must be followed by a ```cpp block")
             continue
         end = i + 1
         while end < len(lines) and lines[end] != "```":
@@ -80,20 +81,28 @@ def main(argv):
     if argv not in (["--check"], ["--update"]):
         sys.exit("usage: api_snippets.py --check | --update")
     found = regions()
-    markdown = API_MD.read_text()
-    expected, quoted, problems = render(markdown, found)
+    quoted, problems, stale = [], [], []
+    for path in (API_MD, README_MD):
+        markdown = path.read_text()
+        expected, names, issues = render(markdown, found)
+        quoted += names
+        problems += [f"{path.name}: {issue}" for issue in issues]
+        if argv == ["--update"] and expected != markdown:
+            path.write_text(expected)
+        elif expected != markdown:
+            old, new = markdown.split("\n"), expected.split("\n")
+            line = next((n for n, (a, b) in enumerate(zip(old, new)) if a != b),
+                        min(len(old), len(new)))
+            stale.append(f"{path.name}:{line + 1}")
     for name in sorted(set(found) - set(quoted)):
-        problems.append(f"region '{name}' ({found[name][0]}) is quoted nowhere in api.md")
+        problems.append(f"region '{name}' ({found[name][0]}) is quoted nowhere")
+    api = API_MD.read_text()
     for header in sorted(HEADERS.glob("*.hpp")):
-        if header.name != "terrain.hpp" and f"`{header.name}`" not in markdown:
+        if header.name != "terrain.hpp" and f"`{header.name}`" not in api:
             problems.append(f"public header {header.name} is not described in docs/api.md: add "
                             f"a paragraph naming `{header.name}` and an example region")
-    if argv == ["--update"]:
-        API_MD.write_text(expected)
-    elif expected != markdown:
-        old, new = markdown.split("\n"), expected.split("\n")
-        line = next((n for n, (a, b) in enumerate(zip(old, new)) if a != b), min(len(old), len(new)))
-        problems.append(f"api.md:{line + 1}: a code block differs from its example; run "
+    for where in stale:
+        problems.append(f"{where}: a code block differs from its example; run "
                         "docs/examples/api_snippets.py --update")
     for problem in problems:
         print(problem, file=sys.stderr)
