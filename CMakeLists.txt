@@ -16,10 +16,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TerrainWarnings)
 include(TerrainDependencies)
 
-if(TERRAIN_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-    add_link_options(-fsanitize=address,undefined)
-endif()
+include(TerrainSanitizers)
 
 add_subdirectory(libterrain)
 if(TERRAIN_BUILD_APPS)
