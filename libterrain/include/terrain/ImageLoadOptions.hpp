@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace terrain {
 
@@ -9,6 +10,9 @@ namespace terrain {
 struct ImageLoadOptions {
     // Largest decoded size accepted, in bytes (default 4 GiB: an 32768^2 16-bit heightfield).
     std::size_t maxBytes = std::size_t(4) << 30;
+    // Largest width * height accepted (0: no limit beyond maxBytes). A heightfield's storage is
+    // per pixel, not per decoded byte: an 8-bit grey file needs 4 bytes a pixel as heights.
+    std::uint64_t maxPixels = 0;
 };
 
 } // namespace terrain

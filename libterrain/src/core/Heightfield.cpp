@@ -58,7 +58,12 @@ struct Mapping {
 Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax) {
     if (desc.normalize) {
         const float span = rawMax - rawMin;
-        const float scale = span > 0.0f ? (desc.normalizedHigh - desc.normalizedLow) / span : 0.0f;
+        float scale = span > 0.0f ? (desc.normalizedHigh - desc.normalizedLow) / span : 0.0f;
+        // A span so small (a few denormals) or a target range so wide that the scale overflows
+        // counts as flat: an infinite scale would make every height inf or NaN (0 * inf).
+        if (!std::isfinite(scale)) {
+            scale = 0.0f;
+        }
         return {scale, desc.normalizedLow - rawMin * scale};
     }
     float defaultScale = 1.0f;
@@ -166,12 +171,15 @@ Heightfield Heightfield::build(int width, int height, std::vector<float> heights
 Heightfield Heightfield::load(const std::filesystem::path& path, const HeightfieldDesc& desc) {
     desc.validate();
     // A decoded image has at most 16 bytes per pixel (4 float channels), the heights 4: allow the
-    // decode 4x the height limit so the size check below reports the heightfield's own limit.
+    // decode 4x the height limit. The pixel limit is the heights' own: an 8-bit grey header that
+    // claims 100000x100000 is 10 GB decoded but 40 GB of heights, and must be refused before the
+    // decode allocates anything.
     const std::size_t limit =
         desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
     const std::size_t imageLimit =
         limit > std::numeric_limits<std::size_t>::max() / 4 ? limit : limit * 4;
-    const Image image = Image::load(path, ImageLoadOptions{.maxBytes = imageLimit});
+    const Image image = Image::load(
+        path, ImageLoadOptions{.maxBytes = imageLimit, .maxPixels = limit / sizeof(float)});
     return fromImage(image, desc, path.string());
 }
 

@@ -2,12 +2,17 @@
 #include <terrain/Image.hpp>
 
 #include "core/AtomicFile.hpp"
+#include "core/PngStructure.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <limits>
+#include <unistd.h>
 
 namespace terrain {
 namespace {
@@ -36,8 +41,23 @@ PixelType fromOiio(OIIO::TypeDesc format) {
     return PixelType::F32;
 }
 
+// OpenImageIO joins the messages of its plugins with newlines; an Error is one line (the tools
+// print it as their one-line message), so they are joined with "; " instead.
 std::string describeOiioError(const std::string& message) {
-    return message.empty() ? std::string("unknown OpenImageIO error") : message;
+    std::string out;
+    for (const char c : message) {
+        if (c == '\n') {
+            if (!out.empty() && out.back() != ' ') {
+                out += "; ";
+            }
+        } else {
+            out += c;
+        }
+    }
+    while (!out.empty() && (out.back() == ' ' || out.back() == ';')) {
+        out.pop_back();
+    }
+    return out.empty() ? std::string("unknown OpenImageIO error") : out;
 }
 
 template <class T>
@@ -92,6 +112,10 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     if (std::filesystem::file_size(path, ec) == 0 && !ec) {
         throw Error("image '" + name + "': file is empty (0 bytes)");
     }
+    if (const std::string problem = detail::pngStructureProblem(path); !problem.empty()) {
+        throw Error("image '" + name +
+                    "': pixel data cannot be read (truncated or corrupt?): " + problem);
+    }
     // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change colours.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -106,6 +130,13 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
                     std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
                     std::to_string(spec.nchannels) + " channels)");
     }
+    const auto pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+    if (options.maxPixels != 0 && pixels > options.maxPixels) {
+        throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
+                    std::to_string(spec.height) + " is " + std::to_string(pixels) +
+                    " pixels, over the limit of " + std::to_string(options.maxPixels) +
+                    " (ImageLoadOptions::maxPixels)");
+    }
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = fromOiio(spec.format);
     const double bytes =
@@ -117,13 +148,46 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
                     std::to_string(options.maxBytes >> 20) + " MiB (ImageLoadOptions::maxBytes)");
     }
     Image image(spec.width, spec.height, channels, type);
-    if (!input->read_image(0, 0, 0, channels, toOiio(type), image.m_data.data())) {
+    // A truncated TIFF reads "successfully": the missing strips come back as zeros and the
+    // reader's only sign is the error text it leaves, so that text fails the read too.
+    const bool read = input->read_image(0, 0, 0, channels, toOiio(type), image.m_data.data());
+    const std::string readError = input->geterror();
+    if (!read || !readError.empty()) {
         throw Error("image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
-                    describeOiioError(input->geterror()));
+                    describeOiioError(readError));
     }
     input->close();
     return image;
 }
+
+namespace {
+
+// Writes all of `bytes` to `path`, reporting the first failed write (EFBIG, ENOSPC, EIO...).
+void writeAll(const std::filesystem::path& path, std::span<const unsigned char> bytes,
+              const std::string& name) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        throw Error("image '" + name + "': cannot be written: " + std::strerror(errno));
+    }
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            const int writeErrno = n < 0 ? errno : EIO;
+            ::close(fd);
+            throw Error("image '" + name + "': writing failed: " + std::strerror(writeErrno));
+        }
+        done += std::size_t(n);
+    }
+    if (::close(fd) != 0) {
+        throw Error("image '" + name + "': writing failed: " + std::strerror(errno));
+    }
+}
+
+} // namespace
 
 void Image::save(const std::filesystem::path& path) const {
     const std::string name = path.string();
@@ -138,6 +202,12 @@ void Image::save(const std::filesystem::path& path) const {
     AtomicFile file(path);
     OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
     spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are not premultiplied
+    // OpenImageIO's PNG writer does not notice failed writes (a full disk leaves a cut file and
+    // reports success), so writers that can encode into memory do, and the bytes are written
+    // here with every write checked. The others (TIFF, EXR) report failed writes themselves.
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    const bool inMemory = output->supports("ioproxy") != 0 && output->set_ioproxy(&memory);
     if (!output->open(file.temporaryPath().string(), spec)) {
         throw Error("image '" + name +
                     "': cannot be written: " + describeOiioError(output->geterror()));
@@ -150,6 +220,9 @@ void Image::save(const std::filesystem::path& path) const {
     if (!output->close()) {
         throw Error("image '" + name +
                     "': writing failed: " + describeOiioError(output->geterror()));
+    }
+    if (inMemory) {
+        writeAll(file.temporaryPath(), encoded, name);
     }
     file.commit();
 }
