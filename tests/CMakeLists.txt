@@ -105,3 +105,19 @@ if(TERRAIN_BUILD_APPS)
         set_tests_properties(cli-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 300)
     endforeach()
 endif()
+
+# The bad-input catalogue (docs/bad-input.md) through both tools: exit 2, one line naming the
+# input and the problem, the output folder untouched. terrain-demo renders, so once per headless
+# back-end; terrain-export uses no GL.
+if(TERRAIN_BUILD_APPS)
+    foreach(backend egl osmesa)
+        add_test(NAME cli-bad-input-demo-${backend}
+                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_demo.sh $<TARGET_FILE:terrain-demo> ${backend})
+        set_tests_properties(cli-bad-input-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 600)
+    endforeach()
+endif()
+if(TARGET terrain-export)
+    add_test(NAME cli-bad-input-export
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_export.sh $<TARGET_FILE:terrain-export>)
+    set_tests_properties(cli-bad-input-export PROPERTIES LABELS "cli" TIMEOUT 600)
+endif()
