@@ -25,6 +25,17 @@ TEST(BadInput, ExportToADirectory) {
     EXPECT_EQ(snapshot(dir.path()), before);
 }
 
+TEST(BadInput, ExportToAMissingFolder) {
+    const ScratchDir dir;
+    const fs::path folder = dir / "none";
+    const TerrainMesh mesh = smallIsland();
+    for (const char* name : {"x.glb", "x.gltf"}) {
+        expectErrorNaming([&] { exportGltf(folder / name, mesh); },
+                          {(folder / name).string(), "'" + folder.string() + "' does not exist"});
+    }
+    EXPECT_TRUE(snapshot(dir.path()).empty());
+}
+
 TEST(BadInput, ExportToAFullDisk) {
     const ScratchDir dir;
     const TerrainMesh mesh = smallIsland();

@@ -52,6 +52,16 @@ TEST(BadInput, OutputPathIsADirectory) {
     EXPECT_EQ(snapshot(dir.path()), before);
 }
 
+TEST(BadInput, OutputFolderDoesNotExist) {
+    const ScratchDir dir;
+    const fs::path folder = dir / "none";
+    expectErrorNaming([&] { noisyRgb().save(folder / "x.png"); },
+                      {"'" + folder.string() + "' does not exist"});
+    expectErrorNaming([&] { SceneDesc().save(folder / "x.json"); },
+                      {"'" + folder.string() + "' does not exist"});
+    EXPECT_TRUE(snapshot(dir.path()).empty());
+}
+
 TEST(BadInput, FullDisk) {
     const ScratchDir dir;
     const fs::path png = dir / "shot.png";
