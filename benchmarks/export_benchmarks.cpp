@@ -1,7 +1,9 @@
-// glTF export of the island at 1025^2 and 4097^2, plain and quantized: seconds per export and
-// bytes per terrain vertex (indices included). Written to a folder on the build's disk (the
-// atomic commit fsyncs, so the disk's write speed counts) and to /dev/shm when it exists (tmpfs:
-// the library's own cost without the disk flush).
+// glTF export of the island at 1025^2 and 4097^2: plain, quantized and meshopt-compressed
+// (quantized + EXT_meshopt_compression); seconds per export and bytes per terrain vertex
+// (indices, JSON and texture included). Written to a folder on the build's disk with the flush
+// of every file before its rename (the default: the disk's write speed counts), to the same
+// disk without it (syncToDisk = false), and to /dev/shm when it exists (tmpfs: the library's
+// own cost).
 
 #include <terrain/GltfExport.hpp>
 #include <terrain/Heightfield.hpp>
@@ -32,26 +34,34 @@ const TerrainMesh& meshOfSize(int size) {
     return *slot;
 }
 
+enum class Variant { Plain, Quantized, Compressed };
+enum class Target { Disk, DiskNoSync, Tmpfs };
+
 // tmpfs, or the working directory (run from the build tree: the disk a user's export hits).
-fs::path folderFor(bool tmpfs) {
-    const fs::path dir = (tmpfs ? fs::path("/dev/shm") : fs::current_path()) /
+fs::path folderFor(Target target) {
+    const fs::path dir = (target == Target::Tmpfs ? fs::path("/dev/shm") : fs::current_path()) /
                          ("terrain-export-benchmark-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
 }
 
-void exportIsland(benchmark::State& state, bool quantize, bool tmpfs) {
+void exportIsland(benchmark::State& state, Variant variant, Target target) {
     const int size = int(state.range(0));
-    if (tmpfs && !fs::is_directory("/dev/shm")) {
+    if (target == Target::Tmpfs && !fs::is_directory("/dev/shm")) {
         state.SkipWithError("/dev/shm not available");
         return;
     }
     const TerrainMesh& mesh = meshOfSize(size);
-    const fs::path dir = folderFor(tmpfs);
+    const fs::path dir = folderFor(target);
     const fs::path out = dir / "island.glb";
+    GltfExportDesc desc;
+    desc.quantize = variant != Variant::Plain;
+    desc.compression = variant == Variant::Compressed ? GltfExportDesc::Compression::Meshopt
+                                                      : GltfExportDesc::Compression::None;
+    desc.syncToDisk = target == Target::Disk;
     GltfExportStats stats;
     for (auto _ : state) {
-        stats = exportGltf(out, mesh, {.quantize = quantize});
+        stats = exportGltf(out, mesh, desc);
         benchmark::DoNotOptimize(stats.bytes);
     }
     fs::remove_all(dir);
@@ -63,29 +73,44 @@ void exportIsland(benchmark::State& state, bool quantize, bool tmpfs) {
 }
 
 void BM_ExportGlbDisk(benchmark::State& state) {
-    exportIsland(state, false, false);
+    exportIsland(state, Variant::Plain, Target::Disk);
 }
-void BM_ExportGlbQuantizedDisk(benchmark::State& state) {
-    exportIsland(state, true, false);
+void BM_ExportGlbDiskNoSync(benchmark::State& state) {
+    exportIsland(state, Variant::Plain, Target::DiskNoSync);
 }
 void BM_ExportGlbTmpfs(benchmark::State& state) {
-    exportIsland(state, false, true);
+    exportIsland(state, Variant::Plain, Target::Tmpfs);
+}
+void BM_ExportGlbQuantizedDisk(benchmark::State& state) {
+    exportIsland(state, Variant::Quantized, Target::Disk);
+}
+void BM_ExportGlbQuantizedDiskNoSync(benchmark::State& state) {
+    exportIsland(state, Variant::Quantized, Target::DiskNoSync);
 }
 void BM_ExportGlbQuantizedTmpfs(benchmark::State& state) {
-    exportIsland(state, true, true);
+    exportIsland(state, Variant::Quantized, Target::Tmpfs);
+}
+void BM_ExportGlbCompressedDisk(benchmark::State& state) {
+    exportIsland(state, Variant::Compressed, Target::Disk);
+}
+void BM_ExportGlbCompressedDiskNoSync(benchmark::State& state) {
+    exportIsland(state, Variant::Compressed, Target::DiskNoSync);
+}
+void BM_ExportGlbCompressedTmpfs(benchmark::State& state) {
+    exportIsland(state, Variant::Compressed, Target::Tmpfs);
 }
 
-BENCHMARK(BM_ExportGlbDisk)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_ExportGlbQuantizedDisk)
-    ->Arg(1025)
-    ->Arg(4097)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
-BENCHMARK(BM_ExportGlbTmpfs)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_ExportGlbQuantizedTmpfs)
-    ->Arg(1025)
-    ->Arg(4097)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+#define TERRAIN_EXPORT_BENCHMARK(name)                                                             \
+    BENCHMARK(name)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->Iterations(3)
+
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDisk);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbTmpfs);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDisk);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedTmpfs);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDisk);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedTmpfs);
 
 } // namespace
