@@ -26,7 +26,8 @@ struct HeightfieldDesc {
     // -2.4 is the reference's terrainOffset = waterLevel - 1.4).
     std::optional<float> offset = std::nullopt;
     // When true, the source's min..max is mapped linearly onto normalizedLow..normalizedHigh and
-    // verticalScale/offset are not used (default false). A flat source maps to normalizedLow.
+    // verticalScale/offset are not used (default false). A flat source, or one whose range is so
+    // narrow that the scale would overflow a float, maps to normalizedLow.
     bool normalize = false;
     // World height of the source's lowest sample when normalize is true (default -2.4).
     float normalizedLow = -2.4f;
