@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2154,SC2034 # tool, tool_name and work come from the sourcing script, which uses full_disk_runner
 # Shared by bad_input_demo.sh and bad_input_export.sh (sourced, not run): the bad inputs of
 # docs/bad-input.md as files, and the table runner that checks each bad case the same way:
 # exit status 2, exactly one line on stderr that names the input and the problem, and the output
@@ -205,6 +206,7 @@ good() {
 # Runs the tool with files limited to 4 KiB and SIGXFSZ ignored: a write past the limit fails
 # with EFBIG, as on a full disk, instead of killing the process.
 runner=()
+# shellcheck disable=SC2016 # "$0" "$@" are the inner shell's: the tool and its arguments
 full_disk_runner=(bash -c 'ulimit -f 4 && trap "" XFSZ && exec "$0" "$@"')
 
 # The catalogue's inputs that reach the tool through a file or --set, shared by both tools.

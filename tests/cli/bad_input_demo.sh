@@ -8,6 +8,7 @@ backend=$2
 tool_name=terrain-demo
 work=$(mktemp -d)
 trap 'release_out; rm -rf "$work"' EXIT
+# shellcheck source=bad_input_common.sh source-path=SCRIPTDIR
 source "$(dirname "$0")/bad_input_common.sh"
 # Small frames keep the software rasterisers quick; the screenshot path is the existing file.
 base=(--headless --backend "$backend" --size 64x48)

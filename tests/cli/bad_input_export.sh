@@ -7,6 +7,7 @@ tool=$1
 tool_name=terrain-export
 work=$(mktemp -d)
 trap 'release_out; rm -rf "$work"' EXIT
+# shellcheck source=bad_input_common.sh source-path=SCRIPTDIR
 source "$(dirname "$0")/bad_input_common.sh"
 default_out=(--out "$out/keep.glb")
 make_inputs
