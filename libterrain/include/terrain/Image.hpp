@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace terrain {
@@ -23,6 +24,12 @@ public:
     // back as RGB. Throws Error naming the path and what went wrong (missing, truncated, too large,
     // not an image).
     static Image load(const std::filesystem::path& path, const ImageLoadOptions& options = {});
+    // Reads an image held in memory (embedded in a program, unpacked from an archive). OpenImageIO
+    // cannot tell a format from bytes in memory, so `format` names it: an extension ("png",
+    // ".tif") or a file name ending in one ("heightmap.exr"); it also names the source in errors.
+    // Formats whose reader reads files only throw Error, as does everything load() refuses.
+    static Image loadFromMemory(std::span<const std::byte> bytes, std::string_view format,
+                                const ImageLoadOptions& options = {});
 
     // Writes PNG (8/16-bit), EXR (float) or any format OpenImageIO writes, chosen by extension.
     // The file is written to a temporary name in the same folder and renamed at the end, so a

@@ -69,6 +69,9 @@ std::span<const T> typedView(std::span<const std::byte> bytes) {
     return {reinterpret_cast<const T*>(bytes.data()), bytes.size() / sizeof(T)};
 }
 
+Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
+                    const ImageLoadOptions& options);
+
 } // namespace
 
 const char* toString(PixelType type) {
@@ -124,6 +127,47 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
         throw Error("image '" + name +
                     "': cannot be read as an image: " + describeOiioError(OIIO::geterror()));
     }
+    return readOpenImage(input.get(), name, options);
+}
+
+Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view format,
+                            const ImageLoadOptions& options) {
+    const std::string name = std::string(format) + " data in memory";
+    if (bytes.empty()) {
+        throw Error("image '" + name + "': no bytes (0 bytes)");
+    }
+    // OpenImageIO picks a reader by extension and cannot sniff bytes in memory, so the format is
+    // named. The extension alone is passed: given a file name, create() would look for the file.
+    std::string extension = std::filesystem::path(format).extension().string();
+    extension = extension.empty() ? std::string(format) : extension;
+    if (!extension.empty() && extension.front() == '.') {
+        extension.erase(0, 1);
+    }
+    auto input = extension.empty() ? nullptr : OIIO::ImageInput::create(extension);
+    if (!input) {
+        throw Error("image '" + name + "': no reader for this format (name an extension such " +
+                    "as png, tif, exr): " + describeOiioError(OIIO::geterror()));
+    }
+    if (!input->supports("ioproxy")) {
+        throw Error("image '" + name + "': the " + input->format_name() +
+                    " reader reads files only, not memory; use Image::load");
+    }
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1); // as in load()
+    OIIO::ImageSpec opened;
+    if (!input->set_ioproxy(&memory) || !input->open(extension, opened, config)) {
+        throw Error("image '" + name +
+                    "': cannot be read as an image: " + describeOiioError(input->geterror()));
+    }
+    return readOpenImage(input.get(), name, options);
+}
+
+namespace {
+
+// The header checks and the pixels of an opened reader (on a file or on memory).
+Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
+                    const ImageLoadOptions& options) {
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
         throw Error("image '" + name + "': header gives an empty image (" +
@@ -150,7 +194,11 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     Image image(spec.width, spec.height, channels, type);
     // A truncated TIFF reads "successfully": the missing strips come back as zeros and the
     // reader's only sign is the error text it leaves, so that text fails the read too.
-    const bool read = input->read_image(0, 0, 0, channels, toOiio(type), image.m_data.data());
+    // UNKNOWN (the file's own type) lets OpenImageIO read straight into our buffer; naming a type,
+    // even the same one, makes it convert through a new 64 MB scratch buffer on every call.
+    const bool native = toOiio(type) == spec.format && spec.channelformats.empty();
+    const bool read = input->read_image(
+        0, 0, 0, channels, native ? OIIO::TypeDesc::UNKNOWN : toOiio(type), image.bytes().data());
     const std::string readError = input->geterror();
     if (!read || !readError.empty()) {
         throw Error("image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
@@ -159,6 +207,8 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     input->close();
     return image;
 }
+
+} // namespace
 
 namespace {
 
