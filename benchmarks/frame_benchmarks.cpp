@@ -127,15 +127,13 @@ void BM_FrameHeightfieldSize(benchmark::State& state) {
     SceneDesc desc = allFeatures(SceneDesc());
     desc.terrain.island.width = int(state.range(0));
     Scene scene(context(), desc);
-    runFrames(state, scene, false);
+    runFrames(state, scene, state.range(1) != 0);
     state.counters["samples"] = double(state.range(0)) * double(state.range(0));
 }
 BENCHMARK(BM_FrameHeightfieldSize)
-    ->ArgName("side")
-    ->Arg(257)
-    ->Arg(1025)
-    ->Arg(4097)
-    ->Arg(8193)
+    ->ArgNames({"side", "perPass"})
+    ->ArgsProduct({{257, 1025, 4097, 8193}, {0}})
+    ->ArgsProduct({{257, 8193}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(20);
@@ -152,7 +150,7 @@ void BM_ShadowPassRerender(benchmark::State& state) {
     const LightDesc light;
     for (auto _ : state) {
         pass.invalidate();
-        pass.update(terrain, light, {-3.0f, 3.0f, -3.0f});
+        pass.update(terrain, light);
         context().finish();
     }
 }

@@ -7,6 +7,25 @@ uniform sampler2D uHeights; // R32F world heights, row 0 first, GL_LINEAR, clamp
 uniform vec2 uFieldMax;     // (width - 1, height - 1)
 uniform float uScale;       // horizontalScale
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
+uniform sampler2D uLodHeights; // R32F LodQuadtree::lodGrid(), read with texelFetch
+uniform float uLodSpacing;     // samples between LOD grid points
+uniform vec2 uLodLast;         // index of the last LOD grid cell (points per side - 2)
+uniform float uLodVerticalWeight; // LodQuadtree::kLodVerticalWeight
+
+// LodQuadtree::lodHeight: the coarse height the LOD distances are measured to.
+float lodHeight(vec2 g) {
+    vec2 c = g / uLodSpacing;
+    vec2 i = min(floor(c), uLodLast);
+    vec2 f = c - i;
+    ivec2 k = ivec2(i);
+    float h00 = texelFetch(uLodHeights, k, 0).r;
+    float h10 = texelFetch(uLodHeights, k + ivec2(1, 0), 0).r;
+    float h01 = texelFetch(uLodHeights, k + ivec2(0, 1), 0).r;
+    float h11 = texelFetch(uLodHeights, k + ivec2(1, 1), 0).r;
+    float h0 = h00 + (h10 - h00) * f.x;
+    float h1 = h01 + (h11 - h01) * f.x;
+    return h0 + (h1 - h0) * f.y;
+}
 
 struct PatchVertex {
     vec3 world;
@@ -21,8 +40,10 @@ PatchVertex patchVertex() {
     float step = aPatch.z;
     vec2 grid = origin + aLocal * step;
     vec2 g0 = clamp(grid, vec2(0.0), uFieldMax);
-    float h0 = texelFetch(uHeights, ivec2(g0), 0).r;
-    float d = distance(uLodEye, vec3(g0.x * uScale, h0, g0.y * uScale));
+    float h0 = lodHeight(g0);
+    vec3 offset = vec3(g0.x * uScale, h0, g0.y * uScale) - uLodEye;
+    offset.y *= uLodVerticalWeight;
+    float d = length(offset);
     float k = aMorph.y > aMorph.x ? clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0) : 0.0;
     vec2 m = grid - fract(grid / (2.0 * step)) * (2.0 * step) * k;
     vec2 mc = clamp(m, vec2(0.0), uFieldMax);

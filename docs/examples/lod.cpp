@@ -43,7 +43,7 @@ int main() {
     // What the terrain vertex shader computes, on the CPU: vertex (a, b) of a patch.
     const terrain::LodPatch& patch = selection.patches.front();
     const terrain::MorphedVertex v =
-        terrain::morphedVertex(field, patch, {1, 0}, camera.position());
+        terrain::morphedVertex(field, tree, patch, {1, 0}, camera.position());
     // v.position is in world units, v.uv over the whole field, v.morph in [0, 1]:
     // terrain::morphFactor(distance, patch.morphStart, patch.morphEnd).
     // [lod-morph]

@@ -24,9 +24,17 @@ struct Pose {
     glm::vec3 target;
 };
 
+glm::mat4 projectionOf() {
+    return glm::perspective(glm::radians(45.0f), 4.0f / 3.0f, 0.1f, 100.0f);
+}
+
 glm::mat4 viewProjection(const Pose& pose) {
-    const glm::mat4 projection = glm::perspective(glm::radians(45.0f), 4.0f / 3.0f, 0.1f, 100.0f);
-    return projection * glm::lookAt(pose.eye, pose.target, glm::vec3(0.0f, 1.0f, 0.0f));
+    return projectionOf() * glm::lookAt(pose.eye, pose.target, glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+// The screen of viewProjection's camera drawing into a target `height` pixels high.
+LodScreen screenOf(int height) {
+    return LodScreen::fromProjection(projectionOf(), height);
 }
 
 // Poses over a 12.8-unit island: the reference camera, low and looking across, high and looking
@@ -48,14 +56,15 @@ Rect rectOf(const LodPatch& p) {
 
 // The morphed vertices of patch p on the segment of its border from (ax, az) to (bx, bz)
 // (axis-aligned, endpoints on the patch's grid).
-std::vector<MorphedVertex> borderVertices(const Heightfield& field, const LodPatch& p, int ax,
-                                          int az, int bx, int bz, const glm::vec3& eye) {
+std::vector<MorphedVertex> borderVertices(const Heightfield& field, const LodQuadtree& tree,
+                                          const LodPatch& p, int ax, int az, int bx, int bz,
+                                          const glm::vec3& eye) {
     std::vector<MorphedVertex> out;
     const int dx = bx > ax ? p.step : 0;
     const int dz = bz > az ? p.step : 0;
     for (int x = ax, z = az; x <= bx && z <= bz; x += dx, z += dz) {
         const glm::ivec2 local((x - p.origin.x) / p.step, (z - p.origin.y) / p.step);
-        out.push_back(morphedVertex(field, p, local, eye));
+        out.push_back(morphedVertex(field, tree, p, local, eye));
         if (dx == 0 && dz == 0) {
             break;
         }
@@ -79,8 +88,8 @@ struct CrackStats {
 // For every pair of patches sharing a border segment, the two borders after morphing must be the
 // same point set (both are monotone polylines along the segment, so equal sets mean equal
 // lines: no crack, no T-junction gap).
-void expectNoCracks(const Heightfield& field, const LodSelection& sel, const glm::vec3& eye,
-                    CrackStats& stats) {
+void expectNoCracks(const Heightfield& field, const LodQuadtree& tree, const LodSelection& sel,
+                    const glm::vec3& eye, CrackStats& stats) {
     const float eps = 1e-4f;
     const auto& ps = sel.patches;
     for (std::size_t a = 0; a < ps.size(); ++a) {
@@ -110,8 +119,8 @@ void expectNoCracks(const Heightfield& field, const LodSelection& sel, const glm
                 continue;
             }
             ++stats.sharedEdges;
-            const auto va = borderVertices(field, ps[a], ax, az, bx, bz, eye);
-            const auto vb = borderVertices(field, ps[b], ax, az, bx, bz, eye);
+            const auto va = borderVertices(field, tree, ps[a], ax, az, bx, bz, eye);
+            const auto vb = borderVertices(field, tree, ps[b], ax, az, bx, bz, eye);
             for (const MorphedVertex& v : va) {
                 ASSERT_TRUE(containsPoint(vb, v.position, eps))
                     << "crack: patch level " << ps[a].level << " at " << ps[a].origin.x << ","
@@ -155,7 +164,8 @@ void expectNoCracks(const Heightfield& field, const LodSelection& sel, const glm
         }
         // Interior vertices morphing part way show the morph band is in use.
         const LodPatch& p = ps[a];
-        const MorphedVertex mid = morphedVertex(field, p, {p.quads / 2 + 1, p.quads / 2 + 1}, eye);
+        const MorphedVertex mid =
+            morphedVertex(field, tree, p, {p.quads / 2 + 1, p.quads / 2 + 1}, eye);
         stats.partialMorphs += mid.morph > 0.0f && mid.morph < 1.0f ? 1 : 0;
     }
 }
@@ -215,6 +225,75 @@ TEST(LodTest, NodeBoundsMatchTheSamples) {
     EXPECT_EQ(tree.nodeHeights(4, 0, 0), glm::vec2(field.minHeight(), field.maxHeight()));
 }
 
+TEST(LodTest, LodHeightBoundsContainEveryVertexDistancePoint) {
+    // An odd, non-square field whose edges are not on the LOD grid.
+    const Heightfield field = generateIsland({.seed = 9, .width = 301, .height = 187});
+    const LodQuadtree tree(field, {.patchSize = 8});
+    const int g = tree.lodSpacing();
+    EXPECT_EQ(g, 32);
+    ASSERT_EQ(tree.lodGridX(), 300 / 32 + 2); // 0, 32, ..., 288 and the edge
+    ASSERT_EQ(tree.lodGridZ(), 186 / 32 + 2);
+    // Grid points are means of the samples within half a spacing (clipped to the field);
+    // between them the height is bilinear.
+    auto windowMean = [&](int x, int z) {
+        double sum = 0.0;
+        int n = 0;
+        for (int i = std::max(0, z - g / 2); i < std::min(187, z + g / 2); ++i) {
+            for (int j = std::max(0, x - g / 2); j < std::min(301, x + g / 2); ++j) {
+                sum += field.sample(i, j);
+                ++n;
+            }
+        }
+        return float(sum / n);
+    };
+    EXPECT_NEAR(tree.lodHeight({64.0f, 96.0f}), windowMean(64, 96), 1e-4f);
+    EXPECT_NEAR(tree.lodHeight({0.0f, 0.0f}), windowMean(0, 0), 1e-4f);
+    // The last column's windows lie past the field's edge: they repeat the column before.
+    EXPECT_NEAR(tree.lodGrid().back(), windowMean(288, 192), 1e-4f);
+    const float a = windowMean(32, 0);
+    const float b = windowMean(64, 0);
+    EXPECT_NEAR(tree.lodHeight({40.0f, 0.0f}), a + (b - a) * 0.25f, 1e-4f);
+    for (int l = 0; l < tree.levels(); ++l) {
+        const int size = tree.nodeSize(l);
+        for (int z = 0; z < tree.nodesZ(l); ++z) {
+            for (int x = 0; x < tree.nodesX(l); ++x) {
+                const glm::vec2 bounds = tree.nodeLodHeights(l, x, z);
+                float lo = 1e30f;
+                float hi = -1e30f;
+                for (int i = z * size; i <= std::min(z * size + size, 186); ++i) {
+                    for (int j = x * size; j <= std::min(x * size + size, 300); ++j) {
+                        const float h = tree.lodHeight({float(j), float(i)});
+                        lo = std::min(lo, h);
+                        hi = std::max(hi, h);
+                    }
+                }
+                // Every vertex's point is inside, and the bounds are tight (reached).
+                EXPECT_NEAR(bounds.x, lo, 1e-5f) << l << ":" << x << "," << z;
+                EXPECT_NEAR(bounds.y, hi, 1e-5f) << l << ":" << x << "," << z;
+            }
+        }
+    }
+}
+
+TEST(LodTest, FineLevelBoxesAreAboutAsTallAsTheyAreWide) {
+    // The 8193^2 island's leaves are 0.05 units wide with up to 0.4 units of relief; the LOD
+    // heights keep their distance boxes near their width, so ranges are not inflated.
+    const Heightfield field = generateIsland({.seed = 1, .width = 4097});
+    const LodQuadtree tree(field);
+    for (int l = 0; l < 3; ++l) {
+        const float width = float(tree.nodeSize(l)) * field.horizontalScale();
+        float relief = 0.0f;
+        for (int z = 0; z < tree.nodesZ(l); ++z) {
+            for (int x = 0; x < tree.nodesX(l); ++x) {
+                const glm::vec2 h = tree.nodeHeights(l, x, z);
+                relief = std::max(relief, h.y - h.x);
+            }
+        }
+        EXPECT_LT(tree.maxDiagonal(l), 3.0f * width) << "level " << l;
+        EXPECT_GT(relief, 2.0f * width) << "the true heights would inflate level " << l;
+    }
+}
+
 TEST(LodTest, RangesKeepTheNoCrackCondition) {
     const Heightfield field = generateIsland({.seed = 2, .width = 1025, .octaves = 4});
     const LodQuadtree tree(field);
@@ -252,7 +331,13 @@ TEST(LodTest, NoCracksAtAnyLevelTransition) {
                  {LodSettings{}, LodSettings{.finestRange = 0.5f, .morphFraction = 0.5f}}) {
                 tree.select(viewProjection(pose), pose.eye, settings, sel);
                 ASSERT_FALSE(sel.patches.empty());
-                expectNoCracks(*field, sel, pose.eye, stats);
+                expectNoCracks(*field, tree, sel, pose.eye, stats);
+            }
+            // Screen-space ranges, at a small and a large target.
+            for (int pixels : {96, 1080}) {
+                tree.select(viewProjection(pose), pose.eye, {}, sel, screenOf(pixels));
+                ASSERT_FALSE(sel.patches.empty());
+                expectNoCracks(*field, tree, sel, pose.eye, stats);
             }
         }
     }
@@ -363,6 +448,92 @@ TEST(LodTest, TriangleCountStaysWithinBudgetAsTheFieldGrows) {
     EXPECT_GT(smallest, 1000u);
 }
 
+TEST(LodTest, ScreenSpaceRangesPutVerticesTheRequestedPixelsApart) {
+    const Heightfield field = generateIsland({.seed = 2, .width = 4097});
+    const LodQuadtree tree(field);
+    const LodScreen screen = screenOf(600);
+    // 45 degrees: 1 / tan(22.5 deg) * 600 / 2 pixels per unit at distance 1.
+    EXPECT_NEAR(screen.pixelsPerUnit, 724.26f, 0.01f);
+    EXPECT_FALSE(screen.orthographic);
+    std::vector<float> range;
+    std::vector<glm::vec2> morph;
+    tree.ranges({.vertexSpacingPixels = 6.0f}, range, morph, screen);
+    // At range(0), full-resolution vertices (horizontalScale apart) are 6 pixels apart.
+    EXPECT_NEAR(field.horizontalScale() * screen.pixelsPerUnit / range[0], 6.0f, 1e-3f);
+    // Twice the pixels (or half the spacing) doubles every range the crack rule leaves alone.
+    std::vector<float> large;
+    tree.ranges({.vertexSpacingPixels = 6.0f}, large, morph, screenOf(1200));
+    EXPECT_NEAR(large[0], 2.0f * range[0], 1e-4f * range[0]);
+    std::vector<float> fine;
+    tree.ranges({.vertexSpacingPixels = 3.0f}, fine, morph, screen);
+    EXPECT_EQ(fine[0], large[0]);
+    // An explicit finestRange wins over the screen; no screen keeps the world default.
+    tree.ranges({.finestRange = 1.5f}, range, morph, screen);
+    EXPECT_EQ(range[0], 1.5f);
+    tree.ranges({}, range, morph);
+    EXPECT_FLOAT_EQ(range[0], 4.0f * float(tree.patchSize()) * field.horizontalScale());
+}
+
+TEST(LodTest, ScreenSpaceTrianglesFollowTheTargetNotTheField) {
+    // With the screen known, a 4x larger target (2x each way) draws about 4x the triangles, and
+    // the field's size hardly matters once its samples are finer than the target's pixels.
+    const Pose pose = kPoses[0];
+    const Heightfield base = generateIsland({.seed = 1, .width = 257});
+    auto triangles = [&](int size, int pixels) {
+        const Heightfield field = resampledIsland(base, size);
+        const LodQuadtree tree(field);
+        LodSelection sel;
+        tree.select(viewProjection(pose), pose.eye, {}, sel, screenOf(pixels));
+        return double(sel.triangleCount());
+    };
+    const double at600 = triangles(8193, 600);
+    const double at1200 = triangles(8193, 1200);
+    EXPECT_GT(at1200 / at600, 2.5);
+    EXPECT_LT(at1200 / at600, 5.5);
+    EXPECT_LT(triangles(8193, 600) / triangles(4097, 600), 1.3);
+}
+
+TEST(LodTest, OrthographicScreenDrawsOneUniformLevelWhateverTheEye) {
+    const Heightfield field = generateIsland({.seed = 3, .width = 2049});
+    const LodQuadtree tree(field, {.patchSize = 16});
+    // A 12.8-unit field seen whole in a 512-pixel orthographic map: 40 pixels per unit, so
+    // full-resolution vertices (1/160 unit apart) are 0.25 pixels apart; 1.5 pixels needs level 3
+    // (2 pixels apart; level 2 has 1).
+    const glm::mat4 projection = glm::ortho(-6.4f, 6.4f, -6.4f, 6.4f, 0.1f, 50.0f);
+    const LodScreen screen = LodScreen::fromProjection(projection, 512);
+    EXPECT_TRUE(screen.orthographic);
+    EXPECT_NEAR(screen.pixelsPerUnit, 40.0f, 1e-4f);
+    const LodSettings settings{.vertexSpacingPixels = 1.5f};
+    EXPECT_EQ(tree.uniformLevel(settings, screen), 3);
+    const glm::mat4 view =
+        glm::lookAt(glm::vec3(6.4f, 20.0f, 6.4f), glm::vec3(6.4f, 0.0f, 6.4f), glm::vec3(0, 0, 1));
+    LodSelection first;
+    tree.select(projection * view, {0.0f, 1.0f, 0.0f}, settings, first, screen);
+    ASSERT_FALSE(first.patches.empty());
+    std::size_t cells = 0;
+    for (const LodPatch& p : first.patches) {
+        EXPECT_EQ(p.level, 3);
+        EXPECT_EQ(p.quads, tree.patchSize());
+        cells += std::size_t(p.quads) * std::size_t(p.quads);
+        EXPECT_GT(p.morphStart, 1e30f) << "a uniform level does not morph";
+    }
+    EXPECT_EQ(cells, std::size_t(2048 / 8) * std::size_t(2048 / 8)) << "the whole field";
+    LodSelection second;
+    tree.select(projection * view, {12.0f, 0.2f, 12.0f}, settings, second, screen);
+    // The same patches (the traversal order follows the eye).
+    auto origins = [](const LodSelection& sel) {
+        std::vector<std::pair<int, int>> o;
+        for (const LodPatch& p : sel.patches) {
+            o.emplace_back(p.origin.x, p.origin.y);
+        }
+        std::sort(o.begin(), o.end());
+        return o;
+    };
+    EXPECT_EQ(origins(second), origins(first));
+    // Coarser than the whole field allows: the top level.
+    EXPECT_EQ(tree.uniformLevel({.vertexSpacingPixels = 1e6f}, screen), tree.levels() - 1);
+}
+
 TEST(LodTest, InvalidDescAndSettingsAreErrors) {
     const Heightfield field = generateIsland({.width = 65});
     EXPECT_THROW(LodQuadtree(field, {.patchSize = 48}), Error);
@@ -375,6 +546,12 @@ TEST(LodTest, InvalidDescAndSettingsAreErrors) {
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("LodSettings.finestRange"), std::string::npos);
+    }
+    try {
+        tree.select(glm::mat4(1.0f), glm::vec3(0.0f), {.vertexSpacingPixels = 0.0f}, sel);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("LodSettings.vertexSpacingPixels"), std::string::npos);
     }
     // A field smaller than one patch is a single leaf that is always drawn.
     const LodQuadtree tiny(generateIsland({.width = 9, .height = 5}));

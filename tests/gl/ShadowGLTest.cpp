@@ -139,22 +139,22 @@ TEST_F(ShadowGLTest, ShadowMapIsRenderedOnlyWhenSomethingChanges) {
     Terrain terrain(*context, TerrainDesc{});
     ShadowPass pass(*context, {});
     LightDesc light;
-    const glm::vec3 eye{-3.0f, 3.0f, -3.0f};
-    EXPECT_TRUE(pass.update(terrain, light, eye));
-    EXPECT_FALSE(pass.update(terrain, light, eye));
-    EXPECT_FALSE(pass.update(terrain, light, eye + glm::vec3(0.001f, 0.0f, 0.0f)))
-        << "same LOD selection";
+    EXPECT_TRUE(pass.update(terrain, light));
+    EXPECT_FALSE(pass.update(terrain, light));
     EXPECT_EQ(pass.renderCount(), 1u);
     light.position = {-10.0f, 8.0f, -10.0f};
-    EXPECT_TRUE(pass.update(terrain, light, eye)) << "the light moved";
-    EXPECT_TRUE(pass.update(terrain, light, {6.4f, 1.0f, 6.4f}))
-        << "the camera moved to other LOD levels";
+    EXPECT_TRUE(pass.update(terrain, light)) << "the light moved";
+    EXPECT_EQ(pass.renderCount(), 2u);
+    Terrain other(*context, TerrainDesc{.island = {.seed = 3}});
+    EXPECT_TRUE(pass.update(other, light)) << "another terrain";
     EXPECT_EQ(pass.renderCount(), 3u);
 
-    // Through a Scene: steady frames do not re-render.
+    // Through a Scene: neither steady frames nor a camera flying across the island (through
+    // every LOD level) re-render; the casters depend on the map, not on the camera.
     Scene scene(*context, {});
     Camera camera;
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 8; ++i) {
+        camera.setPose({-3.0f + 1.5f * float(i), 0.5f + 0.4f * float(i), 6.4f}, 45.0f, -20.0f);
         scene.update(camera, 1.0f / 60.0f);
         scene.render(camera);
     }
@@ -166,7 +166,7 @@ TEST_F(ShadowGLTest, ShadowPassRestoresTheCallersTarget) {
     ShadowPass pass(*context, {.resolution = 256});
     glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebuffer());
     glViewport(5, 6, 70, 80);
-    pass.update(terrain, LightDesc{}, {0, 3, 0});
+    pass.update(terrain, LightDesc{});
     GLint bound = 0;
     GLint viewport[4] = {};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);

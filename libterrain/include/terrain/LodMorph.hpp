@@ -5,8 +5,9 @@
 // A patch of level L draws one vertex every step = 2^L samples. Its "odd" vertices (grid
 // coordinate an odd multiple of step) are not vertices of level L+1; as the morph factor k goes
 // 0 -> 1 they slide to the even neighbour below them (toward smaller coordinates), so at k = 1 the
-// patch has exactly the vertices of level L+1. k grows with the distance of the vertex from the
-// eye across the level's morph band [morphStart, morphEnd]. LodQuadtree chooses the ranges so that
+// patch has exactly the vertices of level L+1. k grows with the distance of the vertex's LOD point
+// (its x, z at LodQuadtree::lodHeight) from the eye across the level's morph band
+// [morphStart, morphEnd]. LodQuadtree chooses the ranges so that
 // where a level-L patch meets a level-(L+1) patch, the fine patch's border vertices have k = 1 and
 // the coarse patch's have k = 0: the two borders are the same polyline and there are no cracks.
 //
@@ -16,10 +17,17 @@
 //   uniform float uScale;         // horizontalScale
 //   uniform vec3 uEye;            // world eye
 //   uniform sampler2D uHeights;   // R32F, heights() uploaded row 0 first, GL_LINEAR, clamp
+//   uniform sampler2D uLodHeights; // R32F, LodQuadtree::lodGrid(), read with texelFetch
+//   uniform float uLodSpacing;    // LodQuadtree::lodSpacing()
+//   uniform vec2 uLodLast;        // (lodGridX() - 2, lodGridZ() - 2): the last cell
 //   vec2 grid = uOrigin + aLocal * uStep;
 //   vec2 g0 = clamp(grid, vec2(0.0), uFieldMax);
-//   float h0 = texelFetch(uHeights, ivec2(g0), 0).r;
-//   float d = distance(uEye, vec3(g0.x * uScale, h0, g0.y * uScale));
+//   vec2 c = g0 / uLodSpacing; vec2 i = min(floor(c), uLodLast); vec2 f = c - i;
+//   (h00, h10, h01, h11 = texelFetch of cells i, i + (1,0), i + (0,1), i + (1,1))
+//   float h0 = mix(mix(h00, h10, f.x), mix(h01, h11, f.x), f.y);   // LodQuadtree::lodHeight
+//   uniform float uLodVerticalWeight; // LodQuadtree::kLodVerticalWeight
+//   vec3 o = vec3(g0.x * uScale, h0, g0.y * uScale) - uEye; o.y *= uLodVerticalWeight;
+//   float d = length(o);
 //   float k = uMorph.y > uMorph.x ? clamp((d - uMorph.x) / (uMorph.y - uMorph.x), 0.0, 1.0) : 0.0;
 //   vec2 m = grid - fract(grid / (2.0 * uStep)) * (2.0 * uStep) * k;
 //   vec2 mc = clamp(m, vec2(0.0), uFieldMax);
@@ -31,6 +39,7 @@
 
 #include <terrain/Heightfield.hpp>
 #include <terrain/LodPatch.hpp>
+#include <terrain/LodQuadtree.hpp>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -63,16 +72,20 @@ struct MorphedVertex {
     float morph;
 };
 
-// The full vertex function of the shader mirror above, for patch vertex (a, b) (0..quads).
-inline MorphedVertex morphedVertex(const Heightfield& field, const LodPatch& patch,
-                                   const glm::ivec2& local, const glm::vec3& eye) {
+// The full vertex function of the shader mirror above, for patch vertex (a, b) (0..quads) of a
+// patch `tree` selected for `field`.
+inline MorphedVertex morphedVertex(const Heightfield& field, const LodQuadtree& tree,
+                                   const LodPatch& patch, const glm::ivec2& local,
+                                   const glm::vec3& eye) {
     const glm::vec2 fieldMax(float(field.width() - 1), float(field.height() - 1));
     const float scale = field.horizontalScale();
     const float step = float(patch.step);
     const glm::vec2 grid = glm::vec2(patch.origin) + glm::vec2(local) * step;
     const glm::vec2 g0 = glm::clamp(grid, glm::vec2(0.0f), fieldMax);
-    const float h0 = field.sample(int(g0.y), int(g0.x));
-    const float d = glm::distance(eye, glm::vec3(g0.x * scale, h0, g0.y * scale));
+    const float h0 = tree.lodHeight(g0);
+    glm::vec3 offset = glm::vec3(g0.x * scale, h0, g0.y * scale) - eye;
+    offset.y *= LodQuadtree::kLodVerticalWeight;
+    const float d = glm::length(offset);
     const float k = morphFactor(d, patch.morphStart, patch.morphEnd);
     const glm::vec2 mc = glm::clamp(morphVertex(grid, step, k), glm::vec2(0.0f), fieldMax);
     const float h = field.heightAtSample(mc.x, mc.y);

@@ -19,9 +19,10 @@ class Texture;
 }
 
 // Depth-only pass of the terrain from the sun into its own depth texture, with an orthographic
-// frustum fitted to the terrain's bounds. Re-rendered only when the light, the terrain or the
-// terrain's LOD selection changes; surfaces read it with slope-scaled bias and PCF. Restores the
-// caller's framebuffer and viewport.
+// frustum fitted to the terrain's bounds. The casters are chosen by the map's texel size, not by
+// the camera (Terrain::selectForDepth), so the map is re-rendered only when the light or the
+// terrain changes; surfaces read it with slope-scaled bias and PCF. Restores the caller's
+// framebuffer and viewport.
 class ShadowPass {
 public:
     ShadowPass(GlContext& context, const ShadowDesc& desc);
@@ -29,9 +30,12 @@ public:
     ShadowPass(const ShadowPass&) = delete;
     ShadowPass& operator=(const ShadowPass&) = delete;
 
-    // Brings the map up to date for `light` and `terrain` (patches chosen from `lodEye`, the main
-    // camera); renders only when something changed. Returns true when it rendered. Never throws.
-    bool update(Terrain& terrain, const LightDesc& light, const glm::vec3& lodEye);
+    // Brings the map up to date for `light` and `terrain`; renders only when something changed.
+    // Returns true when it rendered. Never throws.
+    bool update(Terrain& terrain, const LightDesc& light);
+    bool update(Terrain& terrain, const LightDesc& light, const glm::vec3& /*unused*/) {
+        return update(terrain, light);
+    }
     // Forces the next update to render.
     void invalidate();
 

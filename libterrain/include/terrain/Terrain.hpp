@@ -23,6 +23,10 @@ public:
     Terrain(GlContext& context, const TerrainDesc& desc);
     // From a heightfield already in memory.
     Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc);
+    // The heightfield the first constructor would load or generate for `desc`, without GL: safe
+    // on any thread, so a caller can load it while its GL thread does other work (Scene does).
+    // Throws Error naming the file or field.
+    static Heightfield loadHeightfield(const TerrainDesc& desc);
     ~Terrain();
     Terrain(const Terrain&) = delete;
     Terrain& operator=(const Terrain&) = delete;
@@ -30,10 +34,14 @@ public:
     // Selects the patches for frame.view and draws them into the bound framebuffer. Never throws.
     void draw(const FrameInputs& frame);
     // Shadow casting, in two steps so a caller can skip unchanged frames: choose the patches for
-    // distances from `lodEye` (the main camera), culled by `view`'s frustum (the light's), and
-    // return a signature of that choice; then draw that choice depth-only.
-    std::uint64_t selectForDepth(const RenderView& view, const glm::vec3& lodEye);
+    // `view` (the light's orthographic view, its viewport the shadow map's size) and return a
+    // signature of that choice; then draw that choice depth-only. The casters are one uniform
+    // level whose vertices are kShadowCasterTexels apart in the map or more: finer geometry
+    // would not change the map, and it does not depend on the camera, so a moving camera
+    // keeps a cached shadow map valid.
+    std::uint64_t selectForDepth(const RenderView& view);
     void drawDepth(const RenderView& view);
+    static constexpr float kShadowCasterTexels = 2.0f;
     // A number that changes whenever the heightfield or its upload changes.
     std::uint64_t contentVersion() const;
 

@@ -35,6 +35,7 @@
 #include <terrain/LodPatch.hpp>
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/LodQuadtreeDesc.hpp>
+#include <terrain/LodScreen.hpp>
 #include <terrain/LodSelection.hpp>
 #include <terrain/LodSettings.hpp>
 #include <terrain/Log.hpp>

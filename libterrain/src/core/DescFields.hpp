@@ -142,7 +142,9 @@ void describe(V& v, LodQuadtreeDesc& d) {
 template <class V>
 void describe(V& v, LodSettings& d) {
     v.field("finestRange", d.finestRange,
-            "distance drawn at full resolution, units (0: 4 patch widths)");
+            "distance drawn at full resolution, units (0: from vertexSpacingPixels)");
+    v.field("vertexSpacingPixels", d.vertexSpacingPixels,
+            "on-screen spacing of vertices where each level ends, pixels");
     v.field("morphFraction", d.morphFraction, "share of each level's band spent morphing, (0, 1)");
     v.field("frustumCull", d.frustumCull, "skip patches outside the view");
 }

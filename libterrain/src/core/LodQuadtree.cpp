@@ -23,6 +23,10 @@ void LodSettings::validate() const {
         throw Error("LodSettings.finestRange: " + std::to_string(finestRange) +
                     " is invalid; use a positive world distance, or 0 for 4 leaf-node widths");
     }
+    if (!(std::isfinite(vertexSpacingPixels) && vertexSpacingPixels > 0.0f)) {
+        throw Error("LodSettings.vertexSpacingPixels: " + std::to_string(vertexSpacingPixels) +
+                    " is invalid; use a positive number of pixels, e.g. 6");
+    }
     if (!(morphFraction > 0.0f && morphFraction < 1.0f)) {
         throw Error("LodSettings.morphFraction: " + std::to_string(morphFraction) +
                     " is invalid; use a share of the distance band in (0, 1), e.g. 0.3");
@@ -109,21 +113,110 @@ LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) 
             }
         }
     }
+    buildLodGrid(field);
     for (int l = 0; l <= top; ++l) {
         Level& lv = m_levels[std::size_t(l)];
         const int size = nodeSize(l);
+        lv.lodBounds.resize(lv.bounds.size());
         float diag = 0.0f;
         for (int z = 0; z < lv.nodesZ; ++z) {
             for (int x = 0; x < lv.nodesX; ++x) {
+                const glm::vec2 range = lodRange(x * size, z * size, size);
+                lv.lodBounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)] = range;
                 glm::vec3 lo;
                 glm::vec3 hi;
-                box(x * size, z * size, size,
-                    lv.bounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)], lo, hi);
-                diag = std::max(diag, glm::length(hi - lo));
+                box(x * size, z * size, size, range, lo, hi);
+                glm::vec3 extent = hi - lo;
+                extent.y *= kLodVerticalWeight;
+                diag = std::max(diag, glm::length(extent));
             }
         }
         lv.maxDiagonal = diag;
     }
+}
+
+void LodQuadtree::buildLodGrid(const Heightfield& field) {
+    // Four leaf widths between points: fine enough to follow the terrain's shape, coarse enough
+    // that levels 0-2 see its large-scale slope, not its sample-to-sample roughness. Each point
+    // is the mean of the samples within half a spacing of it (a box filter: point samples of a
+    // rough field would put that roughness back between the points).
+    m_lodSpacing = m_patchSize * 4;
+    const int half = m_lodSpacing / 2;
+    m_lodGridX = std::max((m_width - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
+    m_lodGridZ = std::max((m_height - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
+    // Sums over half-spacing blocks: block b holds samples [b * half - half, b * half), so grid
+    // point i gathers blocks 2i and 2i + 1 (samples [i * spacing - half, i * spacing + half)),
+    // clipped to the field.
+    const int blocksX = 2 * m_lodGridX;
+    const int blocksZ = 2 * m_lodGridZ;
+    std::vector<double> sum(std::size_t(blocksX) * std::size_t(blocksZ), 0.0);
+    std::vector<int> count(sum.size(), 0);
+    for (int i = 0; i < m_height; ++i) {
+        const float* row = field.heights().data() + std::size_t(i) * std::size_t(m_width);
+        const std::size_t bz = std::size_t((i + half) / half);
+        for (int bx = 0; bx < blocksX; ++bx) {
+            const int first = std::max(0, bx * half - half);
+            const int last = std::min(m_width, bx * half); // exclusive
+            float acc = 0.0f;
+            for (int j = first; j < last; ++j) {
+                acc += row[j];
+            }
+            const std::size_t k = bz * std::size_t(blocksX) + std::size_t(bx);
+            sum[k] += double(acc);
+            count[k] += std::max(0, last - first);
+        }
+    }
+    m_lodGrid.resize(std::size_t(m_lodGridX) * std::size_t(m_lodGridZ));
+    for (int z = 0; z < m_lodGridZ; ++z) {
+        for (int x = 0; x < m_lodGridX; ++x) {
+            double s = 0.0;
+            int n = 0;
+            for (int bz = 2 * z; bz <= 2 * z + 1; ++bz) {
+                for (int bx = 2 * x; bx <= 2 * x + 1; ++bx) {
+                    const std::size_t k = std::size_t(bz) * std::size_t(blocksX) + std::size_t(bx);
+                    s += sum[k];
+                    n += count[k];
+                }
+            }
+            // The last point can lie more than half a spacing past the field's edge, its window
+            // then empty: it repeats its neighbour, which keeps the last cell flat along that axis.
+            float& v = m_lodGrid[std::size_t(z) * std::size_t(m_lodGridX) + std::size_t(x)];
+            if (n > 0) {
+                v = float(s / double(n));
+            } else if (x * m_lodSpacing - half >= m_width) {
+                v = m_lodGrid[std::size_t(z) * std::size_t(m_lodGridX) + std::size_t(x) - 1];
+            } else {
+                v = m_lodGrid[std::size_t(z - 1) * std::size_t(m_lodGridX) + std::size_t(x)];
+            }
+        }
+    }
+}
+
+glm::vec2 LodQuadtree::lodRange(int x0, int z0, int size) const {
+    // Vertices are clamped to the field, so the node's part of it is what counts. Bilinear
+    // interpolation is linear along grid lines, so its extremes over a rectangle lie where the
+    // rectangle's edges cross grid lines or at its corners: evaluate exactly those points.
+    const int x1 = std::min(x0 + size, m_width - 1);
+    const int z1 = std::min(z0 + size, m_height - 1);
+    glm::vec2 range(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
+    auto next = [this](int v, int end) {
+        const int grid = (v / m_lodSpacing + 1) * m_lodSpacing;
+        return std::min(grid, end);
+    };
+    for (int z = z0;; z = next(z, z1)) {
+        for (int x = x0;; x = next(x, x1)) {
+            const float h = lodHeight(glm::vec2(float(x), float(z)));
+            range.x = std::min(range.x, h);
+            range.y = std::max(range.y, h);
+            if (x >= x1) {
+                break;
+            }
+        }
+        if (z >= z1) {
+            break;
+        }
+    }
+    return range;
 }
 
 void LodQuadtree::box(int x0, int z0, int size, glm::vec2 heights, glm::vec3& lo,
@@ -133,18 +226,43 @@ void LodQuadtree::box(int x0, int z0, int size, glm::vec2 heights, glm::vec3& lo
           float(std::min(z0 + size, m_height - 1)) * m_scale};
 }
 
+int LodQuadtree::uniformLevel(const LodSettings& settings, const LodScreen& screen) const {
+    // Vertex spacing of level L on screen: 2^L * horizontalScale * pixelsPerUnit.
+    const float finest = m_scale * screen.pixelsPerUnit;
+    int level = 0;
+    while (level < levels() - 1 && finest * float(1 << level) < settings.vertexSpacingPixels) {
+        ++level;
+    }
+    return level;
+}
+
 void LodQuadtree::ranges(const LodSettings& settings, std::vector<float>& range,
-                         std::vector<glm::vec2>& morph) const {
+                         std::vector<glm::vec2>& morph, const LodScreen& screen) const {
     settings.validate();
     const int n = levels();
     range.resize(std::size_t(n));
     morph.resize(std::size_t(n));
+    constexpr float kUnbounded = std::numeric_limits<float>::max();
+    const bool screenKnown = settings.finestRange == 0.0f && screen.pixelsPerUnit > 0.0f &&
+                             std::isfinite(screen.pixelsPerUnit);
+    if (screenKnown && screen.orthographic) {
+        // Distance does not change the projected size: one level everywhere, nothing to morph.
+        // Range 0 below it marks levels select() never splits into.
+        const int uniform = uniformLevel(settings, screen);
+        for (int l = 0; l < n; ++l) {
+            range[std::size_t(l)] = l < uniform ? 0.0f : kUnbounded;
+            morph[std::size_t(l)] = {kUnbounded, kUnbounded};
+        }
+        return;
+    }
     const float f = settings.morphFraction;
     const float leaf = float(m_patchSize) * m_scale;
     float r = settings.finestRange > 0.0f ? settings.finestRange
-                                          : LodSettings::kDefaultFinestRangeInLeaves * leaf;
+              : screenKnown
+                  // Level 0's vertices (horizontalScale apart) reach vertexSpacingPixels at r.
+                  ? m_scale * screen.pixelsPerUnit / settings.vertexSpacingPixels
+                  : LodSettings::kDefaultFinestRangeInLeaves * leaf;
     float previous = 0.0f;
-    constexpr float kUnbounded = std::numeric_limits<float>::max();
     for (int l = 0; l < n; ++l) {
         if (l == n - 1) {
             range[std::size_t(l)] = kUnbounded;
@@ -170,8 +288,10 @@ struct LodQuadtree::Context {
 
 namespace {
 
+// The LOD distance (see LodQuadtree.hpp): vertical offsets weigh kLodVerticalWeight.
 float distanceSq(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) {
-    const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
+    glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
+    d.y *= LodQuadtree::kLodVerticalWeight;
     return glm::dot(d, d);
 }
 
@@ -195,14 +315,16 @@ void LodQuadtree::addPatch(Context& ctx, int level, int x0, int z0, int quads, g
 
 bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentInside) const {
     const Level& lv = m_levels[std::size_t(level)];
-    const glm::vec2 heights = lv.bounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)];
+    const std::size_t index = std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x);
+    const glm::vec2 heights = lv.bounds[index];
     const int size = nodeSize(level);
     const int x0 = x * size;
     const int z0 = z * size;
     glm::vec3 lo;
     glm::vec3 hi;
-    box(x0, z0, size, heights, lo, hi);
+    box(x0, z0, size, lv.lodBounds[index], lo, hi);
     const float dSq = distanceSq(lo, hi, ctx.eye);
+    box(x0, z0, size, heights, lo, hi); // the true extent, for culling
     if (dSq > ctx.rangeSq[std::size_t(level)]) {
         return false; // the parent draws this area at its own level
     }
@@ -259,9 +381,10 @@ bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentI
 }
 
 void LodQuadtree::select(const glm::mat4& viewProjection, const glm::vec3& eye,
-                         const LodSettings& settings, LodSelection& out) const {
+                         const LodSettings& settings, LodSelection& out,
+                         const LodScreen& screen) const {
     out.clear();
-    ranges(settings, out.levelRange, out.levelMorph);
+    ranges(settings, out.levelRange, out.levelMorph, screen);
     Context ctx{.frustum = Frustum(viewProjection),
                 .eye = eye,
                 .cull = settings.frustumCull,
@@ -269,8 +392,11 @@ void LodQuadtree::select(const glm::mat4& viewProjection, const glm::vec3& eye,
                 .out = &out};
     for (int l = 0; l < levels(); ++l) {
         const float r = out.levelRange[std::size_t(l)];
-        ctx.rangeSq[std::size_t(l)] =
-            l == levels() - 1 ? std::numeric_limits<float>::infinity() : r * r;
+        // A range of 0 (below an orthographic view's uniform level) is never split into, not
+        // even by an eye inside the node's box.
+        ctx.rangeSq[std::size_t(l)] = l == levels() - 1 ? std::numeric_limits<float>::infinity()
+                                      : r > 0.0f        ? r * r
+                                                        : -1.0f;
     }
     selectNode(ctx, levels() - 1, 0, 0, false);
 }

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <optional>
 
 namespace terrain {
@@ -28,11 +29,15 @@ WeatherDesc weatherFor(const SceneDesc& d) {
 struct Scene::Impl {
     GlContext& context;
     SceneDesc desc;
+    // The heightfield loads (or is generated) on a worker thread while this thread builds the
+    // GL passes below and compiles their shaders: for a large field the two take about as long,
+    // so the first frame comes up to twice as soon. The terrain waits for it.
+    std::future<Heightfield> field;
     Skybox skybox;
-    Terrain terrain;
     Water water;
     ReflectionPass reflection;
     ShadowPass shadow;
+    Terrain terrain;
     WeatherSystem weather;
     detail::LightMarker marker;
     double time = 0.0;
@@ -44,11 +49,14 @@ struct Scene::Impl {
     Impl(GlContext& c, const SceneDesc& d)
         : context(c)
         , desc(d)
+        , field(std::async(
+              std::launch::async,
+              [terrainDesc = d.terrain] { return Terrain::loadHeightfield(terrainDesc); }))
         , skybox(c, d.skybox, d.light.toLight())
-        , terrain(c, d.terrain)
         , water(c, d.water)
         , reflection(c, d.reflection)
         , shadow(c, d.shadow)
+        , terrain(c, field.get(), d.terrain)
         , weather(c, weatherFor(d), d.camera.position,
                   [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
         , marker(d.light) {}
@@ -124,7 +132,7 @@ void Scene::render(const Camera& camera) {
     mainView.viewport = size;
 
     if (s.desc.shadow.enabled) {
-        t.shadowRendered = s.shadow.update(s.terrain, s.desc.light, camera.position());
+        t.shadowRendered = s.shadow.update(s.terrain, s.desc.light);
     }
     mark(&t.shadow, start);
     if (s.desc.reflection.enabled) {

@@ -98,14 +98,15 @@ ShadowPass::ShadowPass(GlContext& context, const ShadowDesc& desc)
 
 ShadowPass::~ShadowPass() = default;
 
-bool ShadowPass::update(Terrain& terrain, const LightDesc& light, const glm::vec3& lodEye) {
+bool ShadowPass::update(Terrain& terrain, const LightDesc& light) {
     Impl& s = *m_impl;
     const glm::vec3 toLight = light.toLight();
     const std::uint64_t lightKey = bitsOf(toLight);
     if (!s.valid || lightKey != s.lastLight || &terrain != s.lastTerrain) {
         s.light = fitLightToTerrain(terrain.heightfield(), toLight);
     }
-    const std::uint64_t selection = terrain.selectForDepth(s.light, lodEye);
+    s.light.viewport = {s.desc.resolution, s.desc.resolution};
+    const std::uint64_t selection = terrain.selectForDepth(s.light);
     if (s.valid && lightKey == s.lastLight && selection == s.lastSelection &&
         &terrain == s.lastTerrain && terrain.contentVersion() == s.lastContent) {
         return false;

@@ -97,19 +97,20 @@ std::uint64_t signatureOf(const LodSelection& selection) {
     return hash;
 }
 
-Heightfield loadField(const TerrainDesc& desc) {
+} // namespace
+
+Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
     desc.validate();
     return desc.heightmap.empty() ? generateIsland(desc.island)
                                   : Heightfield::load(desc.heightmap, desc.heightfield);
 }
-
-} // namespace
 
 struct Terrain::Impl {
     TerrainDesc desc;
     Heightfield field;
     std::optional<LodQuadtree> tree;
     gl::Texture heights;
+    gl::Texture lodHeights; // the LOD distance reference, LodQuadtree::lodGrid()
     gl::Texture colour;
     gl::Texture detail;
     gl::Program program;
@@ -153,7 +154,12 @@ struct Terrain::Impl {
         p.set("uFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
         p.set("uScale", field.horizontalScale());
         p.set("uLodEye", lodEye);
+        p.set("uLodHeights", 4);
+        p.set("uLodSpacing", float(tree->lodSpacing()));
+        p.set("uLodVerticalWeight", LodQuadtree::kLodVerticalWeight);
+        p.set("uLodLast", glm::vec2(float(tree->lodGridX() - 2), float(tree->lodGridZ() - 2)));
         heights.bind(3);
+        lodHeights.bind(4);
     }
 
     void drawPatches(std::size_t fullCount) const {
@@ -187,9 +193,21 @@ struct Terrain::Impl {
                         std::to_string(maxSize));
         }
         tree.emplace(field, desc.lodTree);
-        Image heightImage(field.width(), field.height(), 1, PixelType::F32);
-        std::copy(field.heights().begin(), field.heights().end(), heightImage.f32().begin());
-        heights = gl::Texture::create2D(heightImage, {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+        // Straight from the field's samples: a copy into an Image first would cost a second
+        // 268 MB at 8193^2.
+        heights =
+            gl::Texture::createStorage2D(field.width(), field.height(), GL_R32F, GL_RED, GL_FLOAT);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, field.width(), field.height(), GL_RED, GL_FLOAT,
+                        field.heights().data());
+        lodHeights = gl::Texture::createStorage2D(tree->lodGridX(), tree->lodGridZ(), GL_R32F,
+                                                  GL_RED, GL_FLOAT,
+                                                  {.mipmaps = false,
+                                                   .wrap = GL_CLAMP_TO_EDGE,
+                                                   .minFilter = GL_NEAREST,
+                                                   .magFilter = GL_NEAREST});
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tree->lodGridX(), tree->lodGridZ(), GL_RED,
+                        GL_FLOAT, tree->lodGrid().data());
         if (!desc.colourTexture.empty()) {
             // Raw, not sRGB: the shader combines it with the detail texture on the encoded values,
             // as the reference did, and decodes once.
@@ -208,7 +226,7 @@ struct Terrain::Impl {
 };
 
 Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
-    : Terrain(context, loadField(desc), desc) {}
+    : Terrain(context, loadHeightfield(desc), desc) {}
 
 Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
     : m_impl(std::make_unique<Impl>()) {
@@ -226,7 +244,8 @@ Terrain::~Terrain() = default;
 void Terrain::draw(const FrameInputs& frame) {
     Impl& s = *m_impl;
     const TerrainDesc& d = s.desc;
-    s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection);
+    s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection,
+                   LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
     std::uint64_t hash = 1469598103934665603ULL;
     for (const LodPatch& p : s.selection.patches) {
         hash = (hash ^ std::uint64_t(std::uint32_t(p.origin.x) * 73856093U ^
@@ -266,12 +285,14 @@ void Terrain::draw(const FrameInputs& frame) {
     glDisable(GL_CULL_FACE);
 }
 
-std::uint64_t Terrain::selectForDepth(const RenderView& view, const glm::vec3& lodEye) {
+std::uint64_t Terrain::selectForDepth(const RenderView& view) {
     Impl& s = *m_impl;
-    // Distances from the main camera keep the shadow caster the same mesh the viewer sees;
-    // the light's frustum culls.
-    s.tree->select(view.viewProjection(), lodEye, s.desc.lod, s.depthSelection);
-    s.depthEye = lodEye;
+    LodSettings casters = s.desc.lod;
+    casters.finestRange = 0.0f; // the map's texels decide, not a world distance
+    casters.vertexSpacingPixels = kShadowCasterTexels;
+    s.tree->select(view.viewProjection(), view.eye, casters, s.depthSelection,
+                   LodScreen::fromProjection(view.projection, view.viewport.height));
+    s.depthEye = view.eye;
     return signatureOf(s.depthSelection);
 }
 
