@@ -11,6 +11,7 @@ option(TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(TERRAIN_BUILD_APPS "Build terrain-demo and terrain-export" ${PROJECT_IS_TOP_LEVEL})
 option(TERRAIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TERRAIN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/fuzzing.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TerrainWarnings)
@@ -18,6 +19,10 @@ include(TerrainDependencies)
 
 include(TerrainSanitizers)
 
+# Before the libraries: fuzzing instruments every target of the build.
+if(TERRAIN_FUZZ)
+    include(TerrainFuzz)
+endif()
 add_subdirectory(libterrain)
 if(TERRAIN_BUILD_APPS)
     add_subdirectory(demo)
