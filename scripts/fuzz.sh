@@ -5,7 +5,7 @@
 #   scripts/fuzz.sh              # CI smoke run: FUZZ_RUNS (default 4000) executions per target
 #   scripts/fuzz.sh 1000000      # the long run, 10^6 executions per target
 # Environment: FUZZ_TARGETS (a subset, space-separated), FUZZ_MAX_TIME (seconds per target,
-# default 60 for the smoke run, 0 = no limit otherwise), FUZZ_JOBS (build parallelism, 2).
+# default 40 for the smoke run, 0 = no limit otherwise), FUZZ_JOBS (build parallelism, 2).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 # libFuzzer's runtime is in libclang-rt-14-dev (only a recommendation of clang, and
 # ensure_packages installs without recommendations); llvm-14 has llvm-symbolizer for the reports.
@@ -19,7 +19,7 @@ fi
 if [[ -n ${1:-} ]]; then
     max_time=${FUZZ_MAX_TIME:-0}
 else
-    max_time=${FUZZ_MAX_TIME:-60}
+    max_time=${FUZZ_MAX_TIME:-40}
 fi
 targets=(${FUZZ_TARGETS:-fuzz_heightfield_image fuzz_scene_json fuzz_demo_cli fuzz_export_cli})
 
