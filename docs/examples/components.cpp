@@ -46,8 +46,8 @@ int main() {
                    "procedural sky; the water grid is grid^2 quads");
 
     // [passes]
-    const bool rendered = shadow.update(terrain, light, camera.position()); // true: first time
-    const bool again = shadow.update(terrain, light, camera.position());    // false: unchanged
+    const bool rendered = shadow.update(terrain, light); // true: the first time
+    const bool again = shadow.update(terrain, light);    // false: nothing changed
 
     // The reflection calls back once with the mirrored view and the water-level clip plane.
     reflection.render(camera, water.desc().level, context->framebufferSize(),

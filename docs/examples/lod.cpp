@@ -10,6 +10,7 @@
 #include <terrain/LodPatch.hpp>
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/LodQuadtreeDesc.hpp>
+#include <terrain/LodScreen.hpp>
 #include <terrain/LodSelection.hpp>
 #include <terrain/LodSettings.hpp>
 
@@ -38,6 +39,24 @@ int main() {
                    "one range per level");
     std::printf("%zu patches, %zu culled, %zu triangles\n", selection.patches.size(),
                 selection.culled.size(), selection.triangleCount());
+
+    // [lod-screen]
+    // Screen-space ranges: given how the view maps lengths to pixels, level 0 reaches as far as
+    // full-resolution vertices stay settings.vertexSpacingPixels (6) apart on a 600-pixel target.
+    const terrain::LodScreen screen =
+        terrain::LodScreen::fromProjection(camera.projectionMatrix(4.0f / 3.0f), 600);
+    terrain::LodSelection onScreen;
+    tree.select(viewProjection, camera.position(), {}, onScreen, screen);
+    // A target twice as tall is refined twice as far.
+    terrain::LodSelection onLargeScreen;
+    tree.select(viewProjection, camera.position(), {}, onLargeScreen,
+                terrain::LodScreen::fromProjection(camera.projectionMatrix(4.0f / 3.0f), 1200));
+    // [lod-screen]
+    example::check(screen.pixelsPerUnit > 0.0f && !screen.orthographic,
+                   "a perspective projection gives pixels per unit at distance 1");
+    example::check(onLargeScreen.levelRange[0] > onScreen.levelRange[0] &&
+                       onLargeScreen.triangleCount() >= onScreen.triangleCount(),
+                   "a taller target refines farther");
 
     // [lod-morph]
     // What the terrain vertex shader computes, on the CPU: vertex (a, b) of a patch.
