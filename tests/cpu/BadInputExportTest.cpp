@@ -36,6 +36,21 @@ TEST(BadInput, ExportToAMissingFolder) {
     EXPECT_TRUE(snapshot(dir.path()).empty());
 }
 
+TEST(BadInput, ExportToUnwritableFolder) {
+    const ScratchDir dir;
+    const fs::path folder = unwritableFolder(dir);
+    const TerrainMesh mesh = smallIsland();
+    for (const char* name : {"terrain-bad-input.glb", "terrain-bad-input.gltf"}) {
+        // A .gltf names the first of its files that cannot be created (the .bin next to it).
+        expectErrorNaming([&] { exportGltf(folder / name, mesh); },
+                          {(folder / "terrain-bad-input.").string()});
+        EXPECT_FALSE(fs::exists(folder / name));
+    }
+    if (folder != "/proc") {
+        EXPECT_TRUE(snapshot(folder).empty());
+    }
+}
+
 TEST(BadInput, ExportToAFullDisk) {
     const ScratchDir dir;
     const TerrainMesh mesh = smallIsland();

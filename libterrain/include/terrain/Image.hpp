@@ -35,6 +35,9 @@ public:
     // The file is written to a temporary name in the same folder and renamed at the end, so a
     // failure never leaves a partial file or destroys an existing one.
     void save(const std::filesystem::path& path) const;
+    // Encodes into memory in a format named as for loadFromMemory ("png", ".exr"), e.g. to
+    // embed in another file. Formats whose writer writes files only throw Error.
+    std::vector<std::byte> encode(std::string_view format) const;
 
     int width() const { return m_width; }
     int height() const { return m_height; }

@@ -277,6 +277,37 @@ void Image::save(const std::filesystem::path& path) const {
     file.commit();
 }
 
+std::vector<std::byte> Image::encode(std::string_view format) const {
+    const std::string extension = std::string(format).find('.') == std::string::npos
+                                      ? "." + std::string(format)
+                                      : std::filesystem::path(format).extension().string();
+    const std::string name = std::string(format) + " encoding in memory";
+    if (empty()) {
+        throw Error("image (" + name + "): cannot encode an empty image");
+    }
+    auto output = OIIO::ImageOutput::create("memory" + extension);
+    if (!output) {
+        throw Error("image (" + name + "): no writer for '" + std::string(format) +
+                    "': " + describeOiioError(OIIO::geterror()));
+    }
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    if (output->supports("ioproxy") == 0 || !output->set_ioproxy(&memory)) {
+        throw Error("image (" + name + "): the " + std::string(format) +
+                    " writer writes files only, not memory; use Image::save");
+    }
+    OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (!output->open("memory" + extension, spec) ||
+        !output->write_image(toOiio(m_type), m_data.data()) || !output->close()) {
+        throw Error("image (" + name +
+                    "): encoding failed: " + describeOiioError(output->geterror()));
+    }
+    std::vector<std::byte> out(encoded.size());
+    std::memcpy(out.data(), encoded.data(), encoded.size());
+    return out;
+}
+
 std::span<std::uint8_t> Image::u8() {
     if (m_type != PixelType::U8) {
         throw Error("Image::u8: image holds " + std::string(toString(m_type)) + " pixels");

@@ -242,8 +242,6 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         // Fails now, before any work, when the folder is missing or not writable.
         AtomicFile probe(path);
     }
-    const std::filesystem::path folder =
-        path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     const std::string stem = path.stem().string();
     const auto& progress = desc.progress;
     const TerrainDesc& terrainDesc = desc.scene.terrain;
@@ -280,13 +278,12 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         const Image baked = bakeTerrainColour(terrain, terrainDesc, width, height);
         if (desc.textures) {
             options.uv = {.baked = true, .textureWidth = width, .textureHeight = height};
-            images.push_back({stem + "-terrain", detail::encodePng(baked, folder)});
+            images.push_back({stem + "-terrain", detail::encodePng(baked)});
         } else {
             terrainFactor = detail::averageLinearColour(baked);
         }
     } else if (desc.textures) {
-        images.push_back(
-            {stem + "-terrain", detail::encodeImageFile(terrainDesc.colourTexture, folder)});
+        images.push_back({stem + "-terrain", detail::encodeImageFile(terrainDesc.colourTexture)});
     } else {
         terrainFactor = detail::averageLinearColour(Image::load(terrainDesc.colourTexture));
     }
@@ -439,8 +436,8 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
             texture = 1;
             images.push_back(
                 {stem + "-water", waterDesc.texture.empty()
-                                      ? detail::encodePng(detail::rippleTexture(128, 7), folder)
-                                      : detail::encodeImageFile(waterDesc.texture, folder)});
+                                      ? detail::encodePng(detail::rippleTexture(128, 7))
+                                      : detail::encodeImageFile(waterDesc.texture)});
         } else {
             factor *= detail::averageLinearColour(waterDesc.texture.empty()
                                                       ? detail::rippleTexture(128, 7)

@@ -2,10 +2,9 @@
 
 #include <terrain/Error.hpp>
 
-#include "core/AtomicFile.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -35,24 +34,22 @@ glm::vec3 mix(const glm::vec3& a, const glm::vec3& b, float t) {
 
 } // namespace
 
-EncodedImage encodePng(const Image& image, const std::filesystem::path& scratchFolder) {
+EncodedImage encodePng(const Image& image) {
     const Image* source = &image;
     Image converted;
     if (image.pixelType() != PixelType::U8) {
         converted = image.converted(PixelType::U8);
         source = &converted;
     }
-    // Image writes through OpenImageIO, which wants a file; the scratch file never outlives this.
-    AtomicFile scratch(scratchFolder / "terrain-export-image.png");
-    source->save(scratch.temporaryPath());
-    EncodedImage out{readFile(scratch.temporaryPath()), "image/png", ".png"};
-    std::error_code ec;
-    std::filesystem::remove(scratch.temporaryPath(), ec);
-    return out;
+    // In memory: no scratch file, so nothing to clean up and no error naming a file the user
+    // never asked for.
+    const std::vector<std::byte> png = source->encode("png");
+    std::vector<std::uint8_t> bytes(png.size());
+    std::memcpy(bytes.data(), png.data(), png.size());
+    return {std::move(bytes), "image/png", ".png"};
 }
 
-EncodedImage encodeImageFile(const std::filesystem::path& source,
-                             const std::filesystem::path& scratchFolder) {
+EncodedImage encodeImageFile(const std::filesystem::path& source) {
     std::vector<std::uint8_t> bytes = readFile(source);
     if (startsWith(bytes, {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a})) {
         return {std::move(bytes), "image/png", ".png"};
@@ -60,7 +57,7 @@ EncodedImage encodeImageFile(const std::filesystem::path& source,
     if (startsWith(bytes, {0xff, 0xd8, 0xff})) {
         return {std::move(bytes), "image/jpeg", ".jpg"};
     }
-    return encodePng(Image::load(source), scratchFolder);
+    return encodePng(Image::load(source));
 }
 
 float srgbToLinear(float v) {

@@ -22,11 +22,9 @@ struct EncodedImage {
 };
 
 // A PNG or JPEG file as it is; any other image (BMP, TIFF, ...) re-encoded as 8-bit PNG.
-// `scratchFolder` takes the short-lived temporary file of the encoder.
-EncodedImage encodeImageFile(const std::filesystem::path& source,
-                             const std::filesystem::path& scratchFolder);
-// An image encoded as 8-bit PNG (converted from 16-bit or float when needed).
-EncodedImage encodePng(const Image& image, const std::filesystem::path& scratchFolder);
+EncodedImage encodeImageFile(const std::filesystem::path& source);
+// An image encoded in memory as 8-bit PNG (converted from 16-bit or float when needed).
+EncodedImage encodePng(const Image& image);
 
 // Mean colour of an sRGB image, in linear RGB (what a flat baseColorFactor should be).
 glm::vec3 averageLinearColour(const Image& image);
