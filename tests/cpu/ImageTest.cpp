@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -162,6 +163,28 @@ TEST_F(ImageTest, SaveIsAtomic) {
 TEST_F(ImageTest, InvalidConstructionIsAnError) {
     EXPECT_THROW(Image(-1, 2, 1, PixelType::U8), Error);
     EXPECT_THROW(Image(2, 2, 5, PixelType::U8), Error);
+}
+
+} // namespace
+} // namespace terrain
+
+namespace terrain {
+namespace {
+
+TEST(ImageEncodeTest, PngInMemoryRoundTripsThroughLoadFromMemory) {
+    Image image(5, 3, 2, PixelType::U16);
+    auto px = image.u16();
+    for (std::size_t i = 0; i < px.size(); ++i) {
+        px[i] = std::uint16_t(i * 4099);
+    }
+    const std::vector<std::byte> png = image.encode("png");
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(png[1], std::byte{'P'});
+    const Image back = Image::loadFromMemory(png, "png");
+    ASSERT_EQ(back.pixelType(), PixelType::U16);
+    EXPECT_TRUE(std::equal(back.u16().begin(), back.u16().end(), px.begin(), px.end()));
+    EXPECT_THROW(image.encode("no-such-format"), Error);
+    EXPECT_THROW(Image().encode("png"), Error);
 }
 
 } // namespace
