@@ -46,5 +46,19 @@ TEST(FuzzRegressionSceneDesc, NonUtf8SetValueThrowsErrorNamingTheKey) {
     EXPECT_EQ(desc, SceneDesc{}); // nothing was changed by the refused values
 }
 
+// fuzz_scene_json crash-number-overflow.json, fuzz_demo_cli crash-set-number-overflow.txt: a
+// number beyond a double makes nlohmann throw out_of_range, which is not a parse_error.
+TEST(FuzzRegressionSceneDesc, NumberBeyondADoubleThrowsError) {
+    EXPECT_NE(errorOf([] {
+                  (void)SceneDesc::fromJson(R"({"camera": {"yaw": 1e999}})", "x.json");
+              }).find("x.json: invalid JSON"),
+              std::string::npos);
+    SceneDesc desc;
+    EXPECT_NE(errorOf([&] { desc.set("water.grid", "6e06660"); }).find("water.grid"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { desc.set("camera.yaw", "-1E1111111"); }).find("camera.yaw"),
+              std::string::npos);
+}
+
 } // namespace
 } // namespace terrain

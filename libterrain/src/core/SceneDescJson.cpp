@@ -326,6 +326,9 @@ json parse(std::string_view text, const std::string& source) {
     } catch (const json::parse_error& e) {
         // nlohmann's message ends in the byte offset; that names the place well enough.
         throw Error(source + ": invalid JSON: " + e.what());
+    } catch (const json::out_of_range& e) {
+        // A number beyond a double (1e999) is out_of_range, not a parse_error.
+        throw Error(source + ": invalid JSON: " + e.what());
     }
 }
 
@@ -427,6 +430,8 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
         parsed = json::parse(value.begin(), value.end());
     } catch (const json::parse_error&) {
         parsed = std::string(value); // a bare word is a string (a file path, say)
+    } catch (const json::out_of_range&) {
+        parsed = std::string(value); // 1e999: too big for a number, so the key's check refuses it
     }
     if (firstNonUtf8(parsed, "")) {
         throw Error("--set " + std::string(keyPath) + ": the value is not UTF-8 text");
