@@ -14,12 +14,27 @@ cd "$ROOT"
 supp=$ROOT/tests/sanitizers
 # halt_on_error: the first report ends the program with a failure (the build also has
 # -fno-sanitize-recover=all). detect_leaks: LeakSanitizer at exit, with our suppressions.
-# fast_unwind_on_malloc=0: the frame-pointer unwinder stops at the first Debian library frame
-# (they are built without frame pointers), and a leak's stack then ends in libstdc++, before
-# the library function a suppression names; the slower DWARF unwinder gives the whole stack.
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:fast_unwind_on_malloc=0:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1
+asan=detect_leaks=1:halt_on_error=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Both headless back-ends must run here: a missing one is a failure, not a skip.
 export TERRAIN_REQUIRE_BACKENDS=${TERRAIN_REQUIRE_BACKENDS:-1}
-ctest --preset asan --parallel 2 --exclude-regex '^install-consume$' "$@"
+
+# Tests without GL. fast_unwind_on_malloc=0: the frame-pointer unwinder stops at the first Debian
+# library frame (built without frame pointers), so a leak's stack would end in libstdc++ before
+# the OpenImageIO function lsan.supp names. Not for GL: with llvmpipe the slow unwinder, called
+# from malloc while libgcc's unwinder registers LLVM's JIT frames, deadlocks on libgcc's lock.
+status=0
+ASAN_OPTIONS=$asan:fast_unwind_on_malloc=0 \
+    ctest --preset asan --parallel 2 --label-regex '^(cpu|gltf)$' "$@" || status=1
+
+# GL tests. Mesa's DRI driver and EGL vendor library are dlopen()ed and dlclose()d at exit, before
+# LeakSanitizer runs: blocks still referenced from their globals then look leaked, with frames
+# in no loaded module. Preloading them (after the ASan runtime, which must come first) keeps them
+# loaded to the end, and those reports vanish. OSMesa's own leak is suppressed in lsan.supp.
+dri=$(pkg-config --variable=dridriverdir dri 2>/dev/null || true)
+dri=${dri:-/usr/lib/x86_64-linux-gnu/dri}
+preload="$(${CXX:-c++} -print-file-name=libasan.so) $dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; exit}')"
+ASAN_OPTIONS=$asan LD_PRELOAD=$preload \
+    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install)$' "$@" || status=1
+exit $status
