@@ -30,11 +30,15 @@ ASAN_OPTIONS=$asan:fast_unwind_on_malloc=0 \
 
 # GL tests. Mesa's DRI driver and EGL vendor library are dlopen()ed and dlclose()d at exit, before
 # LeakSanitizer runs: blocks still referenced from their globals then look leaked, with frames
-# in no loaded module. Preloading them (after the ASan runtime, which must come first) keeps them
-# loaded to the end, and those reports vanish. OSMesa's own leak is suppressed in lsan.supp.
+# in no loaded module. Preloading them keeps them loaded to the end, and those reports vanish.
+# verify_asan_link_order=0: the preloads now come before the ASan runtime in the library list,
+# which is harmless here (the executable's own libasan still precedes libc in symbol lookup, and
+# ASan starts from the executable's preinit_array, before any library constructor); preloading
+# libasan too would put it into python3, Xvfb and the shells of the CLI tests, and LeakSanitizer
+# would fail them on their own leaks. OSMesa's leak is suppressed in lsan.supp.
 dri=$(pkg-config --variable=dridriverdir dri 2>/dev/null || true)
 dri=${dri:-/usr/lib/x86_64-linux-gnu/dri}
-preload="$(${CXX:-c++} -print-file-name=libasan.so) $dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; exit}')"
-ASAN_OPTIONS=$asan LD_PRELOAD=$preload \
+preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; exit}')"
+ASAN_OPTIONS=$asan:verify_asan_link_order=0 LD_PRELOAD=$preload \
     ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install)$' "$@" || status=1
 exit $status
