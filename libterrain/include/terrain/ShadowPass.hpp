@@ -33,9 +33,6 @@ public:
     // Brings the map up to date for `light` and `terrain`; renders only when something changed.
     // Returns true when it rendered. Never throws.
     bool update(Terrain& terrain, const LightDesc& light);
-    bool update(Terrain& terrain, const LightDesc& light, const glm::vec3& /*unused*/) {
-        return update(terrain, light);
-    }
     // Forces the next update to render.
     void invalidate();
 
