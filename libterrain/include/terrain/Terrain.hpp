@@ -41,7 +41,7 @@ public:
     // keeps a cached shadow map valid.
     std::uint64_t selectForDepth(const RenderView& view);
     void drawDepth(const RenderView& view);
-    static constexpr float kShadowCasterTexels = 4.0f;
+    static constexpr float kShadowCasterTexels = 8.0f;
     // A number that changes whenever the heightfield or its upload changes.
     std::uint64_t contentVersion() const;
 
