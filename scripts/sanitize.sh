@@ -3,7 +3,9 @@
 # errors) and runs the whole test suite under it: CPU tests, GL tests on both headless back-ends
 # (EGL and OSMesa), window tests under Xvfb, terrain-demo's CLI tests, the glTF-Validator run.
 # install-consume is left out: it rebuilds a consumer program, without the sanitizer runtime,
-# against the installed library, so it tests packaging, and the ci preset already runs it.
+# against the installed library, so it tests packaging, and the ci preset already runs it. The
+# soak test (10000 frames) is left out too: it runs without sanitizers in .ci/run, and under
+# them it would take most of CI's time for what the GL tests already cover.
 # Any sanitizer report fails its test. Suppressions, each explained, are in tests/sanitizers/.
 # Extra arguments go to ctest (e.g. scripts/sanitize.sh -L cpu).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -40,5 +42,5 @@ dri=$(pkg-config --variable=dridriverdir dri 2>/dev/null || true)
 dri=${dri:-/usr/lib/x86_64-linux-gnu/dri}
 preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; exit}')"
 ASAN_OPTIONS=$asan:verify_asan_link_order=0 LD_PRELOAD=$preload \
-    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install)$' "$@" || status=1
+    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak)$' "$@" || status=1
 exit $status
