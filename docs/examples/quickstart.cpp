@@ -4,10 +4,6 @@
 // [quickstart]
 #include <terrain/terrain.hpp>
 
-// The scene headers are not part of terrain.hpp.
-#include <terrain/Scene.hpp>
-#include <terrain/SceneDesc.hpp>
-
 int main() {
     auto context =
         terrain::createHeadlessContext({.width = 800, .height = 600}); // EGL, else OSMesa
