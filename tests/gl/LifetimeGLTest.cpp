@@ -7,6 +7,9 @@
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/Scene.hpp>
 
+#include <malloc.h>
+
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -102,8 +105,11 @@ TEST_F(LifetimeGLTest, TwoScenesOnTwoContextsRenderAsIfAlone) {
     EXPECT_GT(compareImages(stormySmall, calmAlone, 0).meanDifference, 1.0);
 }
 
-// Resident set size of this process in bytes, from /proc/self/statm (pages).
+// Resident set size of this process in bytes, from /proc/self/statm (pages), after handing free
+// heap pages back to the system: what is counted is memory still allocated, not how the
+// allocator's free lists happen to be fragmented by the driver's per-frame buffers.
 long long residentBytes() {
+    malloc_trim(0);
     std::ifstream statm("/proc/self/statm");
     long long size = 0;
     long long resident = 0;
@@ -133,6 +139,8 @@ TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
     context->finish();
     const long long growth = residentBytes() - rssAfterWarmUp;
     RecordProperty("rss_growth_bytes", std::to_string(growth));
+    std::printf("resident memory: %lld bytes after warm-up, %+lld after %d frames\n",
+                rssAfterWarmUp, growth, kFrames);
     EXPECT_LE(growth, 1 << 20) << "resident memory grew by " << growth << " bytes over " << kFrames
                                << " frames";
     EXPECT_EQ(liveGlObjectCount(), objectsAfterWarmUp);
