@@ -136,6 +136,10 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
     if (bytes.empty()) {
         throw Error("image '" + name + "': no bytes (0 bytes)");
     }
+    if (const std::string problem = detail::pngStructureProblem(bytes); !problem.empty()) {
+        throw Error("image '" + name +
+                    "': pixel data cannot be read (truncated or corrupt?): " + problem);
+    }
     // OpenImageIO picks a reader by extension and cannot sniff bytes in memory, so the format is
     // named. The extension alone is passed: given a file name, create() would look for the file.
     std::string extension = std::filesystem::path(format).extension().string();

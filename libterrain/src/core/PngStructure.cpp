@@ -7,23 +7,24 @@
 
 namespace terrain::detail {
 
-std::string pngStructureProblem(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
+namespace {
+
+// The chunk walk over any source of `size` bytes; read(at, out, n) copies n bytes from offset at.
+template <typename Read>
+std::string walkChunks(std::uint64_t size, const Read& read) {
     constexpr std::array<char, 8> kSignature = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
     std::array<char, 8> signature{};
-    if (!in.read(signature.data(), signature.size()) || signature != kSignature) {
+    if (size < signature.size() || !read(0, signature.data(), signature.size()) ||
+        signature != kSignature) {
         return "";
     }
-    in.seekg(0, std::ios::end);
-    const auto size = std::uint64_t(in.tellg());
     std::uint64_t at = signature.size();
     while (true) {
         if (at + 8 > size) {
             return "file ends at byte " + std::to_string(size) + " before the IEND chunk";
         }
         std::array<unsigned char, 8> header{};
-        in.seekg(std::streamoff(at));
-        in.read(reinterpret_cast<char*>(header.data()), header.size());
+        read(at, reinterpret_cast<char*>(header.data()), header.size());
         const std::uint64_t length = (std::uint64_t(header[0]) << 24) |
                                      (std::uint64_t(header[1]) << 16) |
                                      (std::uint64_t(header[2]) << 8) | std::uint64_t(header[3]);
@@ -39,6 +40,27 @@ std::string pngStructureProblem(const std::filesystem::path& path) {
         }
         at += 12 + length;
     }
+}
+
+} // namespace
+
+std::string pngStructureProblem(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) {
+        return "";
+    }
+    const auto size = std::uint64_t(in.tellg());
+    return walkChunks(size, [&in](std::uint64_t at, char* out, std::size_t n) {
+        in.seekg(std::streamoff(at));
+        return bool(in.read(out, std::streamsize(n)));
+    });
+}
+
+std::string pngStructureProblem(std::span<const std::byte> bytes) {
+    return walkChunks(bytes.size(), [bytes](std::uint64_t at, char* out, std::size_t n) {
+        std::memcpy(out, bytes.data() + at, n);
+        return true;
+    });
 }
 
 } // namespace terrain::detail

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <span>
 #include <string>
 
 namespace terrain::detail {
@@ -10,5 +12,7 @@ namespace terrain::detail {
 // a PNG. libpng prints its errors to stderr itself before OpenImageIO sees them, so a truncated
 // PNG is found here and never handed to it; the tools keep their one-line messages.
 std::string pngStructureProblem(const std::filesystem::path& path);
+// The same for a PNG held in memory (Image::loadFromMemory).
+std::string pngStructureProblem(std::span<const std::byte> bytes);
 
 } // namespace terrain::detail
