@@ -5,5 +5,5 @@
 uniform mat4 uViewProjection;
 
 void main() {
-    gl_Position = uViewProjection * vec4(patchPosition(), 1.0);
+    gl_Position = uViewProjection * vec4(patchVertex().world, 1.0);
 }

@@ -35,26 +35,6 @@ struct PatchVertex {
     float level;
 };
 
-// World position only, for depth passes. Shadow casters are one uniform level that never morphs
-// (Terrain::selectForDepth), so the usual case is a single exact texel fetch: llvmpipe shades
-// vertices on one thread, and the full vertex (LOD height, bilinear height, four normal taps) made
-// the first shadow map of a 4097^2 field cost a third of a second.
-vec3 patchPosition() {
-    vec2 grid = aPatch.xy + aLocal * aPatch.z;
-    if (aMorph.y > aMorph.x) {
-        vec2 g0 = clamp(grid, vec2(0.0), uFieldMax);
-        vec3 offset = vec3(g0.x * uScale, lodHeight(g0), g0.y * uScale) - uLodEye;
-        offset.y *= uLodVerticalWeight;
-        float k = clamp((length(offset) - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0);
-        grid -= fract(grid / (2.0 * aPatch.z)) * (2.0 * aPatch.z) * k;
-    }
-    vec2 mc = clamp(grid, vec2(0.0), uFieldMax);
-    // Unmorphed vertices sit on samples: texelFetch is exact and skips filtering.
-    float h = aMorph.y > aMorph.x ? texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r
-                                  : texelFetch(uHeights, ivec2(mc), 0).r;
-    return vec3(mc.x * uScale, h, mc.y * uScale);
-}
-
 PatchVertex patchVertex() {
     vec2 origin = aPatch.xy;
     float step = aPatch.z;

@@ -92,9 +92,9 @@ TEST_F(LifetimeGLTest, TwoScenesOnTwoContextsRenderAsIfAlone) {
         stormyTogether = renderFrames(*second, b, cameraB, 1);
     }
     ASSERT_EQ(stormyTogether.width(), 80);
-    const Tolerance exact{.maxDifference = 0, .meanDifference = 0.0, .outlierFraction = 0.0};
-    const ImageDifference dA = compareImages(calmTogether, calmAlone, exact.maxDifference);
-    const ImageDifference dB = compareImages(stormyTogether, stormyAlone, exact.maxDifference);
+    // Exactly equal: the same driver renders the same frame bit for bit.
+    const ImageDifference dA = compareImages(calmTogether, calmAlone, 0);
+    const ImageDifference dB = compareImages(stormyTogether, stormyAlone, 0);
     EXPECT_EQ(dA.maxDifference, 0) << writeTestOutput(calmTogether, "two_scenes_calm.png");
     EXPECT_EQ(dB.maxDifference, 0) << writeTestOutput(stormyTogether, "two_scenes_stormy.png");
     // The two descs must give different pictures, or the comparison above proves nothing.

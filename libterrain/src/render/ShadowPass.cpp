@@ -104,8 +104,8 @@ bool ShadowPass::update(Terrain& terrain, const LightDesc& light) {
     const std::uint64_t lightKey = bitsOf(toLight);
     if (!s.valid || lightKey != s.lastLight || &terrain != s.lastTerrain) {
         s.light = fitLightToTerrain(terrain.heightfield(), toLight);
+        s.light.viewport = {s.desc.resolution, s.desc.resolution}; // the casters' screen
     }
-    s.light.viewport = {s.desc.resolution, s.desc.resolution};
     const std::uint64_t selection = terrain.selectForDepth(s.light);
     if (s.valid && lightKey == s.lastLight && selection == s.lastSelection &&
         &terrain == s.lastTerrain && terrain.contentVersion() == s.lastContent) {

@@ -97,6 +97,17 @@ std::uint64_t signatureOf(const LodSelection& selection) {
     return hash;
 }
 
+// A one-channel float texture straight from `data` (width * height floats, row 0 first), clamped
+// at the edges, without mipmaps.
+gl::Texture floatTexture(int width, int height, const float* data, GLenum filter) {
+    gl::Texture texture = gl::Texture::createStorage2D(
+        width, height, GL_R32F, GL_RED, GL_FLOAT,
+        {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE, .minFilter = filter, .magFilter = filter});
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RED, GL_FLOAT, data);
+    return texture;
+}
+
 } // namespace
 
 Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
@@ -195,19 +206,9 @@ struct Terrain::Impl {
         tree.emplace(field, desc.lodTree);
         // Straight from the field's samples: a copy into an Image first would cost a second
         // 268 MB at 8193^2.
-        heights =
-            gl::Texture::createStorage2D(field.width(), field.height(), GL_R32F, GL_RED, GL_FLOAT);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, field.width(), field.height(), GL_RED, GL_FLOAT,
-                        field.heights().data());
-        lodHeights = gl::Texture::createStorage2D(tree->lodGridX(), tree->lodGridZ(), GL_R32F,
-                                                  GL_RED, GL_FLOAT,
-                                                  {.mipmaps = false,
-                                                   .wrap = GL_CLAMP_TO_EDGE,
-                                                   .minFilter = GL_NEAREST,
-                                                   .magFilter = GL_NEAREST});
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, tree->lodGridX(), tree->lodGridZ(), GL_RED,
-                        GL_FLOAT, tree->lodGrid().data());
+        heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
+        lodHeights =
+            floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
         if (!desc.colourTexture.empty()) {
             // Raw, not sRGB: the shader combines it with the detail texture on the encoded values,
             // as the reference did, and decodes once.
@@ -246,14 +247,7 @@ void Terrain::draw(const FrameInputs& frame) {
     const TerrainDesc& d = s.desc;
     s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection,
                    LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
-    std::uint64_t hash = 1469598103934665603ULL;
-    for (const LodPatch& p : s.selection.patches) {
-        hash = (hash ^ std::uint64_t(std::uint32_t(p.origin.x) * 73856093U ^
-                                     std::uint32_t(p.origin.y) * 19349663U ^
-                                     std::uint32_t(p.level) * 83492791U ^ std::uint32_t(p.quads))) *
-               1099511628211ULL;
-    }
-    s.signature = hash;
+    s.signature = signatureOf(s.selection);
     const std::size_t fullCount = s.uploadPatches(s.selection);
     const gl::Program& p = s.program;
     p.use();
