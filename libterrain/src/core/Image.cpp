@@ -217,6 +217,26 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
 namespace {
 
 // Writes all of `bytes` to `path`, reporting the first failed write (EFBIG, ENOSPC, EIO...).
+// Opens `target` on `output` (a file, or the memory its ioproxy holds), writes the image's pixels
+// unpremultiplied and closes it. Returns "" when written, else what failed.
+std::string writePixels(OIIO::ImageOutput& output, const std::string& target, const Image& image) {
+    OIIO::ImageSpec spec(image.width(), image.height(), image.channels(),
+                         toOiio(image.pixelType()));
+    spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are not premultiplied
+    if (!output.open(target, spec)) {
+        return "cannot be written: " + describeOiioError(output.geterror());
+    }
+    if (!output.write_image(toOiio(image.pixelType()), image.bytes().data())) {
+        const std::string why = output.geterror();
+        output.close();
+        return "writing failed: " + describeOiioError(why);
+    }
+    if (!output.close()) {
+        return "writing failed: " + describeOiioError(output.geterror());
+    }
+    return "";
+}
+
 void writeAll(const std::filesystem::path& path, std::span<const unsigned char> bytes,
               const std::string& name) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
@@ -254,26 +274,15 @@ void Image::save(const std::filesystem::path& path) const {
                     "': no writer for this file extension: " + describeOiioError(OIIO::geterror()));
     }
     AtomicFile file(path);
-    OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
-    spec.attribute("oiio:UnassociatedAlpha", 1); // our pixels are not premultiplied
     // OpenImageIO's PNG writer does not notice failed writes (a full disk leaves a cut file and
     // reports success), so writers that can encode into memory do, and the bytes are written
     // here with every write checked. The others (TIFF, EXR) report failed writes themselves.
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput memory(encoded);
     const bool inMemory = output->supports("ioproxy") != 0 && output->set_ioproxy(&memory);
-    if (!output->open(file.temporaryPath().string(), spec)) {
-        throw Error("image '" + name +
-                    "': cannot be written: " + describeOiioError(output->geterror()));
-    }
-    if (!output->write_image(toOiio(m_type), m_data.data())) {
-        const std::string why = output->geterror();
-        output->close();
-        throw Error("image '" + name + "': writing failed: " + describeOiioError(why));
-    }
-    if (!output->close()) {
-        throw Error("image '" + name +
-                    "': writing failed: " + describeOiioError(output->geterror()));
+    if (const std::string why = writePixels(*output, file.temporaryPath().string(), *this);
+        !why.empty()) {
+        throw Error("image '" + name + "': " + why);
     }
     if (inMemory) {
         writeAll(file.temporaryPath(), encoded, name);
@@ -300,12 +309,8 @@ std::vector<std::byte> Image::encode(std::string_view format) const {
         throw Error("image (" + name + "): the " + std::string(format) +
                     " writer writes files only, not memory; use Image::save");
     }
-    OIIO::ImageSpec spec(m_width, m_height, m_channels, toOiio(m_type));
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!output->open("memory" + extension, spec) ||
-        !output->write_image(toOiio(m_type), m_data.data()) || !output->close()) {
-        throw Error("image (" + name +
-                    "): encoding failed: " + describeOiioError(output->geterror()));
+    if (const std::string why = writePixels(*output, "memory" + extension, *this); !why.empty()) {
+        throw Error("image (" + name + "): " + why);
     }
     std::vector<std::byte> out(encoded.size());
     std::memcpy(out.data(), encoded.data(), encoded.size());
