@@ -1,18 +1,27 @@
 // glTF export of the island at 1025^2 and 4097^2: plain, quantized and meshopt-compressed
 // (quantized + EXT_meshopt_compression); seconds per export and bytes per terrain vertex
-// (indices, JSON and texture included). Written to a folder on the build's disk with the flush
-// of every file before its rename (the default: the disk's write speed counts), to the same
-// disk without it (syncToDisk = false), and to /dev/shm when it exists (tmpfs: the library's
-// own cost).
+// (indices, JSON and texture included). Written to a folder on the build's disk as by default
+// (no flush: the files end in the page cache and are renamed into place), to the same disk with
+// the flush of every file before its rename (syncToDisk = true: the disk's write speed counts),
+// and to /dev/shm when it exists (tmpfs: the library's own cost).
+//
+// Plain and quantized exports stream their chunks (built while the file is written, into a few
+// reused buffers); the *BuiltFirst rows are the baseline that builds every chunk before writing,
+// as the library did before and still does for compressed or simplified exports. Every
+// iteration starts with the heap trimmed (malloc_trim), as a fresh terrain-export process would:
+// otherwise a later iteration reuses the pages an earlier one faulted in.
 
 #include <terrain/GltfExport.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/TerrainMesh.hpp>
 
+#include "export/GltfChunkStream.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <malloc.h>
 #include <map>
 #include <memory>
 #include <unistd.h>
@@ -35,7 +44,8 @@ const TerrainMesh& meshOfSize(int size) {
 }
 
 enum class Variant { Plain, Quantized, Compressed };
-enum class Target { Disk, DiskNoSync, Tmpfs };
+enum class Target { Disk, DiskSynced, Tmpfs };
+enum class Build { Streamed, AllFirst };
 
 // tmpfs, or the working directory (run from the build tree: the disk a user's export hits).
 fs::path folderFor(Target target) {
@@ -45,7 +55,8 @@ fs::path folderFor(Target target) {
     return dir;
 }
 
-void exportIsland(benchmark::State& state, Variant variant, Target target) {
+void exportIsland(benchmark::State& state, Variant variant, Target target,
+                  Build build = Build::Streamed) {
     const int size = int(state.range(0));
     if (target == Target::Tmpfs && !fs::is_directory("/dev/shm")) {
         state.SkipWithError("/dev/shm not available");
@@ -58,12 +69,17 @@ void exportIsland(benchmark::State& state, Variant variant, Target target) {
     desc.quantize = variant != Variant::Plain;
     desc.compression = variant == Variant::Compressed ? GltfExportDesc::Compression::Meshopt
                                                       : GltfExportDesc::Compression::None;
-    desc.syncToDisk = target == Target::Disk;
+    desc.syncToDisk = target == Target::DiskSynced;
     GltfExportStats stats;
+    detail::setGltfStreaming(build == Build::Streamed);
     for (auto _ : state) {
+        state.PauseTiming();
+        ::malloc_trim(0);
+        state.ResumeTiming();
         stats = exportGltf(out, mesh, desc);
         benchmark::DoNotOptimize(stats.bytes);
     }
+    detail::setGltfStreaming(true);
     fs::remove_all(dir);
     state.counters["vertices"] = double(stats.terrainVertices);
     state.counters["triangles"] = double(stats.terrainTriangles);
@@ -75,26 +91,35 @@ void exportIsland(benchmark::State& state, Variant variant, Target target) {
 void BM_ExportGlbDisk(benchmark::State& state) {
     exportIsland(state, Variant::Plain, Target::Disk);
 }
-void BM_ExportGlbDiskNoSync(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::DiskNoSync);
+void BM_ExportGlbDiskSynced(benchmark::State& state) {
+    exportIsland(state, Variant::Plain, Target::DiskSynced);
 }
 void BM_ExportGlbTmpfs(benchmark::State& state) {
     exportIsland(state, Variant::Plain, Target::Tmpfs);
 }
+void BM_ExportGlbDiskBuiltFirst(benchmark::State& state) {
+    exportIsland(state, Variant::Plain, Target::Disk, Build::AllFirst);
+}
+void BM_ExportGlbTmpfsBuiltFirst(benchmark::State& state) {
+    exportIsland(state, Variant::Plain, Target::Tmpfs, Build::AllFirst);
+}
 void BM_ExportGlbQuantizedDisk(benchmark::State& state) {
     exportIsland(state, Variant::Quantized, Target::Disk);
 }
-void BM_ExportGlbQuantizedDiskNoSync(benchmark::State& state) {
-    exportIsland(state, Variant::Quantized, Target::DiskNoSync);
+void BM_ExportGlbQuantizedDiskSynced(benchmark::State& state) {
+    exportIsland(state, Variant::Quantized, Target::DiskSynced);
 }
 void BM_ExportGlbQuantizedTmpfs(benchmark::State& state) {
     exportIsland(state, Variant::Quantized, Target::Tmpfs);
 }
+void BM_ExportGlbQuantizedTmpfsBuiltFirst(benchmark::State& state) {
+    exportIsland(state, Variant::Quantized, Target::Tmpfs, Build::AllFirst);
+}
 void BM_ExportGlbCompressedDisk(benchmark::State& state) {
     exportIsland(state, Variant::Compressed, Target::Disk);
 }
-void BM_ExportGlbCompressedDiskNoSync(benchmark::State& state) {
-    exportIsland(state, Variant::Compressed, Target::DiskNoSync);
+void BM_ExportGlbCompressedDiskSynced(benchmark::State& state) {
+    exportIsland(state, Variant::Compressed, Target::DiskSynced);
 }
 void BM_ExportGlbCompressedTmpfs(benchmark::State& state) {
     exportIsland(state, Variant::Compressed, Target::Tmpfs);
@@ -104,13 +129,16 @@ void BM_ExportGlbCompressedTmpfs(benchmark::State& state) {
     BENCHMARK(name)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->Iterations(3)
 
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskSynced);
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbTmpfs);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskBuiltFirst);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbTmpfsBuiltFirst);
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDiskSynced);
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedTmpfs);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedTmpfsBuiltFirst);
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDiskNoSync);
+TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDiskSynced);
 TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedTmpfs);
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/TerrainMesh.hpp>
 
+#include "export/GltfChunkStream.hpp"
 #include "export/GltfFiles.hpp"
 #include "export/GltfGeometry.hpp"
 
@@ -22,6 +23,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <string>
 #include <unistd.h>
@@ -655,12 +657,12 @@ TEST(GltfExportTest, AFailedWriteKeepsTheOldFileAndLeavesNoTemporaries) {
     }
 }
 
-TEST(GltfExportTest, WithoutTheFlushTheFilesAreTheSameAndStillReplacedAtomically) {
-    const fs::path dir = scratch("unsynced");
+TEST(GltfExportTest, WithTheFlushTheFilesAreTheSameAndStillReplacedAtomically) {
+    const fs::path dir = scratch("synced");
     const TerrainMesh mesh(island(65));
     exportGltf(dir / "s.gltf", mesh, {.water = true});
-    exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = false});
-    exportGltf(dir / "u.gltf", mesh, {.water = true, .syncToDisk = false});
+    exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = true});
+    exportGltf(dir / "u.gltf", mesh, {.water = true, .syncToDisk = true});
     EXPECT_EQ(bytesOf(dir / "u.bin"), bytesOf(dir / "s.bin"));
     EXPECT_EQ(bytesOf(dir / "u-water.png"), bytesOf(dir / "s-water.png"));
     EXPECT_EQ(listing(dir),
@@ -668,10 +670,73 @@ TEST(GltfExportTest, WithoutTheFlushTheFilesAreTheSameAndStillReplacedAtomically
                                      "u.gltf", "u-terrain.png", "u-water.png"}));
     const std::vector<char> old = bytesOf(dir / "u.bin");
     detail::setGltfWriteFailureAfter(5000);
-    EXPECT_THROW(exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = false}), Error);
+    EXPECT_THROW(exportGltf(dir / "u.gltf", TerrainMesh(island(33)), {.syncToDisk = true}), Error);
     detail::setGltfWriteFailureAfter(0);
     EXPECT_EQ(bytesOf(dir / "u.bin"), old);
     EXPECT_EQ(listing(dir).size(), 8u);
+}
+
+// Plain and quantized exports build their chunks while the file is written, a few at a time;
+// the bytes must be those of building every chunk first (as simplified and compressed exports
+// do). 600^2 gives 3 x 3 chunks, more than the stream's buffers, so the buffers are reused.
+TEST(GltfExportTest, StreamedChunksWriteTheSameBytesAsChunksBuiltFirst) {
+    const fs::path dir = scratch("streamed");
+    const TerrainMesh mesh(island(600));
+    const TerrainMesh region(island(600),
+                             {.firstRow = 17, .firstColumn = 3, .rows = 530, .columns = 301});
+    struct Case {
+        const char* name;
+        const TerrainMesh* mesh;
+        GltfExportDesc desc;
+    };
+    const std::vector<Case> cases = {
+        {"plain.glb", &mesh, {}},
+        {"quantized.glb", &mesh, {.quantize = true, .water = true}},
+        {"quantized.gltf", &mesh, {.quantize = true, .textures = false}},
+        {"lod.glb", &mesh, {.lodLevel = 1}},
+        {"region.gltf", &region, {.quantize = true}},
+        {"one-worker.glb", &mesh, {.threads = 1}},
+    };
+    for (const Case& c : cases) {
+        const fs::path streamed = dir / (std::string("s-") + c.name);
+        const fs::path built = dir / (std::string("b-") + c.name);
+        exportGltf(streamed, *c.mesh, c.desc);
+        detail::setGltfStreaming(false);
+        exportGltf(built, *c.mesh, c.desc);
+        detail::setGltfStreaming(true);
+        if (streamed.extension() == ".glb") {
+            // The file names differ only in the .gltf's URIs, so .glb files compare whole.
+            EXPECT_EQ(bytesOf(streamed), bytesOf(built)) << c.name;
+        } else {
+            EXPECT_EQ(bytesOf(fs::path(streamed).replace_extension(".bin")),
+                      bytesOf(fs::path(built).replace_extension(".bin")))
+                << c.name;
+        }
+    }
+}
+
+TEST(GltfExportTest, AFailedWriteWhileChunksStreamStopsCleanlyAndKeepsTheOldFile) {
+    const fs::path dir = scratch("streamed-failure");
+    const TerrainMesh mesh(island(600));
+    for (const char* name : {"a.glb", "a.gltf"}) {
+        exportGltf(dir / name, TerrainMesh(island(33)), {.quantize = true});
+        const std::set<std::string> before = listing(dir);
+        std::map<std::string, std::vector<char>> old;
+        for (const auto& f : before) {
+            old[f] = bytesOf(dir / f);
+        }
+        // In the JSON, in the first chunk, and several chunks in (the workers wait on the
+        // writer then).
+        for (std::size_t failAfter : {std::size_t(100), std::size_t(70000), std::size_t(8) << 20}) {
+            detail::setGltfWriteFailureAfter(failAfter);
+            EXPECT_THROW(exportGltf(dir / name, mesh, {.quantize = true}), Error) << failAfter;
+            detail::setGltfWriteFailureAfter(0);
+            EXPECT_EQ(listing(dir), before) << name << " after failing at " << failAfter;
+            for (const auto& [f, bytes] : old) {
+                EXPECT_EQ(bytesOf(dir / f), bytes) << f << " changed";
+            }
+        }
+    }
 }
 
 TEST(GltfExportTest, AnUnwritableFolderFailsWithoutTouchingAnything) {

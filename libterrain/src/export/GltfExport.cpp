@@ -5,6 +5,7 @@
 
 #include "core/AtomicFile.hpp"
 #include "core/ProceduralTextures.hpp"
+#include "export/GltfChunkStream.hpp"
 #include "export/GltfFiles.hpp"
 #include "export/GltfGeometry.hpp"
 #include "export/GltfImages.hpp"
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace terrain {
@@ -102,15 +104,12 @@ public:
 
     int bufferView(std::vector<std::uint8_t>&& bytes, int stride, int target) {
         const std::size_t length = bytes.size();
-        const std::size_t offset = binary.append(std::move(bytes));
-        json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
-        if (stride > 0) {
-            view["byteStride"] = stride;
-        }
-        if (target > 0) {
-            view["target"] = target;
-        }
-        return push("bufferViews", std::move(view));
+        return view(binary.append(std::move(bytes)), length, stride, target);
+    }
+
+    // A view of `length` bytes that the piece source makes during the write.
+    int deferredView(std::size_t length, std::size_t piece, int stride, int target) {
+        return view(binary.appendDeferred(length, piece), length, stride, target);
     }
 
     // EXT_meshopt_compression: `compressed` goes into the real buffer (0), while the view
@@ -156,6 +155,17 @@ public:
             a["normalized"] = true;
         }
         return push("accessors", std::move(a));
+    }
+
+    int view(std::size_t offset, std::size_t length, int stride, int target) {
+        json v = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
+        if (stride > 0) {
+            v["byteStride"] = stride;
+        }
+        if (target > 0) {
+            v["target"] = target;
+        }
+        return push("bufferViews", std::move(v));
     }
 
     int push(const char* key, json value) {
@@ -291,7 +301,9 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         progress(0.05);
     }
 
-    // Chunks, built in parallel; the calling thread works too and reports progress.
+    // Chunks: measured now and built while the file is written when their sizes follow from
+    // the grid; otherwise (simplified or compressed) built now, in parallel. The calling thread
+    // works too and reports progress.
     std::vector<detail::GltfChunk> chunks = detail::planGltfChunks(grid);
     if (desc.maxTriangles > 0) {
         std::size_t total = 0;
@@ -308,18 +320,29 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t threadCount = std::min<std::size_t>(
         chunks.size(), desc.threads > 0 ? std::size_t(desc.threads) : std::size_t(hardware));
+    const bool streaming = detail::gltfStreaming() && detail::gltfChunksMeasurable(options);
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
     std::exception_ptr failure;
     std::mutex failureMutex;
     auto work = [&](bool report) {
+        detail::GltfChunkBytes scratch;
         for (;;) {
             const std::size_t i = next.fetch_add(1);
             if (i >= chunks.size()) {
                 return;
             }
             try {
-                detail::buildGltfChunk(grid, options, chunks[i]);
+                if (streaming) {
+                    detail::measureGltfChunk(grid, options, chunks[i]);
+                } else {
+                    // Built in this worker's scratch, kept in exactly sized copies until the
+                    // write (compressed streams are a fraction of the scratch's size).
+                    detail::buildGltfChunk(grid, options, chunks[i], scratch);
+                    chunks[i].bytes.vertices.assign(scratch.vertices.begin(),
+                                                    scratch.vertices.end());
+                    chunks[i].bytes.indices.assign(scratch.indices.begin(), scratch.indices.end());
+                }
             } catch (...) {
                 std::lock_guard lock(failureMutex);
                 failure = std::current_exception();
@@ -328,7 +351,8 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
             }
             const std::size_t finished = done.fetch_add(1) + 1;
             if (report && progress) {
-                progress(0.05 + 0.5 * double(finished) / double(chunks.size()));
+                progress(0.05 +
+                         (streaming ? 0.05 : 0.5) * double(finished) / double(chunks.size()));
             }
         }
     };
@@ -367,7 +391,8 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     json terrainNode = {{"name", "terrain"}};
     json terrainPrimitives = json::array();
     json children = json::array();
-    for (auto& chunk : chunks) {
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+        detail::GltfChunk& chunk = chunks[i];
         const std::size_t vertexCount = chunk.vertexCount;
         const std::size_t indexCount = chunk.indexCount;
         stats.terrainVertices += vertexCount;
@@ -377,14 +402,22 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
             continue; // nothing left of it (cannot happen with locked borders, but stay valid)
         }
         const int stride = int(desc.quantize ? detail::kQuantizedStride : detail::kFloatStride);
-        const int vertexView =
-            options.compress
-                ? d.compressedView(std::move(chunk.meshoptVertices), vertexCount, stride, false)
-                : d.bufferView(std::move(chunk.vertexBytes), stride, kArrayBuffer);
-        const int indexView =
-            options.compress
-                ? d.compressedView(std::move(chunk.meshoptIndices), indexCount, 2, true)
-                : d.bufferView(std::move(chunk.indexBytes), 0, kElementArrayBuffer);
+        int vertexView = 0;
+        int indexView = 0;
+        if (streaming) {
+            vertexView =
+                d.deferredView(vertexCount * std::size_t(stride),
+                               detail::GltfChunkStream::vertexPiece(i), stride, kArrayBuffer);
+            indexView = d.deferredView(indexCount * 2, detail::GltfChunkStream::indexPiece(i), 0,
+                                       kElementArrayBuffer);
+        } else if (options.compress) {
+            vertexView =
+                d.compressedView(std::move(chunk.bytes.vertices), vertexCount, stride, false);
+            indexView = d.compressedView(std::move(chunk.bytes.indices), indexCount, 2, true);
+        } else {
+            vertexView = d.bufferView(std::move(chunk.bytes.vertices), stride, kArrayBuffer);
+            indexView = d.bufferView(std::move(chunk.bytes.indices), 0, kElementArrayBuffer);
+        }
         if (desc.quantize) {
             // Each quantized chunk needs its own dequantizing transform, hence its own node.
             json primitives = json::array();
@@ -405,7 +438,6 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         }
         ++stats.chunks;
     }
-    chunks.clear();
     if (desc.quantize) {
         terrainNode["children"] = children;
     } else {
@@ -532,8 +564,14 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     if (progress) {
         progress(0.6);
     }
-    const detail::GltfWritten written = detail::writeGltfFiles(
-        path, glb, d.doc, d.binary, binName, imageFiles, desc.syncToDisk, progress, 0.6);
+    // The workers start on the chunks while the JSON is serialized and the files are created.
+    std::optional<detail::GltfChunkStream> stream;
+    if (streaming) {
+        stream.emplace(grid, options, chunks, threadCount);
+    }
+    const detail::GltfWritten written =
+        detail::writeGltfFiles(path, glb, d.doc, d.binary, stream ? &*stream : nullptr, binName,
+                               imageFiles, desc.syncToDisk, progress, streaming ? 0.1 : 0.6);
     stats.files = written.files;
     stats.bytes = written.bytes;
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -97,12 +97,29 @@ void putU32(std::uint8_t* out, std::uint32_t v) {
 }
 
 // Writes the buffer pieces, reporting progress per piece.
-void writePieces(OutputFile& file, const GltfBinary& binary,
+void writePieces(OutputFile& file, const GltfBinary& binary, GltfPieceSource* source,
                  const std::function<void(double)>& progress, double from) {
+    static constexpr std::uint8_t kZeros[4] = {0, 0, 0, 0};
     std::size_t done = 0;
     for (const auto& piece : binary.pieces()) {
-        file.write(piece.data(), piece.size());
-        done += piece.size();
+        const std::size_t padded = (piece.size + 3) & ~std::size_t(3);
+        if (piece.deferred) {
+            const std::span<const std::uint8_t> bytes = source->acquire(piece.deferredId);
+            if (bytes.size() != piece.size) {
+                // The JSON already promised this length: writing other bytes would corrupt
+                // every offset after it.
+                throw Error("glTF export: internal error: buffer piece " +
+                            std::to_string(piece.deferredId) + " has " +
+                            std::to_string(bytes.size()) + " bytes, " + std::to_string(piece.size) +
+                            " expected");
+            }
+            file.write(bytes.data(), bytes.size());
+            source->release(piece.deferredId);
+            file.write(kZeros, padded - piece.size);
+        } else {
+            file.write(piece.bytes.data(), piece.bytes.size());
+        }
+        done += padded;
         if (progress && binary.size() > 0) {
             progress(from + (1.0 - from) * 0.95 * double(done) / double(binary.size()));
         }
@@ -113,9 +130,18 @@ void writePieces(OutputFile& file, const GltfBinary& binary,
 
 std::size_t GltfBinary::append(std::vector<std::uint8_t>&& bytes) {
     const std::size_t offset = m_size;
-    bytes.resize((bytes.size() + 3) & ~std::size_t(3), 0);
+    const std::size_t size = bytes.size();
+    bytes.resize((size + 3) & ~std::size_t(3), 0);
     m_size += bytes.size();
-    m_pieces.push_back(std::move(bytes));
+    m_pieces.push_back(
+        {.bytes = std::move(bytes), .size = size, .deferredId = 0, .deferred = false});
+    return offset;
+}
+
+std::size_t GltfBinary::appendDeferred(std::size_t size, std::size_t id) {
+    const std::size_t offset = m_size;
+    m_size += (size + 3) & ~std::size_t(3);
+    m_pieces.push_back({.bytes = {}, .size = size, .deferredId = id, .deferred = true});
     return offset;
 }
 
@@ -139,9 +165,10 @@ void setGltfWriteFailureAfter(std::size_t bytes) {
 }
 
 GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nlohmann::json& doc,
-                           const GltfBinary& binary, const std::string& binName,
-                           const std::vector<GltfImageFile>& images, bool syncToDisk,
-                           const std::function<void(double)>& progress, double progressFrom) {
+                           const GltfBinary& binary, GltfPieceSource* source,
+                           const std::string& binName, const std::vector<GltfImageFile>& images,
+                           bool syncToDisk, const std::function<void(double)>& progress,
+                           double progressFrom) {
     GltfWritten result;
     std::string json = doc.dump();
     // Every temporary exists before the first rename; the destructors remove them on any throw.
@@ -170,7 +197,7 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
             putU32(binHeader, std::uint32_t(binary.size()));
             putU32(binHeader + 4, 0x004E4942U); // "BIN\0"
             file.write(binHeader, sizeof binHeader);
-            writePieces(file, binary, progress, progressFrom);
+            writePieces(file, binary, source, progress, progressFrom);
         }
         file.close();
         result.bytes += file.bytes();
@@ -180,7 +207,7 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
             const std::filesystem::path binPath = folder / binName;
             pending.push_back(std::make_unique<AtomicFile>(binPath));
             OutputFile file(pending.back()->temporaryPath(), binPath.string(), syncToDisk);
-            writePieces(file, binary, progress, progressFrom);
+            writePieces(file, binary, source, progress, progressFrom);
             file.close();
             result.bytes += file.bytes();
         }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace terrain::detail {
 namespace {
@@ -59,49 +60,60 @@ void floatBounds(const TerrainVertex* v, std::size_t count, std::array<double, 3
     }
 }
 
-void quantizeChunk(GltfChunk& chunk) {
-    const auto* v = reinterpret_cast<const TerrainVertex*>(chunk.vertexBytes.data());
-    const std::size_t n = chunk.vertexCount;
-    glm::vec3 mn(float(chunk.min[0]), float(chunk.min[1]), float(chunk.min[2]));
-    glm::vec3 mx(float(chunk.max[0]), float(chunk.max[1]), float(chunk.max[2]));
+// Rounds half away from zero without lround's library call (hot: 17 M vertices a run).
+std::int16_t quantizeCoordinate(float p, float centre, float inv) {
+    const float x = std::clamp((p - centre) * inv, -32767.0f, 32767.0f);
+    return std::int16_t(x >= 0.0f ? int(x + 0.5f) : int(x - 0.5f));
+}
+
+// The chunk's quantization from its float bounds: one scale for all axes (normals stay valid
+// without correction for a non-uniform scale) around the centre. Quantizing is monotonic in
+// each coordinate, so the stored int16 bounds are the quantized float bounds.
+void setQuantization(GltfChunk& chunk) {
+    const glm::vec3 mn(float(chunk.min[0]), float(chunk.min[1]), float(chunk.min[2]));
+    const glm::vec3 mx(float(chunk.max[0]), float(chunk.max[1]), float(chunk.max[2]));
     const glm::vec3 centre = (mn + mx) * 0.5f;
     const glm::vec3 half = (mx - mn) * 0.5f;
-    // One scale for all axes keeps normals valid without correction for a non-uniform scale.
     float scale = std::max({half.x, half.y, half.z});
     if (!(scale > 0.0f)) {
         scale = 1.0f;
     }
     // A hair of headroom so rounding of (p - centre) / scale never leaves [-1, 1].
     scale *= 1.0f + 1e-6f;
-    std::vector<std::uint8_t> out(n * kQuantizedStride, 0);
-    std::array<int, 3> qmin{32767, 32767, 32767}, qmax{-32767, -32767, -32767};
+    chunk.translation = centre;
+    chunk.scale = scale;
     const float inv = 32767.0f / scale;
+    for (int k = 0; k < 3; ++k) {
+        chunk.min[std::size_t(k)] = quantizeCoordinate(mn[k], centre[k], inv);
+        chunk.max[std::size_t(k)] = quantizeCoordinate(mx[k], centre[k], inv);
+    }
+}
+
+void quantizeVertices(const TerrainVertex* v, std::size_t n, const GltfChunk& chunk,
+                      std::vector<std::uint8_t>& out) {
+    out.resize(n * kQuantizedStride);
+    const float inv = 32767.0f / chunk.scale;
     for (std::size_t i = 0; i < n; ++i) {
         std::uint8_t* o = out.data() + i * kQuantizedStride;
-        std::int16_t q[3];
+        std::int16_t q[4];
         for (int k = 0; k < 3; ++k) {
-            // Round half away from zero without lround's library call (hot: 17 M vertices).
-            const float x = std::clamp((v[i].position[k] - centre[k]) * inv, -32767.0f, 32767.0f);
-            q[k] = std::int16_t(x >= 0.0f ? int(x + 0.5f) : int(x - 0.5f));
-            qmin[std::size_t(k)] = std::min(qmin[std::size_t(k)], int(q[k]));
-            qmax[std::size_t(k)] = std::max(qmax[std::size_t(k)], int(q[k]));
+            q[k] = quantizeCoordinate(v[i].position[k], chunk.translation[k], inv);
         }
-        std::memcpy(o, q, 6);
+        q[3] = 0; // padding: every element is 4-byte aligned
+        std::memcpy(o, q, 8);
         const auto nq = quantizeNormal(v[i].normal);
-        std::memcpy(o + 8, nq.data(), 3);
+        const std::int8_t normal[4] = {nq[0], nq[1], nq[2], 0};
+        std::memcpy(o + 8, normal, 4);
         std::uint16_t uv[2];
         for (int k = 0; k < 2; ++k) {
             uv[k] = std::uint16_t(int(std::clamp(v[i].uv[k], 0.0f, 1.0f) * 65535.0f + 0.5f));
         }
         std::memcpy(o + 12, uv, 4);
     }
-    chunk.vertexBytes = std::move(out);
-    chunk.translation = centre;
-    chunk.scale = scale;
-    for (std::size_t k = 0; k < 3; ++k) {
-        chunk.min[k] = qmin[k];
-        chunk.max[k] = qmax[k];
-    }
+}
+
+bool simplifies(const GltfChunkOptions& options) {
+    return options.maxError > 0.0f || options.triangleRatio > 0.0;
 }
 
 } // namespace
@@ -154,14 +166,51 @@ std::vector<GltfChunk> planGltfChunks(const GltfGrid& grid) {
     return chunks;
 }
 
-void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk) {
+bool gltfChunksMeasurable(const GltfChunkOptions& options) {
+    return !simplifies(options) && !options.compress;
+}
+
+void measureGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk) {
+    const TerrainMesh& mesh = *grid.mesh;
+    const std::span<const TerrainVertex> source = mesh.vertices();
+    const std::size_t meshColumns = std::size_t(mesh.columns());
+    const int rows = chunk.lastRow - chunk.firstRow + 1;
+    const int columns = chunk.lastColumn - chunk.firstColumn + 1;
+    // The bounds of exactly the positions buildGltfChunk copies (it does not move vertices).
+    glm::vec3 mn(std::numeric_limits<float>::max());
+    glm::vec3 mx(-std::numeric_limits<float>::max());
+    for (int r = 0; r < rows; ++r) {
+        const TerrainVertex* row =
+            source.data() + std::size_t(grid.rows[std::size_t(chunk.firstRow + r)]) * meshColumns;
+        for (int c = 0; c < columns; ++c) {
+            const glm::vec3& p = row[grid.columns[std::size_t(chunk.firstColumn + c)]].position;
+            mn = glm::min(mn, p);
+            mx = glm::max(mx, p);
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        chunk.min[std::size_t(k)] = double(mn[k]);
+        chunk.max[std::size_t(k)] = double(mx[k]);
+    }
+    chunk.vertexCount = std::size_t(rows) * std::size_t(columns);
+    chunk.indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
+    if (options.quantize) {
+        setQuantization(chunk);
+    }
+    chunk.measured = true;
+}
+
+void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk,
+                    GltfChunkBytes& out) {
     const TerrainMesh& mesh = *grid.mesh;
     const std::span<const TerrainVertex> source = mesh.vertices();
     const int rows = chunk.lastRow - chunk.firstRow + 1;
     const int columns = chunk.lastColumn - chunk.firstColumn + 1;
     std::size_t n = std::size_t(rows) * std::size_t(columns);
-    chunk.vertexBytes.resize(n * kFloatStride);
-    auto* out = reinterpret_cast<TerrainVertex*>(chunk.vertexBytes.data());
+    // Quantizing reads the float vertices from `floats`; otherwise they are the output.
+    std::vector<std::uint8_t>& floats = options.quantize ? out.floats : out.vertices;
+    floats.resize(n * kFloatStride);
+    auto* v = reinterpret_cast<TerrainVertex*>(floats.data());
     const std::size_t meshColumns = std::size_t(mesh.columns());
     const float uScale =
         options.uv.baked ? float(options.uv.textureWidth - 1) / float(mesh.columns() - 1) : 0.0f;
@@ -170,7 +219,7 @@ void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfC
     for (int r = 0; r < rows; ++r) {
         const int meshRow = grid.rows[std::size_t(chunk.firstRow + r)];
         const TerrainVertex* row = source.data() + std::size_t(meshRow) * meshColumns;
-        TerrainVertex* o = out + std::size_t(r) * std::size_t(columns);
+        TerrainVertex* o = v + std::size_t(r) * std::size_t(columns);
         for (int c = 0; c < columns; ++c) {
             const int meshColumn = grid.columns[std::size_t(chunk.firstColumn + c)];
             o[c] = row[meshColumn];
@@ -181,21 +230,20 @@ void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfC
             }
         }
     }
-    chunk.indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
-    const bool simplify = options.maxError > 0.0f || options.triangleRatio > 0.0;
-    if (!simplify) {
-        chunk.indexBytes.resize(chunk.indexCount * sizeof(std::uint16_t));
-        writeGridIndices(rows, columns, reinterpret_cast<std::uint16_t*>(chunk.indexBytes.data()));
+    std::size_t indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
+    if (!simplifies(options)) {
+        out.indices.resize(indexCount * sizeof(std::uint16_t));
+        writeGridIndices(rows, columns, reinterpret_cast<std::uint16_t*>(out.indices.data()));
     } else {
-        std::vector<unsigned int> indices(chunk.indexCount);
+        std::vector<unsigned int> indices(indexCount);
         writeGridIndices(rows, columns, indices.data());
-        const float* positions = &out[0].position.x;
+        const float* positions = &v[0].position.x;
         const float extent = meshopt_simplifyScale(positions, n, kFloatStride);
         const float relativeError =
             options.maxError > 0.0f && extent > 0.0f ? options.maxError / extent : 1e3f;
         std::size_t target = 0;
         if (options.triangleRatio > 0.0) {
-            target = std::size_t(double(chunk.indexCount / 3) * options.triangleRatio) * 3;
+            target = std::size_t(double(indexCount / 3) * options.triangleRatio) * 3;
         }
         std::vector<unsigned int> simplified(indices.size());
         float resultError = 0.0f;
@@ -207,30 +255,35 @@ void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfC
         chunk.simplificationError = resultError * extent;
         // Drop the vertices no triangle uses; first-use order also suits the vertex fetch.
         std::vector<TerrainVertex> compact(n);
-        n = meshopt_optimizeVertexFetch(compact.data(), simplified.data(), simplified.size(), out,
-                                        n, sizeof(TerrainVertex));
-        chunk.vertexBytes.resize(n * kFloatStride);
-        std::memcpy(chunk.vertexBytes.data(), compact.data(), n * kFloatStride);
-        out = reinterpret_cast<TerrainVertex*>(chunk.vertexBytes.data());
-        chunk.indexCount = simplified.size();
-        chunk.indexBytes.resize(chunk.indexCount * sizeof(std::uint16_t));
-        auto* index16 = reinterpret_cast<std::uint16_t*>(chunk.indexBytes.data());
+        n = meshopt_optimizeVertexFetch(compact.data(), simplified.data(), simplified.size(), v, n,
+                                        sizeof(TerrainVertex));
+        floats.resize(n * kFloatStride);
+        std::memcpy(floats.data(), compact.data(), n * kFloatStride);
+        v = reinterpret_cast<TerrainVertex*>(floats.data());
+        indexCount = simplified.size();
+        out.indices.resize(indexCount * sizeof(std::uint16_t));
+        auto* index16 = reinterpret_cast<std::uint16_t*>(out.indices.data());
         for (std::size_t i = 0; i < simplified.size(); ++i) {
             index16[i] = std::uint16_t(simplified[i]);
         }
     }
-    chunk.vertexCount = n;
-    floatBounds(out, n, chunk.min, chunk.max);
+    if (!chunk.measured) {
+        chunk.vertexCount = n;
+        chunk.indexCount = indexCount;
+        floatBounds(v, n, chunk.min, chunk.max);
+        if (options.quantize) {
+            setQuantization(chunk);
+        }
+    }
     if (options.quantize) {
-        quantizeChunk(chunk);
+        quantizeVertices(v, n, chunk, out.vertices);
     }
     if (options.compress) {
         const std::size_t stride = options.quantize ? kQuantizedStride : kFloatStride;
-        chunk.meshoptVertices = encodeMeshoptVertices(chunk.vertexBytes, n, stride);
-        chunk.meshoptIndices = encodeMeshoptTriangles(chunk.indexBytes, chunk.indexCount, 2, n);
-        // The streams replace the raw bytes: at 4097^2 that frees 500 MB before writing.
-        chunk.vertexBytes = {};
-        chunk.indexBytes = {};
+        encodeMeshoptVertices(out.vertices, n, stride, out.encoded);
+        std::swap(out.vertices, out.encoded);
+        encodeMeshoptTriangles(out.indices, indexCount, 2, n, out.encoded, out.indices32);
+        std::swap(out.indices, out.encoded);
     }
 }
 

@@ -50,15 +50,23 @@ struct GltfChunkOptions {
     double triangleRatio = 0.0; // keep this share of triangles, 0: no count target
 };
 
+// The bytes of one chunk, ready to write, and the scratch that made them. One of these serves
+// chunk after chunk (a stream slot, or a worker's scratch when every chunk is built first), so
+// its buffers are allocated and page-faulted once, not once per chunk: page faults were most of
+// the cost of a first export in a process.
+struct GltfChunkBytes {
+    std::vector<std::uint8_t> vertices; // stride kFloatStride or kQuantizedStride; compressed:
+                                        // the meshopt-encoded stream
+    std::vector<std::uint8_t> indices;  // uint16; compressed: the meshopt-encoded stream
+    std::vector<std::uint8_t> floats;   // quantizing: the float vertices before quantization
+    // Compressing: the encoder's output before it is swapped into place, and its 32-bit indices.
+    std::vector<std::uint8_t> encoded;
+    std::vector<unsigned int> indices32;
+};
+
 // One chunk, one primitive.
 struct GltfChunk {
     int firstRow = 0, lastRow = 0, firstColumn = 0, lastColumn = 0; // grid rows/columns, inclusive
-    std::vector<std::uint8_t> vertexBytes; // stride kFloatStride or kQuantizedStride
-    std::vector<std::uint8_t> indexBytes;  // uint16
-    // Compressed: the meshopt-encoded vertex and index streams; vertexBytes and indexBytes are
-    // released then (their lengths follow from the counts and the stride).
-    std::vector<std::uint8_t> meshoptVertices;
-    std::vector<std::uint8_t> meshoptIndices;
     std::size_t vertexCount = 0;
     std::size_t indexCount = 0;
     // POSITION bounds as stored: world floats, or the int16 values when quantized.
@@ -67,11 +75,26 @@ struct GltfChunk {
     glm::vec3 translation{0.0f};
     float scale = 1.0f;
     float simplificationError = 0.0f; // world units
+    // Set by measureGltfChunk: the counts, bounds and transform above are final, and
+    // buildGltfChunk keeps them.
+    bool measured = false;
+    // Filled by buildGltfChunk when every chunk is built before writing (simplified or
+    // compressed exports, whose sizes are known only then).
+    GltfChunkBytes bytes;
 };
 
-// The chunk rectangles covering the grid, row-major; their bytes are filled by buildGltfChunk.
+// The chunk rectangles covering the grid, row-major.
 std::vector<GltfChunk> planGltfChunks(const GltfGrid& grid);
-void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk);
+// True when a chunk's sizes and bounds follow from the grid alone (no simplification, no
+// compression): then measureGltfChunk gives them without building any bytes, and the bytes can
+// be built later, while the file is written.
+bool gltfChunksMeasurable(const GltfChunkOptions& options);
+void measureGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk);
+// Builds the chunk's bytes into `out` (resized; the capacity is reused). Sets the counts,
+// bounds and transform of an unmeasured chunk; a measured one gets exactly the bytes its
+// measurement describes.
+void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfChunk& chunk,
+                    GltfChunkBytes& out);
 
 // The water surface as the renderer draws it at `time`: float vertices (kFloatStride), indices
 // uint16 when the grid has at most 65535 vertices, else uint32.

@@ -13,26 +13,32 @@ void setMeshoptIndexVersion() {
     meshopt_encodeIndexVersion(1);
 }
 
-std::vector<std::uint8_t> encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes,
-                                                std::size_t count, std::size_t stride) {
+void encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes, std::size_t count,
+                           std::size_t stride, std::vector<std::uint8_t>& out) {
     if (stride % 4 != 0 || bytes.size() < count * stride) {
         throw Error("glTF export: meshopt vertex stream of " + std::to_string(bytes.size()) +
                     " bytes does not hold " + std::to_string(count) + " vertices of stride " +
                     std::to_string(stride));
     }
-    std::vector<std::uint8_t> out(meshopt_encodeVertexBufferBound(count, stride));
+    out.resize(meshopt_encodeVertexBufferBound(count, stride));
     const std::size_t size =
         meshopt_encodeVertexBuffer(out.data(), out.size(), bytes.data(), count, stride);
     if (size == 0) {
         throw Error("glTF export: meshopt vertex encoding failed");
     }
     out.resize(size);
+}
+
+std::vector<std::uint8_t> encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes,
+                                                std::size_t count, std::size_t stride) {
+    std::vector<std::uint8_t> out;
+    encodeMeshoptVertices(bytes, count, stride, out);
     return out;
 }
 
-std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes,
-                                                 std::size_t indexCount, std::size_t indexSize,
-                                                 std::size_t vertexCount) {
+void encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes, std::size_t indexCount,
+                            std::size_t indexSize, std::size_t vertexCount,
+                            std::vector<std::uint8_t>& out, std::vector<unsigned int>& indices) {
     if ((indexSize != 2 && indexSize != 4) || indexCount % 3 != 0 ||
         bytes.size() < indexCount * indexSize) {
         throw Error("glTF export: meshopt index stream of " + std::to_string(bytes.size()) +
@@ -40,7 +46,7 @@ std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>
                     " indices of " + std::to_string(indexSize) + " bytes");
     }
     // The encoder takes 32-bit indices whatever the stored size.
-    std::vector<unsigned int> indices(indexCount);
+    indices.resize(indexCount);
     if (indexSize == 4) {
         std::memcpy(indices.data(), bytes.data(), indexCount * 4);
     } else {
@@ -50,13 +56,21 @@ std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>
             indices[i] = v;
         }
     }
-    std::vector<std::uint8_t> out(meshopt_encodeIndexBufferBound(indexCount, vertexCount));
+    out.resize(meshopt_encodeIndexBufferBound(indexCount, vertexCount));
     const std::size_t size =
         meshopt_encodeIndexBuffer(out.data(), out.size(), indices.data(), indexCount);
     if (size == 0) {
         throw Error("glTF export: meshopt index encoding failed");
     }
     out.resize(size);
+}
+
+std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes,
+                                                 std::size_t indexCount, std::size_t indexSize,
+                                                 std::size_t vertexCount) {
+    std::vector<std::uint8_t> out;
+    std::vector<unsigned int> indices;
+    encodeMeshoptTriangles(bytes, indexCount, indexSize, vertexCount, out, indices);
     return out;
 }
 

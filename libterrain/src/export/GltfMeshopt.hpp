@@ -18,11 +18,18 @@ void setMeshoptIndexVersion();
 // `bytes` holds `count` vertices of `stride` bytes (a multiple of 4, as the extension requires).
 std::vector<std::uint8_t> encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes,
                                                 std::size_t count, std::size_t stride);
+// The same into `out` (resized; its capacity is reused from call to call).
+void encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes, std::size_t count,
+                           std::size_t stride, std::vector<std::uint8_t>& out);
 
 // `bytes` holds `indexCount` indices of `indexSize` (2 or 4) bytes, a triangle list over
 // `vertexCount` vertices.
 std::vector<std::uint8_t> encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes,
                                                  std::size_t indexCount, std::size_t indexSize,
                                                  std::size_t vertexCount);
+// The same into `out`, with `indices` as the encoder's 32-bit copy (both resized and reused).
+void encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes, std::size_t indexCount,
+                            std::size_t indexSize, std::size_t vertexCount,
+                            std::vector<std::uint8_t>& out, std::vector<unsigned int>& indices);
 
 } // namespace terrain::detail
