@@ -67,8 +67,8 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
             o.quantize = true;
         } else if (flag == "--no-textures") {
             o.textures = false;
-        } else if (flag == "--no-sync") {
-            o.sync = false;
+        } else if (flag == "--sync") {
+            o.sync = true;
         } else if (flag == "--region") {
             const std::string& text = value();
             const auto parts = split(text, ',');
@@ -136,9 +136,9 @@ Output:
   --compress              --quantize plus EXT_meshopt_compression (smallest; needs a viewer
                           that decodes it, e.g. three.js with MeshoptDecoder)
   --no-textures           no images; materials get a flat average colour
-  --no-sync               do not fsync the files before renaming them into place: faster for
-                          large files; a power loss right after may leave a new file empty
-                          (never a partial file otherwise; docs/export.md)
+  --sync                  fsync the files before renaming them into place, so that even a
+                          power loss right after leaves the old or the new file (slower: the
+                          disk's write speed; without it only a crash can, docs/export.md)
   --help                  this text
 
 Prints one line: vertices, triangles, bytes, seconds (and a progress bar on a terminal).

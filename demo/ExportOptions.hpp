@@ -24,7 +24,7 @@ struct ExportOptions {
     bool quantize = false;           // --quantize (also set by --compress)
     bool compress = false;           // --compress: EXT_meshopt_compression of quantized data
     bool textures = true;            // --no-textures turns off
-    bool sync = true;                // --no-sync turns off the fsync before the renames
+    bool sync = false;               // --sync: fsync the files before the renames
     // --region X0,Z0,X1,Z1: world rectangle (x0 < x1, z0 < z1), snapped to samples.
     std::optional<std::array<float, 4>> region;
     // --set key.path=value, in the order given.

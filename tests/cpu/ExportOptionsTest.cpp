@@ -54,8 +54,8 @@ TEST(ExportOptionsTest, ParsesEveryFlag) {
     EXPECT_TRUE(compressed.compress);
     EXPECT_TRUE(compressed.quantize);
     EXPECT_FALSE(parseExportOptions({"--out", "q.glb", "--quantize"}).compress);
-    EXPECT_TRUE(compressed.sync);
-    EXPECT_FALSE(parseExportOptions({"--out", "n.glb", "--no-sync"}).sync);
+    EXPECT_FALSE(compressed.sync);
+    EXPECT_TRUE(parseExportOptions({"--out", "n.glb", "--sync"}).sync);
 }
 
 TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {

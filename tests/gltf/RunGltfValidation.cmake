@@ -30,7 +30,7 @@ set(waves "--water|--time|3.5|--set|water.grid=60|--set|water.waves=[{\"amplitud
 set(variants
     "plain-glb|${small}|--out|plain.glb"
     "plain-gltf|${small}|--out|plain.gltf"
-    "unsynced-glb|${small}|--no-sync|--out|unsynced.glb"
+    "synced-glb|${small}|--sync|--out|synced.glb"
     "water-glb|${small}|${waves}|--out|water.glb"
     "water-gltf|${small}|${waves}|--out|water.gltf"
     "chunks-glb|${medium}|--out|chunks.glb"

@@ -47,12 +47,12 @@ struct GltfExportDesc {
     int bakedTextureSize = 0;
     // Threads that build chunks (default 0 -> std::thread::hardware_concurrency()).
     int threads = 0;
-    // fsync every file before it is renamed into place, so that after a power loss the
-    // destination is the old or the new file, complete (default true). False skips the flush:
-    // readers, errors and kills still never see a partial file (temporary + rename), but a
-    // crash soon after the export may leave the new name empty or short where the file system
-    // does not order the data before the rename (docs/export.md: ext4 does for replacements).
-    bool syncToDisk = true;
+    // fsync every file before it is renamed into place (default false). Without it, readers,
+    // errors and kills still never see a partial file (temporary + rename); only a power loss
+    // or an OS crash soon after the export may leave the new name empty or short, where the file
+    // system does not order the data before the rename (docs/export.md: ext4 does for
+    // replacements). True makes the export durable at the price of the disk's write speed.
+    bool syncToDisk = false;
     // Called now and then with the share of the work done, 0..1, from the calling thread
     // (default none).
     std::function<void(double)> progress{};
