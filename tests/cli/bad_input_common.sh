@@ -63,6 +63,7 @@ make_inputs() {
     png_claiming "$in/huge.png" 100000 100000
     pfm_with "$in/nan.pfm" 5 4 nan
     pfm_with "$in/inf.pfm" 5 4 inf
+    pfm_with "$in/big.pfm" 5 4 1e38
     if command -v convert >/dev/null; then
         # Noise does not compress, so half of each file is missing real pixel data.
         convert -size 96x96 xc:gray +noise Random -colorspace Gray -depth 16 "$in/full.png"
@@ -233,6 +234,8 @@ common_cases() {
         --heightmap "$in/huge.png"
     bad "NaN height" "$in/nan.pfm" "row 1, column 2 is NaN" -- --heightmap "$in/nan.pfm"
     bad "Inf height" "$in/inf.pfm" "row 1, column 2 is infinite" -- --heightmap "$in/inf.pfm"
+    bad "scale overflows the heights" "$in/big.pfm" "verticalScale 10.* beyond the float range" -- \
+        --heightmap "$in/big.pfm" --set terrain.heightfield.verticalScale=10
     bad "invalid JSON" "$in/broken.json" "invalid JSON" -- --config "$in/broken.json"
     bad "unknown key in config" "$in/unknown-key.json" "water.gird: unknown key" -- \
         --config "$in/unknown-key.json"

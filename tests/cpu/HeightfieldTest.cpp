@@ -229,6 +229,29 @@ TEST_F(HeightfieldTest, TooSmallAndTooLargeAreErrors) {
                 {"short", "8 samples", "9"});
 }
 
+TEST_F(HeightfieldTest, ScalesThatOverflowTheFloatRangeAreErrorsNotInfiniteHeights) {
+    const std::vector<float> s = {0.0f, 1.0f, -3e37f, 2e38f};
+    expectError([&] { Heightfield::fromSamples(2, 2, s, {.verticalScale = 10.0f}, "dem"); },
+                {"dem", "verticalScale 10", "beyond the float range"});
+    // Finite heights whose difference overflows would still make NaN normals.
+    const std::vector<float> wide = {-3e38f, 0.0f, 0.0f, 3e38f};
+    expectError([&] { Heightfield::fromSamples(2, 2, wide, {}, "wide"); },
+                {"wide", "beyond the float range"});
+    // A finite normalizing scale (3e8) whose product with the samples is not.
+    const std::vector<float> big = {1e30f, 2e30f, 1e30f, 1e30f};
+    expectError(
+        [&] {
+            Heightfield::fromSamples(
+                2, 2, big, {.normalize = true, .normalizedLow = -1.0f, .normalizedHigh = 3e38f},
+                "big");
+        },
+        {"big", "normalizedLow", "beyond the float range"});
+    // Large but representable stays accepted, and exact.
+    const Heightfield ok = Heightfield::fromSamples(2, 2, s, {.verticalScale = 1.0f});
+    EXPECT_EQ(ok.maxHeight(), 2e38f);
+    EXPECT_EQ(ok.minHeight(), -3e37f);
+}
+
 TEST_F(HeightfieldTest, InvalidDescNamesTheField) {
     const std::vector<float> s(4, 0.0f);
     expectError([&] { Heightfield::fromSamples(2, 2, s, {.horizontalScale = -1.0f}); },

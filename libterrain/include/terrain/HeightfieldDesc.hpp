@@ -10,10 +10,11 @@ namespace terrain {
 // zero is a meaningful offset.
 //
 // Per source type (a field left at zero or unset takes these):
-//   U8  (8-bit BMP/PNG):  verticalScale 5/255 per step, offset -2.4 (the reference: heights
-//   -2.4..2.6) U16 (16-bit PNG/TIFF): verticalScale 5/65535 per step, offset -2.4 (the same
-//   -2.4..2.6 range) F32 (float TIFF/EXR) and samples from memory: verticalScale 1, offset 0
-//   (metres stay metres)
+// - U8 (8-bit BMP/PNG): verticalScale 5/255 per step, offset -2.4 (the reference: heights
+//   -2.4..2.6);
+// - U16 (16-bit PNG/TIFF): verticalScale 5/65535 per step, offset -2.4 (the same range);
+// - F32 (float TIFF/EXR) and samples from memory: verticalScale 1, offset 0 (metres stay
+//   metres).
 // height = sample * verticalScale + offset, where sample is the integer step (0..255, 0..65535)
 // or the float value as stored.
 struct HeightfieldDesc {

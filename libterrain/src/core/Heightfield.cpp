@@ -2,6 +2,8 @@
 #include <terrain/Heightfield.hpp>
 #include <terrain/Image.hpp>
 
+#include "core/DescCheck.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -17,6 +19,9 @@ namespace {
 std::string quoted(std::string_view name) {
     return "'" + std::string(name) + "'";
 }
+
+// Where the size limits come from, in the configuration and in the API.
+constexpr const char* kMaxBytesSetting = "terrain.heightfield.maxBytes, HeightfieldDesc::maxBytes";
 
 std::string sizeText(long long w, long long h) {
     return std::to_string(w) + "x" + std::to_string(h);
@@ -37,7 +42,7 @@ void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view 
     if (samples > limit / sizeof(float)) {
         throw Error("heightfield " + quoted(name) + ": size " + sizeText(w, h) + " needs " +
                     std::to_string(samples * sizeof(float)) + " bytes, more than the limit of " +
-                    std::to_string(limit) + " bytes (raise HeightfieldDesc::maxBytes)");
+                    std::to_string(limit) + " bytes (raise " + kMaxBytesSetting + ")");
     }
 }
 
@@ -53,6 +58,27 @@ struct Mapping {
     float scale;
     float offset;
 };
+
+// Heights are finite when the extremes are: the mapping is linear with a scale >= 0, and its
+// float arithmetic (the same expression as Heightfield::build's) is monotonic. A large user
+// verticalScale on a float source could otherwise give infinite heights without a word.
+Mapping checkedMapping(const Mapping& m, const HeightfieldDesc& desc, float rawMin, float rawMax,
+                       std::string_view name) {
+    const float low = rawMin * m.scale + m.offset;
+    const float high = rawMax * m.scale + m.offset;
+    if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
+        using detail::formatValue;
+        const std::string setting =
+            desc.normalize
+                ? "normalizedLow " + formatValue(desc.normalizedLow) + " and normalizedHigh " +
+                      formatValue(desc.normalizedHigh)
+                : "verticalScale " + formatValue(m.scale) + " and offset " + formatValue(m.offset);
+        throw Error("heightfield " + quoted(name) + ": " + setting + " map the samples " +
+                    formatValue(rawMin) + ".." + formatValue(rawMax) +
+                    " beyond the float range; use a smaller scale");
+    }
+    return m;
+}
 
 // Resolves the desc against the source type and, for normalize, the source's raw range.
 Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax) {
@@ -178,8 +204,9 @@ Heightfield Heightfield::load(const std::filesystem::path& path, const Heightfie
         desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
     const std::size_t imageLimit =
         limit > std::numeric_limits<std::size_t>::max() / 4 ? limit : limit * 4;
-    const Image image = Image::load(
-        path, ImageLoadOptions{.maxBytes = imageLimit, .maxPixels = limit / sizeof(float)});
+    const Image image = Image::load(path, ImageLoadOptions{.maxBytes = imageLimit,
+                                                           .maxPixels = limit / sizeof(float),
+                                                           .limitSetting = kMaxBytesSetting});
     return fromImage(image, desc, path.string());
 }
 
@@ -205,7 +232,8 @@ Heightfield Heightfield::fromImage(const Image& image, const HeightfieldDesc& de
         raw = firstChannelChecked(image.f32(), count, channels, w, sourceName, rawMin, rawMax);
         break;
     }
-    const Mapping m = resolveMapping(desc, image.pixelType(), rawMin, rawMax);
+    const Mapping m = checkedMapping(resolveMapping(desc, image.pixelType(), rawMin, rawMax), desc,
+                                     rawMin, rawMax, sourceName);
     return build(w, h, std::move(raw), resolvedHorizontalScale(desc), m.scale, m.offset,
                  image.pixelType());
 }
@@ -238,7 +266,8 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
         rawMin = std::min(rawMin, v);
         rawMax = std::max(rawMax, v);
     }
-    const Mapping m = resolveMapping(desc, PixelType::F32, rawMin, rawMax);
+    const Mapping m = checkedMapping(resolveMapping(desc, PixelType::F32, rawMin, rawMax), desc,
+                                     rawMin, rawMax, sourceName);
     return build(width, height, std::move(samples), resolvedHorizontalScale(desc), m.scale,
                  m.offset, PixelType::F32);
 }
