@@ -7,7 +7,6 @@
 #include <terrain/SceneDesc.hpp>
 #include <terrain/TerrainMesh.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -99,14 +98,17 @@ TEST(BadInput, OneByOneAndTwoByOneHeightmaps) {
 TEST(BadInput, HeaderClaims100000x100000) {
     const ScratchDir dir;
     writeBytes(dir / "huge.png", pngClaiming(100000, 100000));
-    // Refused from the header: 10 GB of 8-bit pixels, 40 GB of heights, none of it allocated.
-    const auto start = std::chrono::steady_clock::now();
-    expectErrorNaming([&] { Heightfield::load(dir / "huge.png"); },
-                      {"huge.png", "100000x100000", "over the limit"});
-    expectErrorNaming([&] { Image::load(dir / "huge.png"); },
-                      {"huge.png", "100000x100000", "over the limit"});
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2))
-        << "the header alone should have been enough";
+    // Refused from the header: 10 GB of 8-bit pixels, 40 GB of heights, none of it allocated
+    // (the file has no pixel data: a decode would fail with a truncation error instead). Each
+    // message names the setting that raises the limit.
+    expectErrorNaming(
+        [&] { Heightfield::load(dir / "huge.png"); },
+        {"huge.png", "100000x100000", "over the limit", "terrain.heightfield.maxBytes"});
+    expectErrorNaming(
+        [&] { Image::load(dir / "huge.png"); },
+        {"huge.png", "100000x100000", "over the limit", "ImageLoadOptions::maxBytes"});
+    expectErrorNaming([&] { Image::load(dir / "huge.png", {.limitSetting = "--max-image"}); },
+                      {"huge.png", "raise --max-image"});
     // The same header at a size that fits decodes far enough to find the missing pixels.
     writeBytes(dir / "small.png", pngClaiming(64, 64));
     expectErrorNaming([&] { Heightfield::load(dir / "small.png"); }, {"small.png"});
@@ -131,6 +133,16 @@ TEST(BadInput, NanAndInfHeightsInFloatImage) {
                               {name, "row 2, column 3", std::isnan(value) ? "NaN" : "infinite"});
         }
     }
+}
+
+TEST(BadInput, ScaleThatOverflowsTheHeights) {
+    const ScratchDir dir;
+    Image image(5, 4, 1, PixelType::F32);
+    image.f32()[7] = 1e38f; // finite, but 10 times it is not
+    image.save(dir / "big.exr");
+    expectErrorNaming([&] { Heightfield::load(dir / "big.exr", {.verticalScale = 10.0f}); },
+                      {"big.exr", "verticalScale 10", "beyond the float range"});
+    EXPECT_EQ(Heightfield::load(dir / "big.exr").maxHeight(), 1e38f);
 }
 
 TEST(BadInput, NonSquareAndOddSizesWork) {

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 namespace terrain {
 
@@ -13,6 +14,10 @@ struct ImageLoadOptions {
     // Largest width * height accepted (0: no limit beyond maxBytes). A heightfield's storage is
     // per pixel, not per decoded byte: an 8-bit grey file needs 4 bytes a pixel as heights.
     std::uint64_t maxPixels = 0;
+    // The setting a caller raises these limits with, named in the error when one is exceeded
+    // (default empty: ImageLoadOptions::maxPixels or ::maxBytes). Heightfield::load names
+    // terrain.heightfield.maxBytes, from which it derives both limits.
+    std::string_view limitSetting{};
 };
 
 } // namespace terrain

@@ -169,6 +169,12 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
 
 namespace {
 
+// Where an exceeded limit is raised: the caller's own setting when it named one.
+std::string limitText(const ImageLoadOptions& options, const char* field) {
+    return "raise " +
+           (options.limitSetting.empty() ? std::string(field) : std::string(options.limitSetting));
+}
+
 // The header checks and the pixels of an opened reader (on a file or on memory).
 Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
                     const ImageLoadOptions& options) {
@@ -182,8 +188,8 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
     if (options.maxPixels != 0 && pixels > options.maxPixels) {
         throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
                     std::to_string(spec.height) + " is " + std::to_string(pixels) +
-                    " pixels, over the limit of " + std::to_string(options.maxPixels) +
-                    " (ImageLoadOptions::maxPixels)");
+                    " pixels, over the limit of " + std::to_string(options.maxPixels) + " (" +
+                    limitText(options, "ImageLoadOptions::maxPixels") + ")");
     }
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = fromOiio(spec.format);
@@ -193,7 +199,8 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
         throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
                     std::to_string(spec.height) + " would need " +
                     std::to_string(std::uint64_t(bytes / (1 << 20))) + " MiB, over the limit of " +
-                    std::to_string(options.maxBytes >> 20) + " MiB (ImageLoadOptions::maxBytes)");
+                    std::to_string(options.maxBytes >> 20) + " MiB (" +
+                    limitText(options, "ImageLoadOptions::maxBytes") + ")");
     }
     Image image(spec.width, spec.height, channels, type);
     // A truncated TIFF reads "successfully": the missing strips come back as zeros and the
