@@ -35,6 +35,13 @@ long long parseWhole(const std::string& flag, const std::string& text, long long
     return value;
 }
 
+const std::string& flagValue(const std::vector<std::string>& args, std::size_t& i) {
+    if (i + 1 >= args.size()) {
+        throw Error(args[i] + " needs a value (see --help)");
+    }
+    return args[++i];
+}
+
 std::vector<std::string> split(const std::string& text, char separator) {
     std::vector<std::string> parts;
     std::string part;

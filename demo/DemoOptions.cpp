@@ -23,12 +23,7 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& args) {
     DemoOptions o;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& flag = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) {
-                throw Error(flag + " needs a value (see --help)");
-            }
-            return args[++i];
-        };
+        auto value = [&]() -> const std::string& { return flagValue(args, i); };
         if (flag == "--help" || flag == "-h") {
             o.help = true;
         } else if (flag == "--headless") {
