@@ -57,9 +57,12 @@ void main() {
         base = proceduralColour(vWorld.y, 1.0 - n.y);
     }
     if (uDebugLevels != 0) {
-        const vec3 kLevels[6] = vec3[6](vec3(1, 0.2, 0.2), vec3(0.2, 1, 0.2), vec3(0.2, 0.4, 1),
-                                        vec3(1, 1, 0.2), vec3(1, 0.2, 1), vec3(0.2, 1, 1));
-        base *= kLevels[int(vLevel) % 6];
+        // The level's own colour replaces the surface colour (still lit, so the shape reads):
+        // a tint multiplied into green grass left the green level invisible.
+        const vec3 kLevels[6] = vec3[6](vec3(0.9, 0.15, 0.15), vec3(0.95, 0.6, 0.1),
+                                        vec3(0.9, 0.9, 0.15), vec3(0.2, 0.8, 0.25),
+                                        vec3(0.15, 0.55, 0.95), vec3(0.7, 0.25, 0.9));
+        base = kLevels[int(vLevel) % 6];
     }
     vec3 toEye = uEye - vWorld;
     vec3 colour = base;
