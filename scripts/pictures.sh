@@ -16,7 +16,7 @@ shot() { # shot NAME ARGS...
 }
 shot default-scene
 shot default-scene-side --camera 20,5,-5,140,-15
-shot lod-levels --camera -6,9,-6,45,-35 --debug-view lod
+shot lod-levels --set terrain.island.width=1025 --camera 1,3,1,45,-25 --debug-view lod
 shot wireframe --camera -2,6,-2,45,-35 --debug-view wireframe
 shot waves --camera -6,1,-6,45,-12 --set 'water.waves=[{"direction":[1,0],"amplitude":0.3},{"direction":[0,1],"amplitude":0.3}]' --time 2.5
 shot weather --frames 60 --set weather.enabled=true --set weather.fog.prewarm=true
