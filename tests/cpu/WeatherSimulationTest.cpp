@@ -157,6 +157,50 @@ TEST(RainSimulationTest, DropsDieOnTheWaterAndRespawnAroundTheMovingCamera) {
     EXPECT_GE(rain.respawnCount(), std::uint64_t(desc.count));
 }
 
+TEST(RainSimulationTest, DropsTheCameraLeavesBehindReenterAheadOfIt) {
+    const RainDesc desc{.count = 4000};
+    glm::vec3 camera{0.0f, 3.0f, 0.0f};
+    RainSimulation rain(desc, camera);
+    const glm::vec3 v = rain.velocity();
+    // The recycling pass runs every 5% of the radius the camera moves; between passes a drop
+    // can be that, one frame's flight and its own drift beyond the radius.
+    const float slack = 0.05f * desc.radius + 0.2f + glm::length(glm::vec2(v.x, v.z)) * 0.2f;
+    auto expectAllOnTheDisc = [&](const char* when) {
+        const auto instances = rain.instances();
+        const auto life = rain.remainingLife();
+        for (std::size_t i = 0; i < instances.size(); ++i) {
+            const ParticleInstance& p = instances[i];
+            ASSERT_LE(std::hypot(p.x - camera.x, p.z - camera.z), desc.radius + slack)
+                << "drop " << i << " " << when;
+            // Still dying on the water, from wherever it was moved to.
+            ASSERT_NEAR(p.y + v.y * life[i], desc.waterLevel, 2e-3f) << "drop " << i;
+        }
+    };
+    // 12 units/s along +x for 10 s: six radii, faster than any drop's lifetime lets it follow.
+    // From the first pass on: before it, prewarmed drops may sit up to their drift outside.
+    for (int f = 0; f < 600; ++f) {
+        camera.x += 0.2f;
+        rain.update(kFrame, camera);
+        if (f >= 5) {
+            expectAllOnTheDisc("while flying");
+        }
+    }
+    EXPECT_GT(rain.recycleCount(), std::uint64_t(desc.count));
+    // The disc stays evenly filled: half the drops ahead, a quarter within half the radius.
+    int ahead = 0;
+    int inner = 0;
+    for (const ParticleInstance& p : rain.instances()) {
+        ahead += p.x > camera.x ? 1 : 0;
+        inner += std::hypot(p.x - camera.x, p.z - camera.z) < 0.5f * desc.radius ? 1 : 0;
+    }
+    EXPECT_NEAR(double(ahead) / desc.count, 0.5, 0.05);
+    EXPECT_NEAR(double(inner) / desc.count, 0.25, 0.05);
+    // A jump of far more than the disc: every drop is back on it at once.
+    camera += glm::vec3(1000.0f, 0.0f, -400.0f);
+    rain.update(kFrame, camera);
+    expectAllOnTheDisc("after a jump");
+}
+
 TEST(RainSimulationTest, DropsDieOnTheGroundWhereItIsAboveTheWater) {
     const auto ground = [](float x, float z) {
         return 1.0f + 2.0f * std::sin(0.3f * x) * std::cos(0.3f * z);

@@ -15,7 +15,10 @@ namespace terrain {
 // Rain as a particle simulation without GL: a fixed number of drops that spawn on a disc around
 // the camera, fall in a straight line along the wind at the rain speed, die on the water (or the
 // ground query, or surfaceOffset above either) and respawn around the camera's position of that
-// moment.
+// moment. Drops a moving camera leaves behind (farther than desc.radius) re-enter ahead of it,
+// mirrored through the camera, at the height they had (or, after a jump of more than twice the
+// radius, at a fresh spawn point): without that, a camera flying faster than the rain falls
+// would leave the rain behind for a whole drop lifetime.
 //
 // Frame-rate independence is exact: each drop's impact time is computed when it spawns, a drop
 // that dies inside a step respawns and is advanced by the rest of the step, and its new spawn
@@ -49,6 +52,8 @@ public:
     std::size_t aliveCount() const { return m_instances.size(); }
     // Respawns since construction (not counting the initial spawn).
     std::uint64_t respawnCount() const { return m_respawns; }
+    // Drops moved ahead of the camera after it left them behind, since construction.
+    std::uint64_t recycleCount() const { return m_recycled; }
     // Unit fall velocity direction times speed, units/s.
     glm::vec3 velocity() const { return m_velocity; }
     const RainDesc& desc() const { return m_desc; }
@@ -58,6 +63,8 @@ private:
     void spawn(std::size_t i, const glm::vec3& cameraPosition, float age);
     // Seconds from (x, y, z) until the drop reaches the kill surface.
     float timeToImpact(float x, float y, float z) const;
+    // Moves the drops farther than the radius from the camera back onto its disc.
+    void recycleAround(const glm::vec3& cameraPosition);
 
     RainDesc m_desc;
     GroundHeightQuery m_ground;
@@ -66,6 +73,10 @@ private:
     std::vector<float> m_life;
     std::vector<std::uint32_t> m_generation;
     std::uint64_t m_respawns = 0;
+    std::uint64_t m_recycled = 0;
+    // Camera x, z at the last recycling pass: the pass runs only once the camera has moved.
+    float m_recycleX = 0.0f;
+    float m_recycleZ = 0.0f;
 };
 
 } // namespace terrain
