@@ -635,26 +635,34 @@ TEST(GltfExportTest, SeedHeightmapHeightsAndColourTextureSurviveTheRoundTrip) {
     }
 }
 
-TEST(GltfExportTest, AFailedWriteKeepsTheOldFileAndLeavesNoTemporaries) {
-    const fs::path dir = scratch("atomic");
-    const TerrainMesh mesh(island(65));
+// Exports `mesh` as .glb and as .gltf over an older, smaller export of the same name, with the
+// write failing after each of `failAfter` bytes: every failure must leave the folder as it was
+// (the old files byte-identical, no temporaries).
+void expectFailedWritesLeaveTheFolderAsItWas(const fs::path& dir, const TerrainMesh& mesh,
+                                             const GltfExportDesc& desc,
+                                             std::initializer_list<std::size_t> failAfter) {
     for (const char* name : {"a.glb", "a.gltf"}) {
-        exportGltf(dir / name, TerrainMesh(island(33)), {.water = true});
+        exportGltf(dir / name, TerrainMesh(island(33)), desc);
         const std::set<std::string> before = listing(dir);
         std::map<std::string, std::vector<char>> old;
         for (const auto& f : before) {
             old[f] = bytesOf(dir / f);
         }
-        for (std::size_t failAfter : {std::size_t(1), std::size_t(5000), std::size_t(60000)}) {
-            detail::setGltfWriteFailureAfter(failAfter);
-            EXPECT_THROW(exportGltf(dir / name, mesh, {.water = true}), Error) << failAfter;
+        for (const std::size_t bytes : failAfter) {
+            detail::setGltfWriteFailureAfter(bytes);
+            EXPECT_THROW(exportGltf(dir / name, mesh, desc), Error) << bytes;
             detail::setGltfWriteFailureAfter(0);
-            EXPECT_EQ(listing(dir), before) << name << " after failing at " << failAfter;
-            for (const auto& [f, bytes] : old) {
-                EXPECT_EQ(bytesOf(dir / f), bytes) << f << " changed";
+            EXPECT_EQ(listing(dir), before) << name << " after failing at " << bytes;
+            for (const auto& [f, content] : old) {
+                EXPECT_EQ(bytesOf(dir / f), content) << f << " changed";
             }
         }
     }
+}
+
+TEST(GltfExportTest, AFailedWriteKeepsTheOldFileAndLeavesNoTemporaries) {
+    expectFailedWritesLeaveTheFolderAsItWas(scratch("atomic"), TerrainMesh(island(65)),
+                                            {.water = true}, {1, 5000, 60000});
 }
 
 TEST(GltfExportTest, WithTheFlushTheFilesAreTheSameAndStillReplacedAtomically) {
@@ -716,27 +724,10 @@ TEST(GltfExportTest, StreamedChunksWriteTheSameBytesAsChunksBuiltFirst) {
 }
 
 TEST(GltfExportTest, AFailedWriteWhileChunksStreamStopsCleanlyAndKeepsTheOldFile) {
-    const fs::path dir = scratch("streamed-failure");
-    const TerrainMesh mesh(island(600));
-    for (const char* name : {"a.glb", "a.gltf"}) {
-        exportGltf(dir / name, TerrainMesh(island(33)), {.quantize = true});
-        const std::set<std::string> before = listing(dir);
-        std::map<std::string, std::vector<char>> old;
-        for (const auto& f : before) {
-            old[f] = bytesOf(dir / f);
-        }
-        // In the JSON, in the first chunk, and several chunks in (the workers wait on the
-        // writer then).
-        for (std::size_t failAfter : {std::size_t(100), std::size_t(70000), std::size_t(8) << 20}) {
-            detail::setGltfWriteFailureAfter(failAfter);
-            EXPECT_THROW(exportGltf(dir / name, mesh, {.quantize = true}), Error) << failAfter;
-            detail::setGltfWriteFailureAfter(0);
-            EXPECT_EQ(listing(dir), before) << name << " after failing at " << failAfter;
-            for (const auto& [f, bytes] : old) {
-                EXPECT_EQ(bytesOf(dir / f), bytes) << f << " changed";
-            }
-        }
-    }
+    // In the JSON, in the first chunk, and several chunks in (the workers wait on the writer
+    // then): each failure must stop the workers and leave the folder as it was.
+    expectFailedWritesLeaveTheFolderAsItWas(scratch("streamed-failure"), TerrainMesh(island(600)),
+                                            {.quantize = true}, {100, 70000, 8 << 20});
 }
 
 TEST(GltfExportTest, AnUnwritableFolderFailsWithoutTouchingAnything) {
