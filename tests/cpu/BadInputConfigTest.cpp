@@ -74,7 +74,7 @@ TEST(BadInput, NegativeOrZeroScales) {
     expectSetError("terrain.heightfield.horizontalScale", "-0.5", {"horizontalScale"});
     expectErrorNaming(
         [] { Heightfield::fromSamples(2, 2, std::vector<float>(4), {.verticalScale = -1.0f}); },
-        {"HeightfieldDesc.verticalScale", "is invalid"});
+        {"terrain.heightfield.verticalScale", "is invalid"});
     // A heightfield scale of 0 is documented as "the default" (0.05 and the source type's), so
     // it is accepted and resolves to the default instead of being an error.
     const Heightfield field =

@@ -255,20 +255,20 @@ TEST_F(HeightfieldTest, ScalesThatOverflowTheFloatRangeAreErrorsNotInfiniteHeigh
 TEST_F(HeightfieldTest, InvalidDescNamesTheField) {
     const std::vector<float> s(4, 0.0f);
     expectError([&] { Heightfield::fromSamples(2, 2, s, {.horizontalScale = -1.0f}); },
-                {"HeightfieldDesc.horizontalScale"});
+                {"terrain.heightfield.horizontalScale"});
     expectError([&] { Heightfield::fromSamples(2, 2, s, {.verticalScale = -0.5f}); },
-                {"HeightfieldDesc.verticalScale"});
+                {"terrain.heightfield.verticalScale"});
     expectError(
         [&] {
             Heightfield::fromSamples(2, 2, s, {.offset = std::numeric_limits<float>::quiet_NaN()});
         },
-        {"HeightfieldDesc.offset"});
+        {"terrain.heightfield.offset"});
     expectError(
         [&] {
             Heightfield::fromSamples(
                 2, 2, s, {.normalize = true, .normalizedLow = 3.0f, .normalizedHigh = 3.0f});
         },
-        {"HeightfieldDesc.normalizedHigh"});
+        {"terrain.heightfield.normalizedHigh"});
 }
 
 TEST_F(HeightfieldTest, NonSquareOddSizeMapping) {

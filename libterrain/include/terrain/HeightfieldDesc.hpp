@@ -45,8 +45,8 @@ struct HeightfieldDesc {
     // Default offset for integer sources.
     static constexpr float kDefaultIntegerOffset = -2.4f;
 
-    // Throws Error naming the field when a value is negative, not finite, or the normalised range
-    // is empty or inverted.
+    // Throws Error naming the field by its configuration key (terrain.heightfield.verticalScale)
+    // when a value is negative, not finite, or the normalised range is empty or inverted.
     void validate() const;
 };
 

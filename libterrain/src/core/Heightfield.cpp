@@ -154,21 +154,23 @@ std::vector<float> firstChannelChecked(std::span<const float> pixels, std::size_
 void HeightfieldDesc::validate() const {
     auto check = [](bool ok, const char* field, const std::string& what) {
         if (!ok) {
-            throw Error(std::string("HeightfieldDesc.") + field + ": " + what);
+            // The configuration key, as a config file or --set spells it.
+            throw Error(std::string("terrain.heightfield.") + field + ": " + what);
         }
     };
+    using detail::formatValue;
     check(std::isfinite(horizontalScale) && horizontalScale >= 0.0f, "horizontalScale",
-          std::to_string(horizontalScale) +
+          formatValue(horizontalScale) +
               " is invalid; use a positive world distance between samples, or 0 for 0.05");
     check(std::isfinite(verticalScale) && verticalScale >= 0.0f, "verticalScale",
-          std::to_string(verticalScale) +
+          formatValue(verticalScale) +
               " is invalid; use a positive scale, or 0 for the source type's default");
     check(!offset || std::isfinite(*offset), "offset", "must be a finite number");
     if (normalize) {
         check(std::isfinite(normalizedLow), "normalizedLow", "must be a finite number");
         check(std::isfinite(normalizedHigh) && normalizedHigh > normalizedLow, "normalizedHigh",
-              std::to_string(normalizedHigh) + " must be finite and above normalizedLow (" +
-                  std::to_string(normalizedLow) + ")");
+              formatValue(normalizedHigh) + " must be finite and above normalizedLow (" +
+                  formatValue(normalizedLow) + ")");
     }
 }
 
