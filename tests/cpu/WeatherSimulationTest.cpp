@@ -303,6 +303,34 @@ TEST(FogSimulationTest, AliveCountNeverExceedsTheMaximum) {
     EXPECT_EQ(burst.aliveCount(), std::size_t(desc.maxAlive));
 }
 
+TEST(FogSimulationTest, ParticlesTheCameraLeavesBehindReenterAheadOfIt) {
+    const FogDesc desc{.spawnRate = 20.0f, .prewarm = true};
+    glm::vec3 camera{0.0f, 3.0f, 0.0f};
+    FogSimulation fog(desc, camera);
+    // The pass runs every 5% of the radius the camera moves; between passes a particle can be
+    // that, one frame's flight and its own drift beyond the radius.
+    const float slack = 0.05f * desc.radius + 0.2f + desc.maxDriftSpeed * 0.2f;
+    auto expectAllOnTheDisc = [&](const char* when) {
+        ASSERT_GT(fog.aliveCount(), 0u);
+        for (const ParticleInstance& p : fog.instances()) {
+            ASSERT_LE(std::hypot(p.x - camera.x, p.z - camera.z), desc.radius + slack) << when;
+            ASSERT_FLOAT_EQ(p.y, desc.waterLevel + desc.heightAboveWater);
+        }
+    };
+    // 12 units/s for 30 s: longer than a lifespan, 18 radii.
+    for (int f = 0; f < 1800; ++f) {
+        camera.x += 0.2f;
+        fog.update(kFrame, camera);
+        if (f >= 5) {
+            expectAllOnTheDisc("while flying");
+        }
+    }
+    EXPECT_GT(fog.recycleCount(), 0u);
+    camera += glm::vec3(-500.0f, 0.0f, 2000.0f);
+    fog.update(kFrame, camera);
+    expectAllOnTheDisc("after a jump");
+}
+
 TEST(FogSimulationTest, SpawnRateIsPerSecondAtAnyFrameRate) {
     const FogDesc desc; // 2 per second, 20 s lifespan
     const glm::vec3 camera{0.0f, 3.0f, 0.0f};

@@ -9,8 +9,17 @@
 
 namespace terrain {
 
+namespace {
+
+// Key that separates recycling draws from the spawn draws (keyed by spawn index alone).
+constexpr std::uint64_t kRecycleKey = ~std::uint64_t(0);
+
+} // namespace
+
 FogSimulation::FogSimulation(const FogDesc& desc, const glm::vec3& cameraPosition)
-    : m_desc(desc) {
+    : m_desc(desc)
+    , m_recycleX(cameraPosition.x)
+    , m_recycleZ(cameraPosition.z) {
     m_desc.validate();
     const auto capacity = static_cast<std::size_t>(m_desc.maxAlive);
     m_instances.reserve(capacity);
@@ -63,6 +72,10 @@ void FogSimulation::update(float dt, const glm::vec3& cameraPosition) {
     m_velocityX.resize(alive);
     m_velocityZ.resize(alive);
     m_life.resize(alive);
+    if (detail::timeToRecycle(m_recycleX, m_recycleZ, cameraPosition.x, cameraPosition.z,
+                              m_desc.radius)) {
+        recycleAround(cameraPosition);
+    }
 
     // Spawn j (1-based within this step) was due when the owed count crossed j, so at the end of
     // the step it is (owed - j) / rate seconds old. Those already past their lifespan are skipped
@@ -102,6 +115,26 @@ void FogSimulation::update(float dt, const glm::vec3& cameraPosition) {
     }
     m_spawns += static_cast<std::uint64_t>(due);
     m_spawnDebt = owed - due;
+}
+
+void FogSimulation::recycleAround(const glm::vec3& cameraPosition) {
+    const float r = m_desc.radius;
+    for (ParticleInstance& p : m_instances) {
+        float dx = p.x - cameraPosition.x;
+        float dz = p.z - cameraPosition.z;
+        if (!(dx * dx + dz * dz > r * r)) {
+            continue;
+        }
+        if (!detail::mirrorIntoDisc(dx, dz, r)) {
+            detail::Pcg32 rng(detail::keyedSeed(m_desc.seed, kRecycleKey, m_recycled));
+            const glm::vec2 offset = detail::spawnOffset(rng, r, m_desc.distribution);
+            dx = offset.x;
+            dz = offset.y;
+        }
+        p.x = cameraPosition.x + dx;
+        p.z = cameraPosition.z + dz;
+        ++m_recycled;
+    }
 }
 
 } // namespace terrain

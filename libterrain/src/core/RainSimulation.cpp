@@ -23,9 +23,6 @@ constexpr int kMaxRespawnsPerUpdate = 8;
 constexpr int kImpactBisections = 16;
 // Key that separates the prewarm draw from the spawn draws of the same drop.
 constexpr std::uint64_t kPrewarmKey = ~std::uint64_t(0);
-// The recycling pass runs once the camera has moved this share of the radius since the last
-// one: drops a step behind stay visible for a moment, and a hovering camera costs nothing.
-constexpr float kRecycleStep = 0.05f;
 
 // Subtracts dt from `count` lives and returns how many reached zero. Called with the constant
 // kBlock for full blocks: a constant trip count is what GCC's -O2 cost model needs to vectorise.
@@ -108,40 +105,31 @@ void RainSimulation::update(float dt, const glm::vec3& cameraPosition) {
             life[i] = std::max(life[i], 0.0f);
         }
     }
-    const float moved = std::hypot(cameraPosition.x - m_recycleX, cameraPosition.z - m_recycleZ);
-    // Radius 0 spawns every drop at the camera's x, z: a column, with no disc to come back to.
-    if (m_desc.radius > 0.0f && moved > kRecycleStep * m_desc.radius) {
+    if (detail::timeToRecycle(m_recycleX, m_recycleZ, cameraPosition.x, cameraPosition.z,
+                              m_desc.radius)) {
         recycleAround(cameraPosition);
     }
 }
 
 void RainSimulation::recycleAround(const glm::vec3& cameraPosition) {
-    m_recycleX = cameraPosition.x;
-    m_recycleZ = cameraPosition.z;
     const float r = m_desc.radius;
     for (std::size_t i = 0; i < m_instances.size(); ++i) {
         ParticleInstance& p = m_instances[i];
-        const float dx = p.x - cameraPosition.x;
-        const float dz = p.z - cameraPosition.z;
-        const float d2 = dx * dx + dz * dz;
-        if (!(d2 > r * r)) {
+        float dx = p.x - cameraPosition.x;
+        float dz = p.z - cameraPosition.z;
+        if (!(dx * dx + dz * dz > r * r)) {
             continue;
         }
-        const float d = std::sqrt(d2);
-        if (d < 2.0f * r) {
-            // Mirrored through the camera: distance r + e behind becomes r - e ahead, so the
-            // drops enter the disc at the rate they leave it and its density stays even.
-            const float k = -(2.0f * r - d) / d;
-            p.x = cameraPosition.x + dx * k;
-            p.z = cameraPosition.z + dz * k;
-        } else {
+        if (!detail::mirrorIntoDisc(dx, dz, r)) {
             // A jump: a fresh point on the disc, drawn like a spawn's.
             ++m_generation[i];
             detail::Pcg32 rng(detail::keyedSeed(m_desc.seed, i, m_generation[i]));
             const glm::vec2 offset = detail::spawnOffset(rng, r, m_desc.distribution);
-            p.x = cameraPosition.x + offset.x;
-            p.z = cameraPosition.z + offset.y;
+            dx = offset.x;
+            dz = offset.y;
         }
+        p.x = cameraPosition.x + dx;
+        p.z = cameraPosition.z + dz;
         // The ground under its new path decides when it lands (0: it is already below the
         // surface there, and respawns on the next update).
         m_life[i] = timeToImpact(p.x, p.y, p.z);

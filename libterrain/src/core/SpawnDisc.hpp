@@ -20,4 +20,36 @@ inline glm::vec2 spawnOffset(Pcg32& rng, float radius, SpawnDistribution distrib
     return {r * std::cos(angle), r * std::sin(angle)};
 }
 
+// Weather follows a moving camera: once the camera has moved this share of the spawn radius
+// since the last look, particles it left beyond the radius are brought back onto the disc.
+// Particles a step behind stay visible for a moment, and a hovering camera costs nothing.
+inline constexpr float kRecycleStep = 0.05f;
+
+// True (and (x, z) becomes the camera's) when the camera has moved far enough from (x, z), the
+// place of the last look, for another one. A radius of 0 spawns every particle at the camera:
+// there is no disc to come back to, so never.
+inline bool timeToRecycle(float& x, float& z, float cameraX, float cameraZ, float radius) {
+    if (!(radius > 0.0f) || !(std::hypot(cameraX - x, cameraZ - z) > kRecycleStep * radius)) {
+        return false;
+    }
+    x = cameraX;
+    z = cameraZ;
+    return true;
+}
+
+// Brings offset (dx, dz) from the camera, farther than `radius`, back onto the disc: mirrored
+// through the camera, r + e behind becoming r - e ahead, so particles enter the disc at the rate
+// they leave it and its density stays even. False, unchanged, when it is twice the radius away
+// or more (the camera jumped): the caller draws a fresh spawn offset then.
+inline bool mirrorIntoDisc(float& dx, float& dz, float radius) {
+    const float d = std::hypot(dx, dz);
+    if (!(d < 2.0f * radius)) {
+        return false;
+    }
+    const float k = -(2.0f * radius - d) / d;
+    dx *= k;
+    dz *= k;
+    return true;
+}
+
 } // namespace terrain::detail
