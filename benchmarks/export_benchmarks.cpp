@@ -55,8 +55,7 @@ fs::path folderFor(Target target) {
     return dir;
 }
 
-void exportIsland(benchmark::State& state, Variant variant, Target target,
-                  Build build = Build::Streamed) {
+void exportIsland(benchmark::State& state, Variant variant, Target target, Build build) {
     const int size = int(state.range(0));
     if (target == Target::Tmpfs && !fs::is_directory("/dev/shm")) {
         state.SkipWithError("/dev/shm not available");
@@ -88,57 +87,40 @@ void exportIsland(benchmark::State& state, Variant variant, Target target,
     state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(stats.bytes));
 }
 
-void BM_ExportGlbDisk(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::Disk);
-}
-void BM_ExportGlbDiskSynced(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::DiskSynced);
-}
-void BM_ExportGlbTmpfs(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::Tmpfs);
-}
-void BM_ExportGlbDiskBuiltFirst(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::Disk, Build::AllFirst);
-}
-void BM_ExportGlbTmpfsBuiltFirst(benchmark::State& state) {
-    exportIsland(state, Variant::Plain, Target::Tmpfs, Build::AllFirst);
-}
-void BM_ExportGlbQuantizedDisk(benchmark::State& state) {
-    exportIsland(state, Variant::Quantized, Target::Disk);
-}
-void BM_ExportGlbQuantizedDiskSynced(benchmark::State& state) {
-    exportIsland(state, Variant::Quantized, Target::DiskSynced);
-}
-void BM_ExportGlbQuantizedTmpfs(benchmark::State& state) {
-    exportIsland(state, Variant::Quantized, Target::Tmpfs);
-}
-void BM_ExportGlbQuantizedTmpfsBuiltFirst(benchmark::State& state) {
-    exportIsland(state, Variant::Quantized, Target::Tmpfs, Build::AllFirst);
-}
-void BM_ExportGlbCompressedDisk(benchmark::State& state) {
-    exportIsland(state, Variant::Compressed, Target::Disk);
-}
-void BM_ExportGlbCompressedDiskSynced(benchmark::State& state) {
-    exportIsland(state, Variant::Compressed, Target::DiskSynced);
-}
-void BM_ExportGlbCompressedTmpfs(benchmark::State& state) {
-    exportIsland(state, Variant::Compressed, Target::Tmpfs);
-}
+// Registered by name from one table; the order is the order they run in (docs/ quotes them).
+struct ExportCase {
+    const char* name;
+    Variant variant;
+    Target target;
+    Build build;
+};
+constexpr ExportCase kExportCases[] = {
+    {"BM_ExportGlbDisk", Variant::Plain, Target::Disk, Build::Streamed},
+    {"BM_ExportGlbDiskSynced", Variant::Plain, Target::DiskSynced, Build::Streamed},
+    {"BM_ExportGlbTmpfs", Variant::Plain, Target::Tmpfs, Build::Streamed},
+    {"BM_ExportGlbDiskBuiltFirst", Variant::Plain, Target::Disk, Build::AllFirst},
+    {"BM_ExportGlbTmpfsBuiltFirst", Variant::Plain, Target::Tmpfs, Build::AllFirst},
+    {"BM_ExportGlbQuantizedDisk", Variant::Quantized, Target::Disk, Build::Streamed},
+    {"BM_ExportGlbQuantizedDiskSynced", Variant::Quantized, Target::DiskSynced, Build::Streamed},
+    {"BM_ExportGlbQuantizedTmpfs", Variant::Quantized, Target::Tmpfs, Build::Streamed},
+    {"BM_ExportGlbQuantizedTmpfsBuiltFirst", Variant::Quantized, Target::Tmpfs, Build::AllFirst},
+    // Compressed chunks are always built first: their sizes are known only then.
+    {"BM_ExportGlbCompressedDisk", Variant::Compressed, Target::Disk, Build::AllFirst},
+    {"BM_ExportGlbCompressedDiskSynced", Variant::Compressed, Target::DiskSynced, Build::AllFirst},
+    {"BM_ExportGlbCompressedTmpfs", Variant::Compressed, Target::Tmpfs, Build::AllFirst},
+};
 
-#define TERRAIN_EXPORT_BENCHMARK(name)                                                             \
-    BENCHMARK(name)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->Iterations(3)
-
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskSynced);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbTmpfs);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbDiskBuiltFirst);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbTmpfsBuiltFirst);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedDiskSynced);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedTmpfs);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbQuantizedTmpfsBuiltFirst);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDisk);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedDiskSynced);
-TERRAIN_EXPORT_BENCHMARK(BM_ExportGlbCompressedTmpfs);
+[[maybe_unused]] const bool kRegistered = [] {
+    for (const ExportCase& c : kExportCases) {
+        benchmark::RegisterBenchmark(
+            c.name,
+            [c](benchmark::State& state) { exportIsland(state, c.variant, c.target, c.build); })
+            ->Arg(1025)
+            ->Arg(4097)
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(3);
+    }
+    return true;
+}();
 
 } // namespace

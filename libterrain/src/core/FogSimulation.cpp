@@ -118,22 +118,15 @@ void FogSimulation::update(float dt, const glm::vec3& cameraPosition) {
 }
 
 void FogSimulation::recycleAround(const glm::vec3& cameraPosition) {
-    const float r = m_desc.radius;
+    const auto fresh = [&] {
+        detail::Pcg32 rng(detail::keyedSeed(m_desc.seed, kRecycleKey, m_recycled));
+        return detail::spawnOffset(rng, m_desc.radius, m_desc.distribution);
+    };
     for (ParticleInstance& p : m_instances) {
-        float dx = p.x - cameraPosition.x;
-        float dz = p.z - cameraPosition.z;
-        if (!(dx * dx + dz * dz > r * r)) {
-            continue;
+        if (detail::bringOntoDisc(p.x, p.z, cameraPosition.x, cameraPosition.z, m_desc.radius,
+                                  fresh)) {
+            ++m_recycled;
         }
-        if (!detail::mirrorIntoDisc(dx, dz, r)) {
-            detail::Pcg32 rng(detail::keyedSeed(m_desc.seed, kRecycleKey, m_recycled));
-            const glm::vec2 offset = detail::spawnOffset(rng, r, m_desc.distribution);
-            dx = offset.x;
-            dz = offset.y;
-        }
-        p.x = cameraPosition.x + dx;
-        p.z = cameraPosition.z + dz;
-        ++m_recycled;
     }
 }
 

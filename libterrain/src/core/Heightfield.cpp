@@ -62,7 +62,7 @@ struct Mapping {
 // Heights are finite when the extremes are: the mapping is linear with a scale >= 0, and its
 // float arithmetic (the same expression as Heightfield::build's) is monotonic. A large user
 // verticalScale on a float source could otherwise give infinite heights without a word.
-Mapping checkedMapping(const Mapping& m, const HeightfieldDesc& desc, float rawMin, float rawMax,
+Mapping checkedMapping(Mapping m, const HeightfieldDesc& desc, float rawMin, float rawMax,
                        std::string_view name) {
     const float low = rawMin * m.scale + m.offset;
     const float high = rawMax * m.scale + m.offset;
@@ -80,8 +80,8 @@ Mapping checkedMapping(const Mapping& m, const HeightfieldDesc& desc, float rawM
     return m;
 }
 
-// Resolves the desc against the source type and, for normalize, the source's raw range.
-Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax) {
+// The desc resolved against the source type and, for normalize, the source's raw range.
+Mapping mappingFor(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax) {
     if (desc.normalize) {
         const float span = rawMax - rawMin;
         float scale = span > 0.0f ? (desc.normalizedHigh - desc.normalizedLow) / span : 0.0f;
@@ -103,6 +103,13 @@ Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin
     }
     return {desc.verticalScale == 0.0f ? defaultScale : desc.verticalScale,
             desc.offset.value_or(defaultOffset)};
+}
+
+// The mapping of the source named `name`, whose samples span rawMin..rawMax; throws when it
+// would give heights beyond the float range.
+Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax,
+                       std::string_view name) {
+    return checkedMapping(mappingFor(desc, type, rawMin, rawMax), desc, rawMin, rawMax, name);
 }
 
 float resolvedHorizontalScale(const HeightfieldDesc& desc) {
@@ -234,8 +241,7 @@ Heightfield Heightfield::fromImage(const Image& image, const HeightfieldDesc& de
         raw = firstChannelChecked(image.f32(), count, channels, w, sourceName, rawMin, rawMax);
         break;
     }
-    const Mapping m = checkedMapping(resolveMapping(desc, image.pixelType(), rawMin, rawMax), desc,
-                                     rawMin, rawMax, sourceName);
+    const Mapping m = resolveMapping(desc, image.pixelType(), rawMin, rawMax, sourceName);
     return build(w, h, std::move(raw), resolvedHorizontalScale(desc), m.scale, m.offset,
                  image.pixelType());
 }
@@ -268,8 +274,7 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
         rawMin = std::min(rawMin, v);
         rawMax = std::max(rawMax, v);
     }
-    const Mapping m = checkedMapping(resolveMapping(desc, PixelType::F32, rawMin, rawMax), desc,
-                                     rawMin, rawMax, sourceName);
+    const Mapping m = resolveMapping(desc, PixelType::F32, rawMin, rawMax, sourceName);
     return build(width, height, std::move(samples), resolvedHorizontalScale(desc), m.scale,
                  m.offset, PixelType::F32);
 }

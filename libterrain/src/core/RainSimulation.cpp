@@ -112,28 +112,21 @@ void RainSimulation::update(float dt, const glm::vec3& cameraPosition) {
 }
 
 void RainSimulation::recycleAround(const glm::vec3& cameraPosition) {
-    const float r = m_desc.radius;
     for (std::size_t i = 0; i < m_instances.size(); ++i) {
         ParticleInstance& p = m_instances[i];
-        float dx = p.x - cameraPosition.x;
-        float dz = p.z - cameraPosition.z;
-        if (!(dx * dx + dz * dz > r * r)) {
-            continue;
-        }
-        if (!detail::mirrorIntoDisc(dx, dz, r)) {
-            // A jump: a fresh point on the disc, drawn like a spawn's.
+        // After a jump: a fresh point on the disc, drawn like a spawn's.
+        const auto fresh = [&] {
             ++m_generation[i];
             detail::Pcg32 rng(detail::keyedSeed(m_desc.seed, i, m_generation[i]));
-            const glm::vec2 offset = detail::spawnOffset(rng, r, m_desc.distribution);
-            dx = offset.x;
-            dz = offset.y;
+            return detail::spawnOffset(rng, m_desc.radius, m_desc.distribution);
+        };
+        if (detail::bringOntoDisc(p.x, p.z, cameraPosition.x, cameraPosition.z, m_desc.radius,
+                                  fresh)) {
+            // The ground under its new path decides when it lands (0: it is already below the
+            // surface there, and respawns on the next update).
+            m_life[i] = timeToImpact(p.x, p.y, p.z);
+            ++m_recycled;
         }
-        p.x = cameraPosition.x + dx;
-        p.z = cameraPosition.z + dz;
-        // The ground under its new path decides when it lands (0: it is already below the
-        // surface there, and respawns on the next update).
-        m_life[i] = timeToImpact(p.x, p.y, p.z);
-        ++m_recycled;
     }
 }
 

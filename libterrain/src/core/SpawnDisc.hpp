@@ -37,18 +37,28 @@ inline bool timeToRecycle(float& x, float& z, float cameraX, float cameraZ, floa
     return true;
 }
 
-// Brings offset (dx, dz) from the camera, farther than `radius`, back onto the disc: mirrored
-// through the camera, r + e behind becoming r - e ahead, so particles enter the disc at the rate
-// they leave it and its density stays even. False, unchanged, when it is twice the radius away
-// or more (the camera jumped): the caller draws a fresh spawn offset then.
-inline bool mirrorIntoDisc(float& dx, float& dz, float radius) {
+// Brings a particle at (x, z) that the camera left farther than `radius` away back onto the
+// disc, and returns whether it moved. Within twice the radius it is mirrored through the camera
+// (r + e behind becomes r - e ahead), so particles enter the disc at the rate they leave it and
+// its density stays even; farther (the camera jumped) it takes the offset `freshOffset()` draws.
+template <typename FreshOffset>
+bool bringOntoDisc(float& x, float& z, float cameraX, float cameraZ, float radius,
+                   FreshOffset&& freshOffset) {
+    const float dx = x - cameraX;
+    const float dz = z - cameraZ;
     const float d = std::hypot(dx, dz);
-    if (!(d < 2.0f * radius)) {
+    if (!(d > radius)) {
         return false;
     }
-    const float k = -(2.0f * radius - d) / d;
-    dx *= k;
-    dz *= k;
+    if (d < 2.0f * radius) {
+        const float k = -(2.0f * radius - d) / d;
+        x = cameraX + dx * k;
+        z = cameraZ + dz * k;
+    } else {
+        const glm::vec2 offset = freshOffset();
+        x = cameraX + offset.x;
+        z = cameraZ + offset.y;
+    }
     return true;
 }
 
