@@ -7,6 +7,12 @@ find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)
 # OpenImageIO's own CMake config fails on a plain Debian install; pkg-config works.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# GDAL reads georeferenced rasters (GeoTIFF, COG, .hgt, VRT, ...): its own CMake config where it
+# has one (Debian 12 does), else CMake's FindGDAL; both give GDAL::GDAL.
+find_package(GDAL CONFIG QUIET)
+if(NOT GDAL_FOUND)
+    find_package(GDAL REQUIRED)
+endif()
 
 # GL back-ends: each one is built when its development files are present.
 find_package(OpenGL COMPONENTS EGL)

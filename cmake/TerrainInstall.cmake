@@ -14,7 +14,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terrainConfig.cmake
 
 # pkg-config: a static library lists what it needs in Libs (not Libs.private) so a plain
 # `pkg-config --libs terrain` links.
-set(TERRAIN_PC_REQUIRES "OpenImageIO")
+set(TERRAIN_PC_REQUIRES "OpenImageIO gdal")
 set(TERRAIN_PC_LIBS "")
 if(TERRAIN_HAVE_EGL)
     string(APPEND TERRAIN_PC_REQUIRES " egl")

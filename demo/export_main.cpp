@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <unistd.h>
 
 namespace {
@@ -60,15 +61,23 @@ terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const terrain::H
         return {};
     }
     const auto& r = *o.region;
-    const float s = f.horizontalScale();
-    const int j0 = int(std::lround(r[0] / s));
-    const int i0 = int(std::lround(r[1] / s));
-    const int j1 = int(std::lround(r[2] / s));
-    const int i1 = int(std::lround(r[3] / s));
+    const glm::vec2 a = f.sampleAt(r[0], r[1]);
+    const glm::vec2 b = f.sampleAt(r[2], r[3]);
+    const int j0 = int(std::lround(a.x));
+    const int i0 = int(std::lround(a.y));
+    const int j1 = int(std::lround(b.x));
+    const int i1 = int(std::lround(b.y));
     if (j0 < 0 || i0 < 0 || j1 > f.width() - 1 || i1 > f.height() - 1 || j1 - j0 < 1 ||
         i1 - i0 < 1) {
-        throw terrain::Error("--region: the terrain spans x 0.." + std::to_string(f.worldWidth()) +
-                             ", z 0.." + std::to_string(f.worldDepth()) +
+        const glm::vec3 lo = f.worldMin();
+        const glm::vec3 hi = f.worldMax();
+        auto text = [](float v) {
+            std::ostringstream out;
+            out << v;
+            return out.str();
+        };
+        throw terrain::Error("--region: the terrain spans x " + text(lo.x) + ".." + text(hi.x) +
+                             ", z " + text(lo.z) + ".." + text(hi.z) +
                              "; the region must lie inside and cover at least one sample step");
     }
     return {.firstRow = i0, .firstColumn = j0, .rows = i1 - i0 + 1, .columns = j1 - j0 + 1};

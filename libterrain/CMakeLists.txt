@@ -40,7 +40,7 @@ target_include_directories(terrain
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(terrain
     PUBLIC glm::glm
-    PRIVATE $<BUILD_INTERFACE:terrain_warnings> PkgConfig::OpenImageIO nlohmann_json::nlohmann_json
+    PRIVATE $<BUILD_INTERFACE:terrain_warnings> PkgConfig::OpenImageIO GDAL::GDAL nlohmann_json::nlohmann_json
             TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(terrain PRIVATE
     TERRAIN_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"

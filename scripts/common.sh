@@ -10,7 +10,8 @@ PACKAGES=(
     libopenimageio-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libmeshoptimizer-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev
     libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev
-    xvfb xauth python3 imagemagick
+    xvfb xauth python3 imagemagick libmagickcore-6.q16-6-extra # EXR for the bad-input tests
+    libgdal-dev gdal-bin
     nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm
 )
 

@@ -3,6 +3,7 @@
 #include "light.glsl"
 #include "fog.glsl"
 #include "shadow.glsl"
+#include "terrain_holes.glsl"
 
 in vec3 vWorld;
 in vec4 vLightClip;
@@ -45,6 +46,9 @@ vec3 proceduralColour(float height, float slope) {
 }
 
 void main() {
+    if (inHole(vWorld)) {
+        discard;
+    }
     vec3 n = normalize(vNormal);
     vec3 base;
     if (uTextured != 0) {

@@ -4,6 +4,9 @@
 
 uniform mat4 uViewProjection;
 
+out vec3 vWorld;
+
 void main() {
-    gl_Position = uViewProjection * vec4(patchVertex().world, 1.0);
+    vWorld = patchVertex().world;
+    gl_Position = uViewProjection * vec4(vWorld, 1.0);
 }

@@ -5,7 +5,8 @@ layout(location = 2) in vec2 aMorph;       // morphStart, morphEnd (world units)
 
 uniform sampler2D uHeights; // R32F world heights, row 0 first, GL_LINEAR, clamp to edge
 uniform vec2 uFieldMax;     // (width - 1, height - 1)
-uniform float uScale;       // horizontalScale
+uniform vec2 uOrigin;       // world (x, z) of sample (0, 0)
+uniform vec2 uSpacing;      // world distance between samples along x and z
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
 uniform sampler2D uLodHeights; // R32F LodQuadtree::lodGrid(), read with texelFetch
 uniform float uLodSpacing;     // samples between LOD grid points
@@ -41,7 +42,7 @@ PatchVertex patchVertex() {
     vec2 grid = origin + aLocal * step;
     vec2 g0 = clamp(grid, vec2(0.0), uFieldMax);
     float h0 = lodHeight(g0);
-    vec3 offset = vec3(g0.x * uScale, h0, g0.y * uScale) - uLodEye;
+    vec3 offset = vec3(uOrigin.x + g0.x * uSpacing.x, h0, uOrigin.y + g0.y * uSpacing.y) - uLodEye;
     offset.y *= uLodVerticalWeight;
     float d = length(offset);
     float k = aMorph.y > aMorph.x ? clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0) : 0.0;
@@ -49,7 +50,7 @@ PatchVertex patchVertex() {
     vec2 mc = clamp(m, vec2(0.0), uFieldMax);
     float h = texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r;
     PatchVertex v;
-    v.world = vec3(mc.x * uScale, h, mc.y * uScale);
+    v.world = vec3(uOrigin.x + mc.x * uSpacing.x, h, uOrigin.y + mc.y * uSpacing.y);
     // Central differences of the heights, one sample apart, as TerrainMesh and
     // Heightfield::normal use; per vertex, not per fragment, because fragments are what llvmpipe
     // pays for.
@@ -59,7 +60,8 @@ PatchVertex patchVertex() {
     float right = texture(uHeights, at + vec2(texel.x, 0.0)).r;
     float down = texture(uHeights, at - vec2(0.0, texel.y)).r;
     float up = texture(uHeights, at + vec2(0.0, texel.y)).r;
-    v.normal = normalize(vec3(left - right, 2.0 * uScale, down - up));
+    v.normal = normalize(vec3((left - right) * uSpacing.y, 2.0 * uSpacing.x * uSpacing.y,
+                              (down - up) * uSpacing.x));
     v.uv = mc / uFieldMax;
     v.morph = k;
     v.level = aPatch.w;

@@ -34,12 +34,13 @@ uniform float uClarity;
 uniform float uLevel;
 uniform sampler2D uTerrainHeights; // the terrain's R32F world heights
 uniform vec2 uTerrainFieldMax;     // (width - 1, height - 1)
-uniform float uTerrainScale;       // horizontalScale
+uniform vec2 uTerrainOrigin;       // world (x, z) of sample (0, 0)
+uniform vec2 uTerrainSpacing;      // world distance between samples along x and z
 
 // Water depth under a world (x, z): rest level minus the terrain there. Off the terrain the
 // ground continues at the border's height (the clamp), so there is no seam at the field's edge.
 float depthBelow(vec2 xz) {
-    vec2 g = clamp(xz / uTerrainScale, vec2(0.0), uTerrainFieldMax);
+    vec2 g = clamp((xz - uTerrainOrigin) / uTerrainSpacing, vec2(0.0), uTerrainFieldMax);
     float ground = texture(uTerrainHeights, (g + 0.5) / (uTerrainFieldMax + 1.0)).r;
     return max(uLevel - ground, 0.0);
 }

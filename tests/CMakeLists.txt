@@ -6,7 +6,7 @@ file(GLOB TERRAIN_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
 add_library(terrain_test_support STATIC ${TERRAIN_TEST_SUPPORT})
 target_include_directories(terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/libterrain/src ${PROJECT_BINARY_DIR}/libterrain/generated)
-target_link_libraries(terrain_test_support PUBLIC terrain GTest::gtest terrain_warnings)
+target_link_libraries(terrain_test_support PUBLIC terrain GTest::gtest terrain_warnings GDAL::GDAL)
 target_compile_definitions(terrain_test_support PUBLIC
     TERRAIN_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     TERRAIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"

@@ -40,13 +40,15 @@ EOF
 }
 
 # A float PFM of WIDTHxHEIGHT heights, all 1 except the one at row 1, column 2, which is VALUE
-# (nan, inf, -inf). PFM stores the bottom row first.
-pfm_with() { # pfm_with FILE WIDTH HEIGHT VALUE
+# (nan, inf, -inf), or every one of them VALUE with "all". PFM stores the bottom row first.
+pfm_with() { # pfm_with FILE WIDTH HEIGHT VALUE [all]
     python3 - "$@" <<'EOF'
 import struct, sys
 path, w, h, value = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 rows = [[1.0] * w for _ in range(h)]
 rows[1][2] = value
+if len(sys.argv) > 5:
+    rows = [[value] * w for _ in range(h)]
 with open(path, "wb") as f:
     f.write(b"Pf\n%d %d\n-1.0\n" % (w, h))
     for row in reversed(rows):
@@ -62,6 +64,7 @@ make_inputs() {
     echo "this is a text file, not an image" >"$in/text.png"
     png_claiming "$in/huge.png" 100000 100000
     pfm_with "$in/nan.pfm" 5 4 nan
+    pfm_with "$in/allnan.pfm" 5 4 nan all
     pfm_with "$in/inf.pfm" 5 4 inf
     pfm_with "$in/big.pfm" 5 4 1e38
     if command -v convert >/dev/null; then
@@ -232,7 +235,8 @@ common_cases() {
         --heightmap "$in/text.png"
     bad "header claims 100000x100000" "$in/huge.png" "100000x100000 .*over the limit" -- \
         --heightmap "$in/huge.png"
-    bad "NaN height" "$in/nan.pfm" "row 1, column 2 is NaN" -- --heightmap "$in/nan.pfm"
+    bad "every height NaN" "$in/allnan.pfm" "every one of its 20 samples is nodata or NaN" -- \
+        --heightmap "$in/allnan.pfm"
     bad "Inf height" "$in/inf.pfm" "row 1, column 2 is infinite" -- --heightmap "$in/inf.pfm"
     bad "scale overflows the heights" "$in/big.pfm" "verticalScale 10.* beyond the float range" -- \
         --heightmap "$in/big.pfm" --set terrain.heightfield.verticalScale=10

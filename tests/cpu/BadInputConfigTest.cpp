@@ -79,7 +79,7 @@ TEST(BadInput, NegativeOrZeroScales) {
     // it is accepted and resolves to the default instead of being an error.
     const Heightfield field =
         Heightfield::fromSamples(2, 2, std::vector<float>(4), {.horizontalScale = 0.0f});
-    EXPECT_FLOAT_EQ(field.horizontalScale(), HeightfieldDesc::kDefaultHorizontalScale);
+    EXPECT_FLOAT_EQ(field.spacing().x, HeightfieldDesc::kDefaultHorizontalScale);
 }
 
 TEST(BadInput, GridZeroAndBillion) {

@@ -114,24 +114,41 @@ TEST(BadInput, HeaderClaims100000x100000) {
     expectErrorNaming([&] { Heightfield::load(dir / "small.png"); }, {"small.png"});
 }
 
-TEST(BadInput, NanAndInfHeightsInFloatImage) {
+TEST(BadInput, InfHeightsInFloatImage) {
     const ScratchDir dir;
-    const float bad[] = {std::numeric_limits<float>::quiet_NaN(),
-                         std::numeric_limits<float>::infinity(),
+    const float bad[] = {std::numeric_limits<float>::infinity(),
                          -std::numeric_limits<float>::infinity()};
     for (const char* ext : {".exr", ".tif"}) {
         for (const float value : bad) {
             Image image(5, 4, 1, PixelType::F32);
             image.f32()[2 * 5 + 3] = value;
-            const std::string name = std::string(std::isnan(value) ? "nan"
-                                                 : value > 0       ? "inf"
-                                                                   : "minus-inf") +
-                                     ext;
+            const std::string name = std::string(value > 0 ? "inf" : "minus-inf") + ext;
             SCOPED_TRACE(name);
             image.save(dir / name);
             expectErrorNaming([&] { Heightfield::load(dir / name); },
-                              {name, "row 2, column 3", std::isnan(value) ? "NaN" : "infinite"});
+                              {name, "row 2, column 3", "infinite"});
         }
+    }
+}
+
+// NaN is a hole, not an error; a field of nothing but NaN has no terrain and is one.
+TEST(BadInput, NanHeightsAreHolesUnlessEverySampleIs) {
+    const ScratchDir dir;
+    for (const char* ext : {".exr", ".tif"}) {
+        Image image(5, 4, 1, PixelType::F32);
+        image.f32()[2 * 5 + 3] = std::numeric_limits<float>::quiet_NaN();
+        const std::string name = std::string("nan") + ext;
+        SCOPED_TRACE(name);
+        image.save(dir / name);
+        const Heightfield field = Heightfield::load(dir / name);
+        EXPECT_EQ(field.holeCount(), 1u);
+        EXPECT_TRUE(field.isHole(2, 3));
+        for (float& v : image.f32()) {
+            v = std::numeric_limits<float>::quiet_NaN();
+        }
+        const std::string all = std::string("all-nan") + ext;
+        image.save(dir / all);
+        expectErrorNaming([&] { Heightfield::load(dir / all); }, {all, "every one", "nodata"});
     }
 }
 

@@ -364,7 +364,7 @@ TEST(GltfExportTest, LargeTerrainsSplitIntoUint16ChunksThatShareTheirBorders) {
     const auto prims = terrainPrimitives(m);
     ASSERT_EQ(prims.size(), 4u);
     std::size_t triangles = 0;
-    const float s = field.horizontalScale();
+    const float s = field.spacing().x;
     for (const auto& p : prims) {
         EXPECT_LE(p.positions.size(), 65535u);
         EXPECT_EQ(p.indexComponentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
@@ -415,7 +415,7 @@ TEST(GltfExportTest, QuantizedChunksDecodeToTheFieldWithinHalfAStep) {
         const auto& p = prims[k];
         vertices += p.positions.size();
         for (std::size_t i = 0; i < p.positions.size(); ++i) {
-            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.horizontalScale());
+            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.spacing().x);
             ASSERT_NEAR(p.positions[i].x, v.position.x, tolerance);
             ASSERT_NEAR(p.positions[i].y, v.position.y, tolerance);
             ASSERT_NEAR(p.positions[i].z, v.position.z, tolerance);
@@ -469,8 +469,7 @@ TEST(GltfExportTest, MeshoptCompressedFilesDecodeToTheUncompressedExportsData) {
         ASSERT_EQ(cp[k].uvs, qp[k].uvs) << k;
         expectSameTriangles(qp[k].indices, cp[k].indices);
         for (std::size_t i = 0; i < cp[k].positions.size(); i += 101) {
-            const TerrainVertex& v =
-                meshVertexAt(mesh, cp[k].positions[i], field.horizontalScale());
+            const TerrainVertex& v = meshVertexAt(mesh, cp[k].positions[i], field.spacing().x);
             ASSERT_NEAR(cp[k].positions[i].y, v.position.y, 0.01f) << k << ":" << i;
         }
     }
@@ -555,7 +554,7 @@ TEST(GltfExportTest, SimplificationMeetsTheTriangleTargetAndKeepsChunkBorders) {
     for (const auto& p : terrainPrimitives(m)) {
         for (std::size_t i = 0; i < p.positions.size(); ++i) {
             // Simplification removes vertices but never moves one.
-            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.horizontalScale());
+            const TerrainVertex& v = meshVertexAt(mesh, p.positions[i], field.spacing().x);
             ASSERT_EQ(p.positions[i], v.position);
         }
         for (std::uint32_t index : p.indices) {
@@ -625,8 +624,8 @@ TEST(GltfExportTest, SeedHeightmapHeightsAndColourTextureSurviveTheRoundTrip) {
     for (const auto& p : prims) {
         for (std::size_t i = 0; i < p.positions.size(); i += 37) {
             const glm::vec3& q = p.positions[i];
-            const int j = int(std::lround(q.x / field.horizontalScale()));
-            const int r = int(std::lround(q.z / field.horizontalScale()));
+            const int j = int(std::lround(q.x / field.spacing().x));
+            const int r = int(std::lround(q.z / field.spacing().x));
             // The reference heights: 8-bit sample * 5/255 - 2.4, at (j * 0.05, h, i * 0.05).
             ASSERT_EQ(q, field.position(r, j));
             ASSERT_NEAR(p.uvs[i].x, field.uv(r, j).x, 1e-6f);

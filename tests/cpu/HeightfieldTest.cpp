@@ -62,7 +62,7 @@ TEST_F(HeightfieldTest, EightBitPngUsesReferenceDefaults) {
     ASSERT_EQ(field.width(), w);
     ASSERT_EQ(field.height(), h);
     EXPECT_EQ(field.sourceType(), PixelType::U8);
-    EXPECT_FLOAT_EQ(field.horizontalScale(), 0.05f);
+    EXPECT_FLOAT_EQ(field.spacing().x, 0.05f);
     EXPECT_FLOAT_EQ(field.verticalScale(), 5.0f / 255.0f);
     EXPECT_FLOAT_EQ(field.offset(), -2.4f);
     for (int i = 0; i < h; ++i) {
@@ -185,15 +185,12 @@ TEST_F(HeightfieldTest, ReferenceHeightmap) {
     }
 }
 
-TEST_F(HeightfieldTest, NonFiniteSamplesNameTheFirstBadSample) {
+TEST_F(HeightfieldTest, InfiniteSamplesNameTheFirstBadSample) {
     std::vector<float> samples(7 * 5, 1.0f);
-    samples[2 * 7 + 3] = std::numeric_limits<float>::quiet_NaN();
+    samples[2 * 7 + 3] = std::numeric_limits<float>::quiet_NaN(); // a hole, not an error
     samples[4 * 7 + 1] = std::numeric_limits<float>::infinity();
     expectError([&] { Heightfield::fromSamples(7, 5, samples, {}, "dem-tile"); },
-                {"dem-tile", "row 2", "column 3", "NaN"});
-    samples[2 * 7 + 3] = 0.0f;
-    expectError([&] { Heightfield::fromSamples(7, 5, samples, {}, "dem-tile"); },
-                {"row 4", "column 1", "infinite"});
+                {"dem-tile", "row 4", "column 1", "infinite"});
 
     Image image(3, 2, 1, PixelType::F32);
     image.f32()[4] = -std::numeric_limits<float>::infinity();
@@ -352,7 +349,7 @@ TEST_F(HeightfieldTest, GeneratedIslandMatchesTheReferenceExtents) {
     const Heightfield island = generateIsland();
     EXPECT_EQ(island.width(), 257);
     EXPECT_EQ(island.height(), 257);
-    EXPECT_NEAR(island.horizontalScale(), 0.05f, 1e-7f);
+    EXPECT_NEAR(island.spacing().x, 0.05f, 1e-7f);
     EXPECT_NEAR(island.worldWidth(), 12.8f, 1e-4f);
     EXPECT_FLOAT_EQ(island.minHeight(), -2.4f);
     EXPECT_FLOAT_EQ(island.maxHeight(), 2.6f);

@@ -281,7 +281,7 @@ TEST(LodTest, FineLevelBoxesAreAboutAsTallAsTheyAreWide) {
     const Heightfield field = generateIsland({.seed = 1, .width = 4097});
     const LodQuadtree tree(field);
     for (int l = 0; l < 3; ++l) {
-        const float width = float(tree.nodeSize(l)) * field.horizontalScale();
+        const float width = float(tree.nodeSize(l)) * field.spacing().x;
         float relief = 0.0f;
         for (int z = 0; z < tree.nodesZ(l); ++z) {
             for (int x = 0; x < tree.nodesX(l); ++x) {
@@ -459,7 +459,7 @@ TEST(LodTest, ScreenSpaceRangesPutVerticesTheRequestedPixelsApart) {
     std::vector<glm::vec2> morph;
     tree.ranges({.vertexSpacingPixels = 6.0f}, range, morph, screen);
     // At range(0), full-resolution vertices (horizontalScale apart) are 6 pixels apart.
-    EXPECT_NEAR(field.horizontalScale() * screen.pixelsPerUnit / range[0], 6.0f, 1e-3f);
+    EXPECT_NEAR(field.spacing().x * screen.pixelsPerUnit / range[0], 6.0f, 1e-3f);
     // Twice the pixels (or half the spacing) doubles every range the crack rule leaves alone.
     std::vector<float> large;
     tree.ranges({.vertexSpacingPixels = 6.0f}, large, morph, screenOf(1200));
@@ -471,7 +471,7 @@ TEST(LodTest, ScreenSpaceRangesPutVerticesTheRequestedPixelsApart) {
     tree.ranges({.finestRange = 1.5f}, range, morph, screen);
     EXPECT_EQ(range[0], 1.5f);
     tree.ranges({}, range, morph);
-    EXPECT_FLOAT_EQ(range[0], 4.0f * float(tree.patchSize()) * field.horizontalScale());
+    EXPECT_FLOAT_EQ(range[0], 4.0f * float(tree.patchSize()) * field.spacing().x);
 }
 
 TEST(LodTest, ScreenSpaceTrianglesFollowTheTargetNotTheField) {

@@ -15,6 +15,8 @@ struct GltfExportStats {
     // Terrain vertices and triangles alone (what bytes-per-vertex figures divide by).
     std::size_t terrainVertices = 0;
     std::size_t terrainTriangles = 0;
+    // Hole (nodata) samples of the exported region: no triangle touches them.
+    std::size_t holeSamples = 0;
     // Terrain chunks (one primitive each; each fits uint16 indices).
     std::size_t chunks = 0;
     // Largest geometric error of the simplification, world units (0 without simplification).

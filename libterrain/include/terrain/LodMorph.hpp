@@ -78,18 +78,21 @@ inline MorphedVertex morphedVertex(const Heightfield& field, const LodQuadtree& 
                                    const LodPatch& patch, const glm::ivec2& local,
                                    const glm::vec3& eye) {
     const glm::vec2 fieldMax(float(field.width() - 1), float(field.height() - 1));
-    const float scale = field.horizontalScale();
+    const glm::vec2 spacing = field.spacing();
+    const glm::vec2 origin = field.origin();
     const float step = float(patch.step);
     const glm::vec2 grid = glm::vec2(patch.origin) + glm::vec2(local) * step;
     const glm::vec2 g0 = glm::clamp(grid, glm::vec2(0.0f), fieldMax);
     const float h0 = tree.lodHeight(g0);
-    glm::vec3 offset = glm::vec3(g0.x * scale, h0, g0.y * scale) - eye;
+    glm::vec3 offset =
+        glm::vec3(origin.x + g0.x * spacing.x, h0, origin.y + g0.y * spacing.y) - eye;
     offset.y *= LodQuadtree::kLodVerticalWeight;
     const float d = glm::length(offset);
     const float k = morphFactor(d, patch.morphStart, patch.morphEnd);
     const glm::vec2 mc = glm::clamp(morphVertex(grid, step, k), glm::vec2(0.0f), fieldMax);
     const float h = field.heightAtSample(mc.x, mc.y);
-    return {glm::vec3(mc.x * scale, h, mc.y * scale), mc / fieldMax, k};
+    return {glm::vec3(origin.x + mc.x * spacing.x, h, origin.y + mc.y * spacing.y), mc / fieldMax,
+            k};
 }
 
 } // namespace terrain

@@ -18,10 +18,10 @@ struct LodPatch {
     int step = 1;
     // Quads per side: the tree's patchSize for a whole node, patchSize / 2 for a node quarter.
     int quads = 0;
-    // World (x, z) of the patch's vertex (0, 0): origin * horizontalScale.
+    // World (x, z) of the patch's vertex (0, 0): the field's origin + origin * spacing.
     glm::vec2 worldOrigin{0.0f, 0.0f};
-    // World extent per side: quads * step * horizontalScale (before clamping at the border).
-    float worldSize = 0.0f;
+    // World extent along x and z: quads * step * spacing (before clamping at the border).
+    glm::vec2 worldSize{0.0f, 0.0f};
     // World distance from the eye at which vertices start morphing (morph factor 0).
     float morphStart = 0.0f;
     // World distance at which the morph completes (factor 1); equal to morphStart at the top

@@ -62,10 +62,12 @@ public:
     int patchSize() const { return m_patchSize; }
     // Number of levels, >= 1; level levels() - 1 is the single root.
     int levels() const { return int(m_levels.size()); }
-    // Field size in samples and its horizontal scale.
+    // Field size in samples, the world distance between samples along x and z, and the world
+    // (x, z) of sample (0, 0) (Heightfield::spacing and origin).
     int width() const { return m_width; }
     int height() const { return m_height; }
-    float horizontalScale() const { return m_scale; }
+    glm::vec2 spacing() const { return m_spacing; }
+    glm::vec2 origin() const { return m_origin; }
     // Nodes along x and z at a level.
     int nodesX(int level) const { return m_levels[std::size_t(level)].nodesX; }
     int nodesZ(int level) const { return m_levels[std::size_t(level)].nodesZ; }
@@ -147,7 +149,12 @@ private:
 
     int m_width = 0;
     int m_height = 0;
-    float m_scale = 1.0f;
+    glm::vec2 m_spacing{1.0f};
+    glm::vec2 m_origin{0.0f};
+    // World (x, z) of sample (column, row).
+    glm::vec2 worldXZ(float column, float row) const {
+        return m_origin + glm::vec2(column, row) * m_spacing;
+    }
     int m_patchSize = LodQuadtreeDesc::kDefaultPatchSize;
     std::vector<Level> m_levels;
     int m_lodSpacing = 1;

@@ -1,12 +1,15 @@
 #pragma once
 
+#include <terrain/Georeference.hpp>
 #include <terrain/TerrainMeshDesc.hpp>
 #include <terrain/TerrainVertex.hpp>
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
+#include <vector>
 
 namespace terrain {
 
@@ -21,7 +24,8 @@ class Heightfield;
 //
 // Indices are uint32 (a region is limited to 2^32 vertices), 6 per quad, two triangles
 // (a, c, b) and (b, c, d) for a = (r, c), b = (r, c+1), c = (r+1, c), d = (r+1, c+1): counter-
-// clockwise seen from +Y (GL's default front face).
+// clockwise seen from +Y (GL's default front face). A quad with a hole at any corner has no
+// triangles (its vertices stay, at the field's filled heights, so the grid stays regular).
 //
 // Move-only: a 4097^2 mesh is about 1 GB and should not be copied by accident.
 class TerrainMesh {
@@ -49,16 +53,30 @@ public:
     std::span<const TerrainVertex> vertices() const { return {m_vertices.get(), vertexCount()}; }
     std::span<const std::uint32_t> indices() const { return {m_indices.get(), indexCount()}; }
     std::size_t vertexCount() const { return std::size_t(m_rows) * std::size_t(m_columns); }
-    std::size_t indexCount() const {
-        return m_rows < 2 ? 0 : std::size_t(m_rows - 1) * std::size_t(m_columns - 1) * 6;
-    }
+    std::size_t indexCount() const { return m_indexCount; }
     std::size_t triangleCount() const { return indexCount() / 3; }
     // Bytes of vertex and index data (what a GL upload copies).
     std::size_t sizeInBytes() const {
         return vertexCount() * sizeof(TerrainVertex) + indexCount() * sizeof(std::uint32_t);
     }
 
+    // Hole samples inside the region, and one byte per region vertex (row-major), 1 at a hole;
+    // empty when the region has none.
+    std::size_t holeCount() const { return m_holeCount; }
+    std::span<const std::uint8_t> holeMask() const { return m_holes; }
+    bool isHole(int r, int c) const {
+        return !m_holes.empty() && m_holes[std::size_t(r) * std::size_t(m_columns) + c] != 0;
+    }
+    // Where the field sits on the Earth, when it was georeferenced (Heightfield::georeference).
+    const std::optional<Georeference>& georeference() const { return m_georeference; }
+
 private:
+    void dropHoles(const Heightfield& field);
+
+    std::size_t m_indexCount = 0;
+    std::size_t m_holeCount = 0;
+    std::vector<std::uint8_t> m_holes;
+    std::optional<Georeference> m_georeference;
     int m_rows = 0;
     int m_columns = 0;
     int m_firstRow = 0;

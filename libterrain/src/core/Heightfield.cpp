@@ -1,8 +1,11 @@
 #include <terrain/Error.hpp>
 #include <terrain/Heightfield.hpp>
+#include <terrain/HeightfieldSource.hpp>
 #include <terrain/Image.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/HoleFill.hpp"
+#include "core/ImageHeightSource.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -16,12 +19,9 @@ namespace terrain {
 
 namespace {
 
-std::string quoted(std::string_view name) {
+std::string inQuotes(std::string_view name) {
     return "'" + std::string(name) + "'";
 }
-
-// Where the size limits come from, in the configuration and in the API.
-constexpr const char* kMaxBytesSetting = "terrain.heightfield.maxBytes, HeightfieldDesc::maxBytes";
 
 std::string sizeText(long long w, long long h) {
     return std::to_string(w) + "x" + std::to_string(h);
@@ -30,26 +30,27 @@ std::string sizeText(long long w, long long h) {
 // Refuses sizes before anything of that size is allocated.
 void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view name) {
     if (w <= 0 || h <= 0) {
-        throw Error("heightfield " + quoted(name) + ": size " + sizeText(w, h) +
+        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
                     " is empty; a heightfield needs at least 2x2 samples");
     }
     if (w < 2 || h < 2) {
-        throw Error("heightfield " + quoted(name) + ": size " + sizeText(w, h) +
+        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
                     " is too small; a heightfield needs at least 2 samples along each side");
     }
     const std::size_t limit = maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : maxBytes;
     const auto samples = static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h);
     if (samples > limit / sizeof(float)) {
-        throw Error("heightfield " + quoted(name) + ": size " + sizeText(w, h) + " needs " +
+        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) + " needs " +
                     std::to_string(samples * sizeof(float)) + " bytes, more than the limit of " +
-                    std::to_string(limit) + " bytes (raise " + kMaxBytesSetting + ")");
+                    std::to_string(limit) + " bytes (raise " + HeightfieldDesc::kMaxBytesSetting +
+                    ")");
     }
 }
 
 [[noreturn]] void throwNonFinite(std::string_view name, std::size_t index, int w, float value) {
     const std::size_t row = index / std::size_t(w);
     const std::size_t col = index % std::size_t(w);
-    throw Error("heightfield " + quoted(name) + ": sample at row " + std::to_string(row) +
+    throw Error("heightfield " + inQuotes(name) + ": sample at row " + std::to_string(row) +
                 ", column " + std::to_string(col) + " is " +
                 (std::isnan(value) ? "NaN" : "infinite") + "; heights must be finite numbers");
 }
@@ -64,8 +65,8 @@ struct Mapping {
 // verticalScale on a float source could otherwise give infinite heights without a word.
 Mapping checkedMapping(Mapping m, const HeightfieldDesc& desc, float rawMin, float rawMax,
                        std::string_view name) {
-    const float low = rawMin * m.scale + m.offset;
-    const float high = rawMax * m.scale + m.offset;
+    const float low = (rawMin * m.scale + m.offset) * desc.verticalExaggeration;
+    const float high = (rawMax * m.scale + m.offset) * desc.verticalExaggeration;
     if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
         using detail::formatValue;
         const std::string setting =
@@ -73,8 +74,12 @@ Mapping checkedMapping(Mapping m, const HeightfieldDesc& desc, float rawMin, flo
                 ? "normalizedLow " + formatValue(desc.normalizedLow) + " and normalizedHigh " +
                       formatValue(desc.normalizedHigh)
                 : "verticalScale " + formatValue(m.scale) + " and offset " + formatValue(m.offset);
-        throw Error("heightfield " + quoted(name) + ": " + setting + " map the samples " +
-                    formatValue(rawMin) + ".." + formatValue(rawMax) +
+        const std::string exaggeration =
+            desc.verticalExaggeration == 1.0f
+                ? std::string()
+                : " with verticalExaggeration " + formatValue(desc.verticalExaggeration);
+        throw Error("heightfield " + inQuotes(name) + ": " + setting + exaggeration +
+                    " map the samples " + formatValue(rawMin) + ".." + formatValue(rawMax) +
                     " beyond the float range; use a smaller scale");
     }
     return m;
@@ -112,48 +117,54 @@ Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin
     return checkedMapping(mappingFor(desc, type, rawMin, rawMax), desc, rawMin, rawMax, name);
 }
 
-float resolvedHorizontalScale(const HeightfieldDesc& desc) {
-    return desc.horizontalScale == 0.0f ? HeightfieldDesc::kDefaultHorizontalScale
-                                        : desc.horizontalScale;
-}
+// The raw samples' range over finite values and their holes; an infinite sample is an error.
+struct RawScan {
+    float min = std::numeric_limits<float>::max();
+    float max = std::numeric_limits<float>::lowest();
+    std::size_t holes = 0;
+};
 
-// Gathers the first channel into floats (raw steps for integer types), tracking the raw range.
-template <typename T>
-std::vector<float> firstChannel(std::span<const T> pixels, std::size_t count, int channels,
-                                float& rawMin, float& rawMax) {
-    std::vector<float> out(count);
-    T lo = std::numeric_limits<T>::max();
-    T hi = std::numeric_limits<T>::lowest();
-    for (std::size_t k = 0; k < count; ++k) {
-        const T v = pixels[k * std::size_t(channels)];
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-        out[k] = float(v);
-    }
-    rawMin = float(lo);
-    rawMax = float(hi);
-    return out;
-}
-
-// Float samples: the first non-finite one is reported with its coordinates.
-std::vector<float> firstChannelChecked(std::span<const float> pixels, std::size_t count,
-                                       int channels, int width, std::string_view name,
-                                       float& rawMin, float& rawMax) {
-    std::vector<float> out(count);
-    float lo = std::numeric_limits<float>::max();
-    float hi = std::numeric_limits<float>::lowest();
-    for (std::size_t k = 0; k < count; ++k) {
-        const float v = pixels[k * std::size_t(channels)];
-        if (!std::isfinite(v)) {
+RawScan scanRaw(std::span<const float> raw, int width, std::string_view name) {
+    RawScan scan;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        const float v = raw[k];
+        if (std::isnan(v)) {
+            ++scan.holes;
+        } else if (std::isinf(v)) {
             throwNonFinite(name, k, width, v);
+        } else {
+            scan.min = std::min(scan.min, v);
+            scan.max = std::max(scan.max, v);
         }
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-        out[k] = v;
     }
-    rawMin = lo;
-    rawMax = hi;
-    return out;
+    if (scan.holes == raw.size()) {
+        throw Error("heightfield " + inQuotes(name) + ": every one of its " +
+                    std::to_string(raw.size()) +
+                    " samples is nodata or NaN; there is no terrain to draw");
+    }
+    return scan;
+}
+
+// Spacing and origin: a georeferenced source's from its metres, centred on its extent; a plain
+// image's from horizontalScale, with sample (0, 0) at the origin (the reference's mapping).
+void placement(const HeightfieldSourceInfo& info, const HeightfieldDesc& desc, glm::vec2& spacing,
+               glm::vec2& origin) {
+    if (!info.georeference) {
+        const float s = desc.horizontalScale == 0.0f ? HeightfieldDesc::kDefaultHorizontalScale
+                                                     : desc.horizontalScale;
+        spacing = {s, s};
+        origin = {0.0f, 0.0f};
+        return;
+    }
+    if (desc.horizontalScale != 0.0f) {
+        throw Error("terrain.heightfield.horizontalScale: " + inQuotes(info.name) +
+                    " is georeferenced, so its spacing comes from its geotransform (" +
+                    detail::formatValue(info.spacing.x) + " x " +
+                    detail::formatValue(info.spacing.y) + " m); leave horizontalScale at 0 for it");
+    }
+    spacing = glm::vec2(info.spacing);
+    origin = -0.5f * glm::vec2(float(double(info.width - 1) * info.spacing.x),
+                               float(double(info.height - 1) * info.spacing.y));
 }
 
 } // namespace
@@ -173,6 +184,11 @@ void HeightfieldDesc::validate() const {
           formatValue(verticalScale) +
               " is invalid; use a positive scale, or 0 for the source type's default");
     check(!offset || std::isfinite(*offset), "offset", "must be a finite number");
+    check(std::isfinite(verticalExaggeration) && verticalExaggeration > 0.0f,
+          "verticalExaggeration",
+          formatValue(verticalExaggeration) + " is invalid; use a positive factor (1: true scale)");
+    check(band >= 0, "band",
+          formatValue(band) + " is invalid; use a 1-based band number, or 0 for band 1");
     if (normalize) {
         check(std::isfinite(normalizedLow), "normalizedLow", "must be a finite number");
         check(std::isfinite(normalizedHigh) && normalizedHigh > normalizedLow, "normalizedHigh",
@@ -181,69 +197,60 @@ void HeightfieldDesc::validate() const {
     }
 }
 
-Heightfield Heightfield::build(int width, int height, std::vector<float> heights, float hScale,
-                               float vScale, float offset, PixelType type) {
+Heightfield Heightfield::build(std::vector<float> raw, const HeightfieldSourceInfo& info,
+                               const HeightfieldDesc& desc) {
+    const RawScan scan = scanRaw(raw, info.width, info.name);
+    const Mapping m = resolveMapping(desc, info.type, scan.min, scan.max, info.name);
     Heightfield field;
-    field.m_width = width;
-    field.m_height = height;
-    field.m_horizontalScale = hScale;
-    field.m_verticalScale = vScale;
-    field.m_offset = offset;
-    field.m_sourceType = type;
+    field.m_width = info.width;
+    field.m_height = info.height;
+    placement(info, desc, field.m_spacing, field.m_origin);
+    field.m_verticalScale = m.scale;
+    field.m_offset = m.offset;
+    field.m_exaggeration = desc.verticalExaggeration;
+    field.m_sourceType = info.type;
+    field.m_georeference = info.georeference;
     float lo = std::numeric_limits<float>::max();
     float hi = std::numeric_limits<float>::lowest();
-    for (float& h : heights) {
-        h = h * vScale + offset;
-        lo = std::min(lo, h);
-        hi = std::max(hi, h);
+    const float e = desc.verticalExaggeration;
+    for (float& h : raw) {
+        // NaN stays NaN through the mapping and min/max ignore it (comparisons with NaN fail).
+        h = (h * m.scale + m.offset) * e;
+        lo = h < lo ? h : lo;
+        hi = h > hi ? h : hi;
     }
     field.m_minHeight = lo;
     field.m_maxHeight = hi;
-    field.m_heights = std::move(heights);
+    field.m_holeCount = scan.holes;
+    if (scan.holes > 0) {
+        field.m_holes.assign(raw.size(), 0);
+        detail::fillHoles(raw, info.width, info.height, field.m_holes);
+    }
+    field.m_heights = std::move(raw);
     return field;
 }
 
 Heightfield Heightfield::load(const std::filesystem::path& path, const HeightfieldDesc& desc) {
     desc.validate();
-    // A decoded image has at most 16 bytes per pixel (4 float channels), the heights 4: allow the
-    // decode 4x the height limit. The pixel limit is the heights' own: an 8-bit grey header that
-    // claims 100000x100000 is 10 GB decoded but 40 GB of heights, and must be refused before the
-    // decode allocates anything.
-    const std::size_t limit =
-        desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
-    const std::size_t imageLimit =
-        limit > std::numeric_limits<std::size_t>::max() / 4 ? limit : limit * 4;
-    const Image image = Image::load(path, ImageLoadOptions{.maxBytes = imageLimit,
-                                                           .maxPixels = limit / sizeof(float),
-                                                           .limitSetting = kMaxBytesSetting});
-    return fromImage(image, desc, path.string());
+    const std::unique_ptr<HeightfieldSource> source = HeightfieldSource::open(path, desc);
+    return fromSource(*source, desc);
+}
+
+Heightfield Heightfield::fromSource(HeightfieldSource& source, const HeightfieldDesc& desc) {
+    desc.validate();
+    const HeightfieldSourceInfo& info = source.info();
+    checkSize(info.width, info.height, desc.maxBytes, info.name);
+    std::vector<float> raw(std::size_t(info.width) * std::size_t(info.height));
+    source.readRows(0, info.height, raw);
+    return build(std::move(raw), info, desc);
 }
 
 Heightfield Heightfield::fromImage(const Image& image, const HeightfieldDesc& desc,
                                    std::string_view sourceName) {
     desc.validate();
-    const int w = image.width();
-    const int h = image.height();
-    checkSize(w, h, desc.maxBytes, sourceName);
-    const std::size_t count = std::size_t(w) * std::size_t(h);
-    const int channels = image.channels();
-    float rawMin = 0.0f;
-    float rawMax = 0.0f;
-    std::vector<float> raw;
-    switch (image.pixelType()) {
-    case PixelType::U8:
-        raw = firstChannel<std::uint8_t>(image.u8(), count, channels, rawMin, rawMax);
-        break;
-    case PixelType::U16:
-        raw = firstChannel<std::uint16_t>(image.u16(), count, channels, rawMin, rawMax);
-        break;
-    case PixelType::F32:
-        raw = firstChannelChecked(image.f32(), count, channels, w, sourceName, rawMin, rawMax);
-        break;
-    }
-    const Mapping m = resolveMapping(desc, image.pixelType(), rawMin, rawMax, sourceName);
-    return build(w, h, std::move(raw), resolvedHorizontalScale(desc), m.scale, m.offset,
-                 image.pixelType());
+    const std::unique_ptr<HeightfieldSource> source =
+        detail::imageHeightSource(image, std::string(sourceName));
+    return fromSource(*source, desc);
 }
 
 Heightfield Heightfield::fromSamples(int width, int height, std::span<const float> samples,
@@ -260,31 +267,24 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
     checkSize(width, height, desc.maxBytes, sourceName);
     const std::size_t count = std::size_t(width) * std::size_t(height);
     if (samples.size() != count) {
-        throw Error("heightfield " + quoted(sourceName) + ": " + std::to_string(samples.size()) +
+        throw Error("heightfield " + inQuotes(sourceName) + ": " + std::to_string(samples.size()) +
                     " samples given for size " + sizeText(width, height) + ", which needs " +
                     std::to_string(count));
     }
-    float rawMin = std::numeric_limits<float>::max();
-    float rawMax = std::numeric_limits<float>::lowest();
-    for (std::size_t k = 0; k < count; ++k) {
-        const float v = samples[k];
-        if (!std::isfinite(v)) {
-            throwNonFinite(sourceName, k, width, v);
-        }
-        rawMin = std::min(rawMin, v);
-        rawMax = std::max(rawMax, v);
-    }
-    const Mapping m = resolveMapping(desc, PixelType::F32, rawMin, rawMax, sourceName);
-    return build(width, height, std::move(samples), resolvedHorizontalScale(desc), m.scale,
-                 m.offset, PixelType::F32);
+    HeightfieldSourceInfo info;
+    info.name = std::string(sourceName);
+    info.width = width;
+    info.height = height;
+    info.type = PixelType::F32;
+    return build(std::move(samples), info, desc);
 }
 
 glm::vec3 Heightfield::normal(int i, int j) const {
     // The arithmetic is exactly detail::writeVertexRows', so mesh normals equal these bit for bit.
-    const float invDx1 = 1.0f / m_horizontalScale;
+    const float invDx1 = 1.0f / m_spacing.x;
     const int iu = i > 0 ? i - 1 : i;
     const int id = i < m_height - 1 ? i + 1 : i;
-    const float invDz = 1.0f / (float(id - iu) * m_horizontalScale);
+    const float invDz = 1.0f / (float(id - iu) * m_spacing.y);
     float dx = 0.0f;
     if (j == 0) {
         dx = (sample(i, 1) - sample(i, 0)) * invDx1;
@@ -320,7 +320,8 @@ Cell cellAt(float u, float v, int w, int h) {
 } // namespace
 
 float Heightfield::heightAt(float x, float z) const {
-    return heightAtSample(x / m_horizontalScale, z / m_horizontalScale);
+    const glm::vec2 at = sampleAt(x, z);
+    return heightAtSample(at.x, at.y);
 }
 
 float Heightfield::heightAtSample(float u, float v) const {
@@ -343,7 +344,8 @@ glm::vec3 Heightfield::normalAt(float x, float z) const {
     if (empty()) {
         return {0.0f, 1.0f, 0.0f};
     }
-    const Cell c = cellAt(x / m_horizontalScale, z / m_horizontalScale, m_width, m_height);
+    const glm::vec2 at = sampleAt(x, z);
+    const Cell c = cellAt(at.x, at.y, m_width, m_height);
     const glm::vec3 top = glm::mix(normal(c.i, c.j), normal(c.i, c.j + 1), c.fj);
     const glm::vec3 bottom = glm::mix(normal(c.i + 1, c.j), normal(c.i + 1, c.j + 1), c.fj);
     return glm::normalize(glm::mix(top, bottom, c.fi));

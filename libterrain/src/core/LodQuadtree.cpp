@@ -40,7 +40,8 @@ LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) 
     }
     m_width = field.width();
     m_height = field.height();
-    m_scale = field.horizontalScale();
+    m_spacing = field.spacing();
+    m_origin = field.origin();
     m_patchSize = desc.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : desc.patchSize;
 
     const int quads = std::max(m_width, m_height) - 1;
@@ -221,14 +222,17 @@ glm::vec2 LodQuadtree::lodRange(int x0, int z0, int size) const {
 
 void LodQuadtree::box(int x0, int z0, int size, glm::vec2 heights, glm::vec3& lo,
                       glm::vec3& hi) const {
-    lo = {float(x0) * m_scale, heights.x, float(z0) * m_scale};
-    hi = {float(std::min(x0 + size, m_width - 1)) * m_scale, heights.y,
-          float(std::min(z0 + size, m_height - 1)) * m_scale};
+    const glm::vec2 a = worldXZ(float(x0), float(z0));
+    const glm::vec2 b =
+        worldXZ(float(std::min(x0 + size, m_width - 1)), float(std::min(z0 + size, m_height - 1)));
+    lo = {a.x, heights.x, a.y};
+    hi = {b.x, heights.y, b.y};
 }
 
 int LodQuadtree::uniformLevel(const LodSettings& settings, const LodScreen& screen) const {
-    // Vertex spacing of level L on screen: 2^L * horizontalScale * pixelsPerUnit.
-    const float finest = m_scale * screen.pixelsPerUnit;
+    // Vertex spacing of level L on screen: 2^L * spacing * pixelsPerUnit (the wider of the two
+    // spacings, so neither axis is coarser than asked).
+    const float finest = std::max(m_spacing.x, m_spacing.y) * screen.pixelsPerUnit;
     int level = 0;
     while (level < levels() - 1 && finest * float(1 << level) < settings.vertexSpacingPixels) {
         ++level;
@@ -256,11 +260,12 @@ void LodQuadtree::ranges(const LodSettings& settings, std::vector<float>& range,
         return;
     }
     const float f = settings.morphFraction;
-    const float leaf = float(m_patchSize) * m_scale;
+    const float spacing = std::max(m_spacing.x, m_spacing.y);
+    const float leaf = float(m_patchSize) * spacing;
     float r = settings.finestRange > 0.0f ? settings.finestRange
               : screenKnown
-                  // Level 0's vertices (horizontalScale apart) reach vertexSpacingPixels at r.
-                  ? m_scale * screen.pixelsPerUnit / settings.vertexSpacingPixels
+                  // Level 0's vertices (spacing apart) reach vertexSpacingPixels at r.
+                  ? spacing * screen.pixelsPerUnit / settings.vertexSpacingPixels
                   : LodSettings::kDefaultFinestRangeInLeaves * leaf;
     float previous = 0.0f;
     for (int l = 0; l < n; ++l) {
@@ -305,8 +310,8 @@ void LodQuadtree::addPatch(Context& ctx, int level, int x0, int z0, int quads, g
                   .level = level,
                   .step = step,
                   .quads = quads,
-                  .worldOrigin = {float(x0) * m_scale, float(z0) * m_scale},
-                  .worldSize = float(quads * step) * m_scale,
+                  .worldOrigin = worldXZ(float(x0), float(z0)),
+                  .worldSize = float(quads * step) * m_spacing,
                   .morphStart = morph.x,
                   .morphEnd = morph.y,
                   .minHeight = heights.x,
@@ -350,8 +355,9 @@ bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentI
     }
     // Children nearest the eye first, so the patch list is roughly front to back.
     const int half = size / 2;
-    const int fx = ctx.eye.x > (float(x0 + half) * m_scale) ? 1 : 0;
-    const int fz = ctx.eye.z > (float(z0 + half) * m_scale) ? 1 : 0;
+    const glm::vec2 centre = worldXZ(float(x0 + half), float(z0 + half));
+    const int fx = ctx.eye.x > centre.x ? 1 : 0;
+    const int fz = ctx.eye.z > centre.y ? 1 : 0;
     const int order[4][2] = {{fx, fz}, {1 - fx, fz}, {fx, 1 - fz}, {1 - fx, 1 - fz}};
     for (const auto& o : order) {
         const int cx = 2 * x + o[0];

@@ -23,8 +23,7 @@ RowStencil rowStencil(const Heightfield& field, int i) {
     const int id = i < h - 1 ? i + 1 : i;
     const float* base = field.heights().data();
     return {base + std::size_t(iu) * std::size_t(w), base + std::size_t(i) * std::size_t(w),
-            base + std::size_t(id) * std::size_t(w),
-            1.0f / (float(id - iu) * field.horizontalScale())};
+            base + std::size_t(id) * std::size_t(w), 1.0f / (float(id - iu) * field.spacing().y)};
 }
 
 // Calls emit(j, height, nx, ny, nz) for every column j in [c0, c1) of one row. The border columns
@@ -60,15 +59,14 @@ inline void normalRow(const RowStencil& s, int w, float invDx1, int c0, int c1, 
 void writeVertexRows(const Heightfield& field, const GridRegion& region, const ColumnTables& tables,
                      int rowBegin, int rowEnd, TerrainVertex* out) {
     const int w = field.width();
-    const float scale = field.horizontalScale();
-    const float invDx1 = 1.0f / scale;
+    const float invDx1 = 1.0f / field.spacing().x;
     const float invRows = 1.0f / float(field.height() - 1);
     const int c0 = region.firstColumn;
     const int c1 = region.firstColumn + region.columns;
     for (int r = rowBegin; r < rowEnd; ++r) {
         const int i = region.firstRow + r;
         const RowStencil stencil = rowStencil(field, i);
-        const float z = float(i) * scale;
+        const float z = field.origin().y + float(i) * field.spacing().y;
         const float v = float(i) * invRows;
         TerrainVertex* __restrict row = out + std::size_t(r) * std::size_t(region.columns) - c0;
         const float* __restrict xs = tables.x - c0;
@@ -86,7 +84,7 @@ void writeVertexRows(const Heightfield& field, const GridRegion& region, const C
 void writeNormalRows(const Heightfield& field, const GridRegion& region, int rowBegin, int rowEnd,
                      float* out) {
     const int w = field.width();
-    const float invDx1 = 1.0f / field.horizontalScale();
+    const float invDx1 = 1.0f / field.spacing().x;
     const int c0 = region.firstColumn;
     const int c1 = region.firstColumn + region.columns;
     for (int r = rowBegin; r < rowEnd; ++r) {

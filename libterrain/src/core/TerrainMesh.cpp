@@ -74,7 +74,7 @@ void TerrainMesh::rebuild(const Heightfield& field, const TerrainMeshDesc& desc)
     std::vector<float> us(static_cast<std::size_t>(columns));
     for (int c = 0; c < columns; ++c) {
         const int j = desc.firstColumn + c;
-        xs[std::size_t(c)] = float(j) * field.horizontalScale();
+        xs[std::size_t(c)] = field.origin().x + float(j) * field.spacing().x;
         us[std::size_t(c)] = float(j) / float(field.width() - 1);
     }
     const detail::GridRegion region{desc.firstRow, desc.firstColumn, rows, columns};
@@ -98,12 +98,48 @@ void TerrainMesh::rebuild(const Heightfield& field, const TerrainMeshDesc& desc)
         detail::writeVertexRows(field, region, tables, r0, t == threads - 1 ? rows : r1, vertices);
         detail::writeIndexRows(columns, r0, r1, indices + std::size_t(r0) * indicesPerQuadRow);
     };
-    std::vector<std::jthread> workers;
-    workers.reserve(std::size_t(threads - 1));
-    for (int t = 1; t < threads; ++t) {
-        workers.emplace_back(band, t);
+    {
+        std::vector<std::jthread> workers;
+        workers.reserve(std::size_t(threads - 1));
+        for (int t = 1; t < threads; ++t) {
+            workers.emplace_back(band, t);
+        }
+        band(0);
     }
-    band(0);
+    m_indexCount = indexCount;
+    m_georeference = field.georeference();
+    m_holes.clear();
+    m_holeCount = 0;
+    if (field.holeCount() > 0) {
+        dropHoles(field);
+    }
+}
+
+void TerrainMesh::dropHoles(const Heightfield& field) {
+    m_holes.assign(vertexCount(), 0);
+    for (int r = 0; r < m_rows; ++r) {
+        for (int c = 0; c < m_columns; ++c) {
+            const bool hole = field.isHole(m_firstRow + r, m_firstColumn + c);
+            m_holes[std::size_t(r) * std::size_t(m_columns) + std::size_t(c)] = hole ? 1 : 0;
+            m_holeCount += hole ? 1 : 0;
+        }
+    }
+    if (m_holeCount == 0) {
+        m_holes.clear();
+        return;
+    }
+    // Keep the quads without a hole corner, in order (the full grid's order minus the holes).
+    std::uint32_t* out = m_indices.get();
+    const std::uint32_t* in = m_indices.get();
+    for (int r = 0; r + 1 < m_rows; ++r) {
+        for (int c = 0; c + 1 < m_columns; ++c, in += 6) {
+            if (!(isHole(r, c) || isHole(r, c + 1) || isHole(r + 1, c) || isHole(r + 1, c + 1))) {
+                std::copy(in, in + 6, out);
+                out += 6;
+            }
+        }
+    }
+    m_indexCount = std::size_t(out - m_indices.get());
 }
 
 } // namespace terrain

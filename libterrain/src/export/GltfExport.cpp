@@ -241,6 +241,31 @@ json material(const char* name, const glm::vec3& factor, int texture, float roug
     return m;
 }
 
+// Enough for a GIS user to place the asset back: the CRS, where the world origin is in it, and
+// the geotransforms (docs/real-terrain.md).
+json georeferenceJson(const Georeference& g) {
+    auto array6 = [](const std::array<double, 6>& a) {
+        return json::array({a[0], a[1], a[2], a[3], a[4], a[5]});
+    };
+    json out = {{"frame", "metres, +x east, +y up, +z south, origin at the grid's centre"},
+                {"sourceCrsWkt", g.sourceCrsWkt},
+                {"sourceGeotransform", array6(g.sourceGeotransform)},
+                {"originInSource", {g.originInSource.x, g.originInSource.y}},
+                {"gridCrsWkt", g.gridCrsWkt},
+                {"gridGeotransform", array6(g.gridGeotransform)},
+                {"originInGrid", {g.originInGrid.x, g.originInGrid.y}},
+                {"gridUnitMetres", g.gridUnitMetres},
+                {"verticalUnitMetres", g.verticalUnitMetres},
+                {"resampled", g.resampled}};
+    if (g.sourceEpsg != 0) {
+        out["sourceEpsg"] = g.sourceEpsg;
+    }
+    if (g.gridEpsg != 0) {
+        out["gridEpsg"] = g.gridEpsg;
+    }
+    return out;
+}
+
 } // namespace
 
 GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh& terrain,
@@ -367,6 +392,14 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     if (failure) {
         std::rethrow_exception(failure);
     }
+    // Chunks that lie wholly in holes have no triangles and are left out (before the stream is
+    // made, which writes every chunk it is given).
+    std::erase_if(chunks, [](const detail::GltfChunk& c) { return c.indexCount == 0; });
+    if (chunks.empty()) {
+        throw Error("glTF export '" + path.string() +
+                    "': every cell of the terrain touches a hole " +
+                    "(nodata), so there is no triangle to export");
+    }
 
     // Document: buffer views in chunk order, so the file is written front to back.
     Document d;
@@ -398,9 +431,6 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
         stats.terrainVertices += vertexCount;
         stats.terrainTriangles += indexCount / 3;
         stats.simplificationError = std::max(stats.simplificationError, chunk.simplificationError);
-        if (indexCount == 0) {
-            continue; // nothing left of it (cannot happen with locked borders, but stay valid)
-        }
         const int stride = int(desc.quantize ? detail::kQuantizedStride : detail::kFloatStride);
         int vertexView = 0;
         int indexView = 0;
@@ -454,7 +484,12 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
                              {"maxTriangles", desc.maxTriangles},
                              {"quantized", desc.quantize},
                              {"compression", options.compress ? "meshopt" : "none"},
-                             {"colouring", procedural ? "baked procedural" : "colour texture"}};
+                             {"colouring", procedural ? "baked procedural" : "colour texture"},
+                             {"holeSamples", terrain.holeCount()}};
+    if (terrain.georeference()) {
+        terrainNode["extras"]["georeference"] = georeferenceJson(*terrain.georeference());
+    }
+    stats.holeSamples = terrain.holeCount();
     json sceneNodes = json::array();
     sceneNodes.push_back(d.push("nodes", terrainNode));
     stats.vertices = stats.terrainVertices;

@@ -27,10 +27,14 @@ std::vector<int> lodAxis(int count, int step) {
     return axis;
 }
 
-template <typename Index>
-void writeGridIndices(int rows, int columns, Index* out) {
+// Grid indices of a rows x columns vertex block, skipping the cells `hole(r, c)` names.
+template <typename Index, typename Hole>
+Index* writeGridIndices(int rows, int columns, Index* out, Hole&& hole) {
     for (int r = 0; r + 1 < rows; ++r) {
         for (int c = 0; c + 1 < columns; ++c) {
+            if (hole(r, c)) {
+                continue;
+            }
             const auto a = Index(r * columns + c);
             const auto b = Index(a + 1);
             const auto cc = Index(a + columns);
@@ -44,6 +48,23 @@ void writeGridIndices(int rows, int columns, Index* out) {
             *out++ = d;
         }
     }
+    return out;
+}
+
+template <typename Index>
+void writeGridIndices(int rows, int columns, Index* out) {
+    writeGridIndices(rows, columns, out, [](int, int) { return false; });
+}
+
+// Cells of a chunk that are not holes.
+std::size_t solidCells(const GltfGrid& grid, const GltfChunk& chunk) {
+    std::size_t cells = 0;
+    for (int r = chunk.firstRow; r < chunk.lastRow; ++r) {
+        for (int c = chunk.firstColumn; c < chunk.lastColumn; ++c) {
+            cells += grid.cellIsHole(r, c) ? 0 : 1;
+        }
+    }
+    return cells;
 }
 
 void floatBounds(const TerrainVertex* v, std::size_t count, std::array<double, 3>& lo,
@@ -146,7 +167,26 @@ GltfGrid makeGltfGrid(const TerrainMesh& mesh, int lodLevel) {
         throw Error("glTF export: the terrain mesh is empty");
     }
     const int step = 1 << lodLevel;
-    return {&mesh, lodAxis(mesh.rows(), step), lodAxis(mesh.columns(), step)};
+    GltfGrid grid{&mesh, lodAxis(mesh.rows(), step), lodAxis(mesh.columns(), step), {}};
+    if (mesh.holeCount() == 0) {
+        return grid;
+    }
+    // A coarse cell is a hole when any mesh sample it spans is one, so no exported triangle
+    // covers a hole at any LOD level.
+    const std::size_t gridColumns = grid.columns.size() - 1;
+    grid.cellHoles.assign((grid.rows.size() - 1) * gridColumns, 0);
+    for (std::size_t r = 0; r + 1 < grid.rows.size(); ++r) {
+        for (std::size_t c = 0; c < gridColumns; ++c) {
+            bool hole = false;
+            for (int i = grid.rows[r]; i <= grid.rows[r + 1] && !hole; ++i) {
+                for (int j = grid.columns[c]; j <= grid.columns[c + 1] && !hole; ++j) {
+                    hole = mesh.isHole(i, j);
+                }
+            }
+            grid.cellHoles[r * gridColumns + c] = hole ? 1 : 0;
+        }
+    }
+    return grid;
 }
 
 std::vector<GltfChunk> planGltfChunks(const GltfGrid& grid) {
@@ -193,7 +233,7 @@ void measureGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, Glt
         chunk.max[std::size_t(k)] = double(mx[k]);
     }
     chunk.vertexCount = std::size_t(rows) * std::size_t(columns);
-    chunk.indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
+    chunk.indexCount = solidCells(grid, chunk) * 6;
     if (options.quantize) {
         setQuantization(chunk);
     }
@@ -230,13 +270,17 @@ void buildGltfChunk(const GltfGrid& grid, const GltfChunkOptions& options, GltfC
             }
         }
     }
-    std::size_t indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
+    std::size_t indexCount = solidCells(grid, chunk) * 6;
+    auto hole = [&](int r, int c) {
+        return grid.cellIsHole(chunk.firstRow + r, chunk.firstColumn + c);
+    };
     if (!simplifies(options)) {
         out.indices.resize(indexCount * sizeof(std::uint16_t));
-        writeGridIndices(rows, columns, reinterpret_cast<std::uint16_t*>(out.indices.data()));
+        writeGridIndices(rows, columns, reinterpret_cast<std::uint16_t*>(out.indices.data()), hole);
     } else {
         std::vector<unsigned int> indices(indexCount);
-        writeGridIndices(rows, columns, indices.data());
+        // Locked borders (below) include the holes' edges, which stay as sharp as the source.
+        writeGridIndices(rows, columns, indices.data(), hole);
         const float* positions = &v[0].position.x;
         const float extent = meshopt_simplifyScale(positions, n, kFloatStride);
         const float relativeError =

@@ -31,6 +31,13 @@ struct GltfGrid {
     const TerrainMesh* mesh = nullptr;
     std::vector<int> rows;
     std::vector<int> columns;
+    // One byte per grid cell ((rows - 1) x (columns - 1), row-major), 1 where the mesh samples
+    // the cell spans include a hole: such a cell has no triangles. Empty when there are none.
+    std::vector<std::uint8_t> cellHoles;
+    bool cellIsHole(int r, int c) const {
+        return !cellHoles.empty() &&
+               cellHoles[std::size_t(r) * (columns.size() - 1) + std::size_t(c)] != 0;
+    }
 };
 GltfGrid makeGltfGrid(const TerrainMesh& mesh, int lodLevel);
 

@@ -108,6 +108,30 @@ gl::Texture floatTexture(int width, int height, const float* data, GLenum filter
     return texture;
 }
 
+// One byte per cell (the quad between four samples), 1 where any corner is a hole: a fragment
+// finds its cell with one fetch, at every LOD.
+gl::Texture cellHoleTexture(const Heightfield& field) {
+    const int w = field.width() - 1;
+    const int h = field.height() - 1;
+    std::vector<std::uint8_t> cells(std::size_t(w) * std::size_t(h));
+    for (int i = 0; i < h; ++i) {
+        for (int j = 0; j < w; ++j) {
+            cells[std::size_t(i) * std::size_t(w) + std::size_t(j)] =
+                field.cellIsHole(i, j) ? 1 : 0;
+        }
+    }
+    gl::Texture texture =
+        gl::Texture::createStorage2D(w, h, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                                     {.mipmaps = false,
+                                      .wrap = GL_CLAMP_TO_EDGE,
+                                      .minFilter = GL_NEAREST,
+                                      .magFilter = GL_NEAREST});
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, cells.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    return texture;
+}
+
 } // namespace
 
 Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
@@ -122,6 +146,7 @@ struct Terrain::Impl {
     std::optional<LodQuadtree> tree;
     gl::Texture heights;
     gl::Texture lodHeights; // the LOD distance reference, LodQuadtree::lodGrid()
+    gl::Texture cellHoles;  // R8UI per cell, 1 where a corner is a hole; only with holes
     gl::Texture colour;
     gl::Texture detail;
     gl::Program program;
@@ -163,14 +188,20 @@ struct Terrain::Impl {
     void setFieldUniforms(const gl::Program& p, const glm::vec3& lodEye) const {
         p.set("uHeights", 3);
         p.set("uFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
-        p.set("uScale", field.horizontalScale());
+        p.set("uOrigin", field.origin());
+        p.set("uSpacing", field.spacing());
         p.set("uLodEye", lodEye);
         p.set("uLodHeights", 4);
         p.set("uLodSpacing", float(tree->lodSpacing()));
         p.set("uLodVerticalWeight", LodQuadtree::kLodVerticalWeight);
         p.set("uLodLast", glm::vec2(float(tree->lodGridX() - 2), float(tree->lodGridZ() - 2)));
+        p.set("uHasHoles", cellHoles ? 1 : 0);
+        p.set("uCellHoles", 5);
         heights.bind(3);
         lodHeights.bind(4);
+        if (cellHoles) {
+            cellHoles.bind(5);
+        }
     }
 
     void drawPatches(std::size_t fullCount) const {
@@ -209,6 +240,9 @@ struct Terrain::Impl {
         heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
+        if (field.holeCount() > 0) {
+            cellHoles = cellHoleTexture(field);
+        }
         if (!desc.colourTexture.empty()) {
             // Raw, not sRGB: the shader combines it with the detail texture on the encoded values,
             // as the reference did, and decodes once.
@@ -219,7 +253,7 @@ struct Terrain::Impl {
                                                : Image::load(desc.detailTexture));
         }
         program = gl::Program::fromFiles("terrain.vert", "terrain.frag");
-        depthProgram = gl::Program::fromFiles("terrain_depth.vert", "depth_only.frag");
+        depthProgram = gl::Program::fromFiles("terrain_depth.vert", "terrain_depth.frag");
         instances = gl::Buffer::create();
         full = makeGrid(tree->patchSize(), instances);
         quarter = makeGrid(tree->patchSize() / 2, instances);

@@ -141,7 +141,8 @@ void Water::draw(const FrameInputs& frame) const {
         const Heightfield& field = frame.terrain->heightfield();
         p.set("uTerrainHeights", 4);
         p.set("uTerrainFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
-        p.set("uTerrainScale", field.horizontalScale());
+        p.set("uTerrainOrigin", field.origin());
+        p.set("uTerrainSpacing", field.spacing());
         frame.terrain->heightTexture().bind(4);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

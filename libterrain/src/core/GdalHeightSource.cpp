@@ -1,0 +1,384 @@
+#include "core/GdalHeightSource.hpp"
+
+#include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
+
+#include "core/DescCheck.hpp"
+#include "core/Gdal.hpp"
+
+#include <gdal_priv.h>
+#include <gdal_utils.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace terrain::detail {
+
+namespace {
+
+using DatasetPtr = std::unique_ptr<GDALDataset, void (*)(GDALDataset*)>;
+
+DatasetPtr adopt(GDALDataset* dataset) {
+    return DatasetPtr(dataset, [](GDALDataset* d) {
+        if (d != nullptr) {
+            GDALClose(d);
+        }
+    });
+}
+
+[[noreturn]] void fail(const std::string& name, const std::string& what) {
+    throw Error("heightfield '" + name + "': " + what);
+}
+
+std::string wktOf(const OGRSpatialReference& srs) {
+    char* text = nullptr;
+    const char* options[] = {"FORMAT=WKT2_2019", nullptr};
+    srs.exportToWkt(&text, options);
+    std::string wkt = text != nullptr ? text : "";
+    CPLFree(text);
+    return wkt;
+}
+
+int epsgOf(const OGRSpatialReference& srs) {
+    const char* authority = srs.GetAuthorityName(nullptr);
+    const char* code = srs.GetAuthorityCode(nullptr);
+    if (authority != nullptr && code != nullptr && std::string_view(authority) == "EPSG") {
+        return std::atoi(code);
+    }
+    return 0;
+}
+
+// Metres per unit of a band's height values, from its unit string (GDAL's GetUnitType); empty
+// means metres. An unknown unit is logged and taken as metres rather than refused: DEMs often
+// carry free text there ("elevation").
+double verticalUnitMetres(const std::string& unit, const std::string& name) {
+    std::string u;
+    for (char c : unit) {
+        u += char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (u.empty() || u == "m" || u == "metre" || u == "meter" || u == "metres" || u == "meters") {
+        return 1.0;
+    }
+    if (u == "ft" || u == "foot" || u == "feet" || u == "international foot") {
+        return 0.3048;
+    }
+    if (u == "us survey foot" || u == "us-ft" || u == "ftus" || u == "us_survey_foot") {
+        return 1200.0 / 3937.0;
+    }
+    if (u == "cm" || u == "centimetre" || u == "centimeter") {
+        return 0.01;
+    }
+    if (u == "mm" || u == "millimetre" || u == "millimeter") {
+        return 0.001;
+    }
+    if (u == "km" || u == "kilometre" || u == "kilometer") {
+        return 1000.0;
+    }
+    log(LogLevel::Warning, "heightfield '" + name + "': unknown height unit '" + unit +
+                               "', read as metres (terrain.heightfield.verticalScale converts)");
+    return 1.0;
+}
+
+// The projected CRS a geographic raster centred at (lon, lat) is resampled into: the UTM zone of
+// the centre on the source's own datum, or UPS near the poles where UTM is not defined.
+OGRSpatialReference metricFrameFor(const OGRSpatialReference& geographic, double lon, double lat,
+                                   const std::string& name) {
+    OGRSpatialReference frame;
+    frame.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    const bool wgs84 = epsgOf(geographic) == 4326;
+    const bool north = lat >= 0.0;
+    if (std::abs(lat) <= 84.0) {
+        const int zone = std::clamp(int(std::floor((lon + 180.0) / 6.0)) + 1, 1, 60);
+        if (wgs84) {
+            frame.importFromEPSG((north ? 32600 : 32700) + zone);
+            return frame;
+        }
+        if (frame.CopyGeogCSFrom(&geographic) != OGRERR_NONE ||
+            frame.SetUTM(zone, north ? TRUE : FALSE) != OGRERR_NONE) {
+            fail(name, "its geographic CRS cannot be projected to UTM zone " +
+                           std::to_string(zone) + "; reproject it with gdalwarp -t_srs");
+        }
+        return frame;
+    }
+    if (wgs84) {
+        frame.importFromEPSG(north ? 32661 : 32761);
+        return frame;
+    }
+    if (frame.CopyGeogCSFrom(&geographic) != OGRERR_NONE ||
+        frame.SetPS(north ? 90.0 : -90.0, 0.0, 0.994, 2000000.0, 2000000.0) != OGRERR_NONE) {
+        fail(name, "its geographic CRS cannot be projected to polar stereographic; reproject it "
+                   "with gdalwarp -t_srs");
+    }
+    return frame;
+}
+
+// A virtual dataset (no pixels copied) made by one of GDAL's utilities from `args`.
+template <typename Options, typename NewOptions, typename FreeOptions, typename Run>
+DatasetPtr gdalUtility(std::vector<const char*> args, NewOptions newOptions,
+                       FreeOptions freeOptions, Run run, const std::string& name) {
+    args.push_back(nullptr);
+    Options* options = newOptions(const_cast<char**>(args.data()), nullptr);
+    if (options == nullptr) {
+        fail(name, "GDAL refused the options of its resampling: " + GdalErrorScope::lastMessage());
+    }
+    int usageError = 0;
+    GDALDatasetH result = run(options, &usageError);
+    freeOptions(options);
+    return adopt(GDALDataset::FromHandle(result));
+}
+
+// A warped VRT of band `band` of `source` in `frame`: bilinear, float, NaN outside the source.
+// The band is picked first by a one-band VRT (gdalwarp's own band option is newer than GDAL 3.6),
+// returned in `oneBand`, which must outlive the warp that reads through it.
+DatasetPtr warpInto(GDALDataset& source, int band, const OGRSpatialReference& frame,
+                    const std::string& name, DatasetPtr& oneBand) {
+    const std::string bandText = std::to_string(band);
+    GDALDatasetH input = GDALDataset::ToHandle(&source);
+    oneBand = gdalUtility<GDALTranslateOptions>(
+        {"-of", "VRT", "-b", bandText.c_str()}, GDALTranslateOptionsNew, GDALTranslateOptionsFree,
+        [&](GDALTranslateOptions* o, int* usage) { return GDALTranslate("", input, o, usage); },
+        name);
+    if (!oneBand) {
+        fail(name, "band " + bandText + " cannot be read: " + GdalErrorScope::lastMessage());
+    }
+    const std::string wkt = wktOf(frame);
+    GDALDatasetH single = GDALDataset::ToHandle(oneBand.get());
+    DatasetPtr warped = gdalUtility<GDALWarpAppOptions>(
+        {"-of", "VRT", "-t_srs", wkt.c_str(), "-r", "bilinear", "-ot", "Float32", "-dstnodata",
+         "nan"},
+        GDALWarpAppOptionsNew, GDALWarpAppOptionsFree,
+        [&](GDALWarpAppOptions* o, int* usage) {
+            return GDALWarp("", nullptr, 1, &single, o, usage);
+        },
+        name);
+    if (!warped) {
+        fail(name, "its geographic CRS cannot be transformed to a metric frame (" +
+                       GdalErrorScope::lastMessage() + "); reproject it with gdalwarp -t_srs");
+    }
+    return warped;
+}
+
+class GdalHeightSource final : public HeightfieldSource {
+public:
+    GdalHeightSource(DatasetPtr file, const HeightfieldDesc& desc, const std::string& name)
+        : m_file(std::move(file))
+        , m_grid(nullptr, [](GDALDataset*) {}) {
+        m_info.name = name;
+        m_info.type = PixelType::F32;
+        GDALDataset& ds = *m_file;
+        double gt[6] = {0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+        const bool hasTransform = ds.GetGeoTransform(gt) == CE_None;
+        if (!hasTransform) {
+            fail(name, "it has a CRS but no geotransform, so its pixel size is unknown; add one "
+                       "with gdal_translate -a_ullr");
+        }
+        if (gt[2] != 0.0 || gt[4] != 0.0) {
+            fail(name, "its geotransform is rotated (terms " + formatValue(gt[2]) + ", " +
+                           formatValue(gt[4]) +
+                           "); warp it north-up first: gdalwarp in.tif out.tif");
+        }
+        if (!std::isfinite(gt[1]) || !std::isfinite(gt[5]) || gt[1] == 0.0 || gt[5] == 0.0 ||
+            !std::isfinite(gt[0]) || !std::isfinite(gt[3])) {
+            fail(name, "its pixel size " + formatValue(gt[1]) + " x " + formatValue(gt[5]) +
+                           " is zero or not finite; fix its geotransform with gdal_translate "
+                           "-a_ullr");
+        }
+        chooseBand(ds, desc, name);
+
+        Georeference geo;
+        geo.sourceGeotransform = {gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]};
+        const double centreX = gt[0] + 0.5 * double(ds.GetRasterXSize()) * gt[1];
+        const double centreY = gt[3] + 0.5 * double(ds.GetRasterYSize()) * gt[5];
+        geo.originInSource = {centreX, centreY};
+        const OGRSpatialReference* srs = ds.GetSpatialRef();
+        GDALDataset* grid = &ds;
+        double unit = 1.0;
+        OGRSpatialReference source;
+        std::optional<OGRSpatialReference> frame; // set when resampled
+        if (srs != nullptr) {
+            geo.sourceCrsWkt = wktOf(*srs);
+            geo.sourceEpsg = epsgOf(*srs);
+            if (srs->IsGeographic()) {
+                source = *srs;
+                source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+                frame = metricFrameFor(source, centreX, centreY, name);
+                m_grid = warpInto(ds, m_bandIndex, *frame, name, m_oneBand);
+                grid = m_grid.get();
+                m_band = grid->GetRasterBand(1);
+                geo.resampled = true;
+                geo.gridCrsWkt = wktOf(*frame);
+                geo.gridEpsg = epsgOf(*frame);
+                unit = frame->GetLinearUnits();
+            } else if (srs->IsProjected() || srs->IsLocal()) {
+                unit = srs->GetLinearUnits();
+                geo.gridCrsWkt = geo.sourceCrsWkt;
+                geo.gridEpsg = geo.sourceEpsg;
+            } else {
+                fail(name, "its CRS is neither projected nor geographic, so it cannot be turned "
+                           "into metres; reproject it with gdalwarp -t_srs");
+            }
+            if (!(std::isfinite(unit) && unit > 0.0)) {
+                fail(name, "its CRS has no usable linear unit; reproject it with gdalwarp -t_srs");
+            }
+        }
+        double g[6] = {0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+        if (grid->GetGeoTransform(g) != CE_None) {
+            fail(name, "its resampled grid has no geotransform");
+        }
+        const int w = grid->GetRasterXSize();
+        const int h = grid->GetRasterYSize();
+        m_flipColumns = g[1] < 0.0;
+        m_flipRows = g[5] > 0.0; // south-up: row 0 is the southern row
+        // The grid's geotransform as the heightfield stores it: north-up, west to east.
+        if (m_flipColumns) {
+            g[0] += double(w) * g[1];
+            g[1] = -g[1];
+        }
+        if (m_flipRows) {
+            g[3] += double(h) * g[5];
+            g[5] = -g[5];
+        }
+        geo.gridGeotransform = {g[0], g[1], g[2], g[3], g[4], g[5]};
+        geo.originInGrid = {g[0] + 0.5 * double(w) * g[1], g[3] + 0.5 * double(h) * g[5]};
+        if (frame) {
+            // The origin is the resampled grid's centre: say where that is in the source's
+            // longitude and latitude.
+            const std::unique_ptr<OGRCoordinateTransformation> back(
+                OGRCreateCoordinateTransformation(&*frame, &source));
+            double x = geo.originInGrid.x;
+            double y = geo.originInGrid.y;
+            if (!back || !back->Transform(1, &x, &y)) {
+                fail(name, "its resampled grid cannot be transformed back to its own CRS");
+            }
+            geo.originInSource = {x, y};
+        }
+        geo.gridUnitMetres = unit;
+        m_info.width = w;
+        m_info.height = h;
+        m_info.spacing = {std::abs(g[1]) * unit, std::abs(g[5]) * unit};
+
+        int hasNodata = 0;
+        m_nodata = m_band->GetNoDataValue(&hasNodata);
+        m_hasNodata = hasNodata != 0 && !std::isnan(m_nodata);
+        // The band's own scale and offset (e.g. decimetres in an Int16) and its unit.
+        int hasScale = 0;
+        int hasOffset = 0;
+        const double scale = m_sourceBand->GetScale(&hasScale);
+        const double offset = m_sourceBand->GetOffset(&hasOffset);
+        m_scale = hasScale != 0 ? scale : 1.0;
+        m_offset = hasOffset != 0 ? offset : 0.0;
+        geo.verticalUnitMetres = verticalUnitMetres(m_sourceBand->GetUnitType(), name);
+        m_scale *= geo.verticalUnitMetres;
+        m_offset *= geo.verticalUnitMetres;
+        m_info.georeference = std::move(geo);
+    }
+
+    void readRows(int firstRow, int rowCount, std::span<float> out) override {
+        const int w = m_info.width;
+        const int h = m_info.height;
+        const int sourceRow = m_flipRows ? h - firstRow - rowCount : firstRow;
+        GdalErrorScope errors;
+        const CPLErr status = m_band->RasterIO(GF_Read, 0, sourceRow, w, rowCount, out.data(), w,
+                                               rowCount, GDT_Float32, 0, 0, nullptr);
+        if (status != CE_None) {
+            fail(m_info.name, "reading rows " + std::to_string(firstRow) + ".." +
+                                  std::to_string(firstRow + rowCount - 1) + " failed: " +
+                                  GdalErrorScope::lastMessage() + " (is the file truncated?)");
+        }
+        const auto nodata = float(m_nodata);
+        const auto scale = float(m_scale);
+        const auto offset = float(m_offset);
+        const bool identity = scale == 1.0f && offset == 0.0f;
+        const std::size_t count = std::size_t(rowCount) * std::size_t(w);
+        for (std::size_t k = 0; k < count; ++k) {
+            float& v = out[k];
+            if (m_hasNodata && v == nodata) {
+                v = std::numeric_limits<float>::quiet_NaN();
+            } else if (!identity) {
+                v = v * scale + offset;
+            }
+        }
+        if (m_flipColumns) {
+            for (int r = 0; r < rowCount; ++r) {
+                std::reverse(out.begin() + std::ptrdiff_t(r) * w,
+                             out.begin() + std::ptrdiff_t(r + 1) * w);
+            }
+        }
+        if (m_flipRows) {
+            for (int top = 0, bottom = rowCount - 1; top < bottom; ++top, --bottom) {
+                std::swap_ranges(out.begin() + std::ptrdiff_t(top) * w,
+                                 out.begin() + std::ptrdiff_t(top + 1) * w,
+                                 out.begin() + std::ptrdiff_t(bottom) * w);
+            }
+        }
+    }
+
+private:
+    void chooseBand(GDALDataset& ds, const HeightfieldDesc& desc, const std::string& name) {
+        const int bands = ds.GetRasterCount();
+        if (bands == 0) {
+            fail(name, "it has no raster band; a DEM needs one band of heights");
+        }
+        if (desc.band > bands) {
+            throw Error("terrain.heightfield.band: '" + name + "' has " + std::to_string(bands) +
+                        " band(s); band " + std::to_string(desc.band) + " is not one of them");
+        }
+        if (desc.band == 0 && bands > 1) {
+            // Colour bands are a picture given as a DEM by mistake; other bands (several
+            // elevation layers, say) are read from the first unless told otherwise.
+            const GDALColorInterp interp = ds.GetRasterBand(1)->GetColorInterpretation();
+            if (interp == GCI_RedBand || interp == GCI_PaletteIndex || interp == GCI_GrayIndex) {
+                if (interp != GCI_GrayIndex ||
+                    ds.GetRasterBand(2)->GetColorInterpretation() == GCI_AlphaBand) {
+                    fail(name, "it has " + std::to_string(bands) + " bands of colour (" +
+                                   GDALGetColorInterpretationName(interp) +
+                                   ", ...): it looks like a picture, not elevation; choose a "
+                                   "band with terrain.heightfield.band or use it as "
+                                   "terrain.colourTexture");
+                }
+            }
+        }
+        m_bandIndex = desc.band == 0 ? 1 : desc.band;
+        m_sourceBand = ds.GetRasterBand(m_bandIndex);
+        m_band = m_sourceBand;
+    }
+
+    // Declared in reading order, destroyed in reverse: the warp before what it reads.
+    DatasetPtr m_file;
+    DatasetPtr m_oneBand{nullptr, [](GDALDataset*) {}}; // the chosen band as a VRT, resampled
+    DatasetPtr m_grid; // the warped VRT over m_oneBand when resampled
+    GDALRasterBand* m_sourceBand = nullptr;
+    GDALRasterBand* m_band = nullptr; // the band read: m_sourceBand or the warped one
+    int m_bandIndex = 1;
+    bool m_flipRows = false;
+    bool m_flipColumns = false;
+    double m_nodata = 0.0;
+    bool m_hasNodata = false;
+    double m_scale = 1.0;
+    double m_offset = 0.0;
+};
+
+} // namespace
+
+std::unique_ptr<HeightfieldSource> openGdalHeightSource(const std::filesystem::path& path,
+                                                        const HeightfieldDesc& desc) {
+    ensureGdalRegistered();
+    GdalErrorScope errors;
+    DatasetPtr file = adopt(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!file) {
+        return nullptr;
+    }
+    double gt[6];
+    const bool georeferenced =
+        file->GetGeoTransform(gt) == CE_None || file->GetSpatialRef() != nullptr;
+    if (!georeferenced) {
+        return nullptr;
+    }
+    return std::make_unique<GdalHeightSource>(std::move(file), desc, path.string());
+}
+
+} // namespace terrain::detail

@@ -1,3 +1,0 @@
-#version 330 core
-// Writes nothing but depth.
-void main() {}
