@@ -3,6 +3,7 @@
 // `soak`, its own entry) renders for a long time and checks memory and GL objects stay flat.
 #include "support/GlTest.hpp"
 #include "support/GoldenImage.hpp"
+#include "support/MemoryGrowth.hpp"
 
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/Scene.hpp>
@@ -10,8 +11,11 @@
 #include <malloc.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace terrain::test {
 namespace {
@@ -117,32 +121,44 @@ long long residentBytes() {
     return resident * 4096;
 }
 
-// Not part of the quick gl-* runs: ctest's soak-<backend> entries select it by name.
+// Not part of the quick gl-* runs: ctest's soak-<backend> entries select it by name. Memory is
+// judged by its growth rate (support/MemoryGrowth.hpp), sampled every 1000 frames, not by a
+// first-to-last difference that one driver step can fail. TERRAIN_SOAK_LEAK_BYTES=N leaks N
+// bytes a frame on purpose, to see the test catch it.
 TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
     Scene scene(*context, everyFeature());
     Camera camera(scene.desc().cameraDesc());
+    const char* leakText = std::getenv("TERRAIN_SOAK_LEAK_BYTES");
+    const std::size_t leak = leakText != nullptr ? std::size_t(std::atoll(leakText)) : 0;
+    std::vector<std::unique_ptr<char[]>> leaked;
     // Warm-up: particle pools fill, driver caches and the allocator settle.
     renderFrames(*context, scene, camera, 500);
-    const long long rssAfterWarmUp = residentBytes();
     const std::int64_t objectsAfterWarmUp = liveGlObjectCount();
     constexpr int kFrames = 10000;
+    constexpr int kEvery = 1000;
+    std::vector<long long> resident = {residentBytes()};
     for (int frame = 0; frame < kFrames; ++frame) {
         // A slow turn keeps the LOD selection, shadow cache and reflection changing.
         camera.setPose(camera.position(), camera.yaw() + 0.05f, camera.pitch());
         scene.update(camera, 1.0f / 60.0f);
         scene.render(camera);
-        if (frame % 1000 == 999) {
+        if (leak > 0) {
+            leaked.push_back(std::make_unique<char[]>(leak));
+        }
+        if (frame % kEvery == kEvery - 1) {
             context->finish();
             ASSERT_EQ(liveGlObjectCount(), objectsAfterWarmUp) << "at frame " << frame;
+            resident.push_back(residentBytes());
         }
     }
-    context->finish();
-    const long long growth = residentBytes() - rssAfterWarmUp;
-    RecordProperty("rss_growth_bytes", std::to_string(growth));
-    std::printf("resident memory: %lld bytes after warm-up, %+lld after %d frames\n",
-                rssAfterWarmUp, growth, kFrames);
-    EXPECT_LE(growth, 1 << 20) << "resident memory grew by " << growth << " bytes over " << kFrames
-                               << " frames";
+    const double rate = medianGrowthBytesPerFrame(resident, kEvery);
+    RecordProperty("rss_growth_bytes_per_frame", std::to_string(rate));
+    std::printf("resident memory: %lld bytes after warm-up, %+lld after %d frames; median growth "
+                "%.2f bytes/frame (bound %.1f)\n",
+                resident.front(), resident.back() - resident.front(), kFrames, rate,
+                kSoakGrowthBoundBytesPerFrame);
+    EXPECT_LE(rate, kSoakGrowthBoundBytesPerFrame)
+        << "resident memory grows by " << rate << " bytes a frame";
     EXPECT_EQ(liveGlObjectCount(), objectsAfterWarmUp);
 }
 
