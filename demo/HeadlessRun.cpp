@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <unistd.h>
 #include <vector>
 
@@ -42,6 +43,24 @@ std::string jsonEscaped(const std::string& text) {
     return out;
 }
 
+// What --stats says about the terrain: its size, spacing and extent in world units (metres for
+// a georeferenced source), height range, hole samples and CRS.
+std::string terrainStatsJson(const terrain::Heightfield& f) {
+    std::ostringstream out;
+    const glm::vec3 lo = f.worldMin();
+    const glm::vec3 hi = f.worldMax();
+    out << "{\"width\": " << f.width() << ", \"height\": " << f.height() << ", \"spacing\": ["
+        << f.spacing().x << ", " << f.spacing().y << "], \"extent\": [" << hi.x - lo.x << ", "
+        << hi.z - lo.z << "], \"height_range\": [" << lo.y << ", " << hi.y
+        << "], \"hole_samples\": " << f.holeCount()
+        << ", \"georeferenced\": " << (f.georeference() ? "true" : "false");
+    if (f.georeference() && f.georeference()->gridEpsg != 0) {
+        out << ", \"epsg\": " << f.georeference()->gridEpsg;
+    }
+    out << "}";
+    return out.str();
+}
+
 double percentile(std::vector<double> values, double p) {
     std::sort(values.begin(), values.end());
     const std::size_t index =
@@ -68,7 +87,8 @@ int runHeadless(const DemoOptions& options) {
         options.backend ? terrain::createContext(*options.backend, contextDesc)
                         : terrain::createHeadlessContext(contextDesc);
     terrain::Scene scene(*context, desc);
-    terrain::Camera camera(desc.cameraDesc());
+    // The scene's desc is fitted to the terrain: a DEM's camera frames it, at its scale.
+    terrain::Camera camera(scene.desc().cameraDesc());
     // camera.collision keeps the eye above the terrain (and the water, from cameraDesc()).
     camera.setGroundHeightQuery(
         [&scene](float x, float z) { return scene.terrain().heightfield().heightAt(x, z); });
@@ -105,11 +125,12 @@ int runHeadless(const DemoOptions& options) {
         const std::size_t triangles =
             scene.terrain().lastSelection().triangleCount() + scene.water().triangleCount();
         std::printf("{\"frames\": %d, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"backend\": \"%s\", "
-                    "\"renderer\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu}\n",
+                    "\"renderer\": \"%s\", \"width\": %d, \"height\": %d, \"triangles\": %zu, "
+                    "\"terrain\": %s}\n",
                     options.frames, percentile(frameMs, 0.5), percentile(frameMs, 0.95),
                     terrain::toString(context->backend()),
                     jsonEscaped(context->rendererName()).c_str(), options.width, options.height,
-                    triangles);
+                    triangles, terrainStatsJson(scene.terrain().heightfield()).c_str());
     }
     return 0;
 }

@@ -25,7 +25,7 @@ int runWindow(const DemoOptions& options) {
     contextDesc.title = "libterrain";
     terrain::GlfwContext window(contextDesc);
     auto scene = std::make_unique<terrain::Scene>(window, desc);
-    terrain::Camera camera(desc.cameraDesc());
+    terrain::Camera camera(scene->desc().cameraDesc());
     // camera.collision keeps the eye above the terrain (and the water, from cameraDesc()).
     camera.setGroundHeightQuery(
         [&scene](float x, float z) { return scene->terrain().heightfield().heightAt(x, z); });

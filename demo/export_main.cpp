@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
         const terrain::Heightfield field =
             t.heightmap.empty() ? terrain::generateIsland(t.island)
                                 : terrain::Heightfield::load(t.heightmap, t.heightfield);
+        // The water's extent and level follow the terrain as in the viewer.
+        desc.scene = desc.scene.fittedTo(field);
         const terrain::TerrainMesh mesh(field, regionOf(options, field));
         desc.water = options.water;
         desc.time = options.time;
@@ -130,9 +132,10 @@ int main(int argc, char** argv) {
         const terrain::GltfExportStats stats = terrain::exportGltf(options.out, mesh, desc);
         bar.finish();
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        std::printf("terrain-export: wrote %s: %zu vertices, %zu triangles, %zu bytes, %.2f s\n",
-                    options.out.string().c_str(), stats.vertices, stats.triangles, stats.bytes,
-                    seconds);
+        std::printf("terrain-export: wrote %s: %zu vertices, %zu triangles, %zu hole samples, %zu "
+                    "bytes, %.2f s\n",
+                    options.out.string().c_str(), stats.vertices, stats.triangles,
+                    stats.holeSamples, stats.bytes, seconds);
         return 0;
     } catch (const terrain::Error& error) {
         bar.finish();

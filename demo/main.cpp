@@ -3,6 +3,8 @@
 #include "Runs.hpp"
 
 #include <terrain/Error.hpp>
+#include <terrain/Heightfield.hpp>
+#include <terrain/Terrain.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +33,10 @@ int main(int argc, char** argv) {
     }
     if (options.printConfig) {
         try {
-            std::fputs(demo::sceneDescFor(options).toJson().c_str(), stdout);
+            // What a run would use: the desc fitted to its terrain (loaded, no GL).
+            const terrain::SceneDesc desc = demo::sceneDescFor(options);
+            const terrain::Heightfield field = terrain::Terrain::loadHeightfield(desc.terrain);
+            std::fputs(desc.fittedTo(field).toJson().c_str(), stdout);
             return 0;
         } catch (const terrain::Error& error) {
             std::fprintf(stderr, "terrain-demo: %s\n", error.what());

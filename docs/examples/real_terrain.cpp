@@ -6,6 +6,7 @@
 #include <terrain/Georeference.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/HeightfieldSource.hpp>
+#include <terrain/SceneDesc.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -51,6 +52,21 @@ int main() {
     example::check(hole && holes == 1, "nodata is a hole");
     example::check(std::abs(origin.x - 500060.0) < 1e-6 && std::abs(origin.y - 4100045.0) < 1e-6,
                    "the origin in source coordinates");
+
+    // [fitted]
+    terrain::SceneDesc desc;
+    desc.terrain.heightmap = "dem.asc";
+    desc.camera.maxSpeed = 40.0f; // given: kept
+    // Everything else the island's scale set follows this terrain (90 m wide, not 12.8 units).
+    const terrain::SceneDesc fitted = desc.fittedTo(dem);
+    const float fogStart = fitted.weather.distanceFog.start; // 20 * 90 / 12.8
+    const float seaLevel = fitted.water.level;                // 0: georeferenced
+    const bool kept = fitted.camera.maxSpeed == 40.0f;
+    // [fitted]
+    example::check(!desc.weather.distanceFog.start.given() && fitted.camera.position.given(),
+                   "a fitted desc has every value resolved");
+    example::check(std::abs(fogStart - 20.0f * 90.0f / 12.8f) < 1e-3f, "distances scale");
+    example::check(seaLevel == 0.0f && kept, "sea level 0; given values stay");
     std::printf("real terrain: ok\n");
     return 0;
 }

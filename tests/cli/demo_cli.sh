@@ -82,14 +82,16 @@ check "camera path" expect_exit 0 --headless --backend "$backend" --size 64x48 -
 printf '0 1 2\n' >"$work/badpath.txt"
 check "bad camera path" expect_exit 2 --headless --path "$work/badpath.txt" --screenshot "$work/badp.png"
 
-# The generated assets reproduce the procedural default scene when loaded as files.
+# The generated assets reproduce the procedural default scene when loaded as files (at the
+# island's pose: a heightmap file is otherwise framed whole).
 assets_tool="$(dirname "$demo")/terrain-make-assets"
 if [[ -x $assets_tool ]]; then
     mkdir -p "$work/assets"
     check "make assets" "$assets_tool" "$work/assets"
     check "render procedural" expect_exit 0 --headless --backend "$backend" --size 96x72 --screenshot "$work/p.png"
     check "render from assets" expect_exit 0 --headless --backend "$backend" --size 96x72 \
-        --heightmap "$work/assets/island-heightmap.png" --screenshot "$work/f.png"
+        --heightmap "$work/assets/island-heightmap.png" --camera -3,3,-3,45,-10 \
+        --screenshot "$work/f.png"
     check "assets reproduce the default island" python3 -c "
 import subprocess
 out = subprocess.run(['compare', '-metric', 'AE', '-fuzz', '3%', '$work/p.png', '$work/f.png', 'null:'],

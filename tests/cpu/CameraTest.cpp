@@ -133,11 +133,11 @@ TEST(CameraTest, DiagonalInputIsAsFastAsStraight) {
         diagonal.update(kFrame);
         ASSERT_FLOAT_EQ(straight.speed(), diagonal.speed());
     }
-    const float straightDistance = glm::length(straight.position() - CameraDesc{}.position);
-    const float diagonalDistance = glm::length(diagonal.position() - CameraDesc{}.position);
+    const float straightDistance = glm::length(straight.position() - CameraDesc{}.position.value());
+    const float diagonalDistance = glm::length(diagonal.position() - CameraDesc{}.position.value());
     EXPECT_NEAR(diagonalDistance, straightDistance, 1e-4f);
     // And it really is diagonal: 45 degrees between front and right.
-    const glm::vec3 dir = glm::normalize(diagonal.position() - CameraDesc{}.position);
+    const glm::vec3 dir = glm::normalize(diagonal.position() - CameraDesc{}.position.value());
     EXPECT_NEAR(glm::dot(dir, diagonal.front()), std::sqrt(0.5f), 1e-4f);
     EXPECT_NEAR(glm::dot(dir, diagonal.right()), std::sqrt(0.5f), 1e-4f);
 }

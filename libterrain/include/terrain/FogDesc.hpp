@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/Fitted.hpp>
 #include <terrain/SpawnDistribution.hpp>
 
 #include <glm/vec4.hpp>
@@ -17,13 +18,15 @@ struct FogDesc {
     // Here fractional spawns accumulate over time, so the rate does not depend on frame rate.
     float spawnRate = 2.0f;
     float lifespan = 20.0f; // seconds from spawn to death (default 20, the reference's Life)
-    float radius = 20.0f;   // spawn disc radius around the camera, units (default 20)
+    // Spawn disc radius around the camera, units (island 20; fitted, Fitted.hpp).
+    Fitted<float> radius = Fitted<float>::follow(20.0f);
     SpawnDistribution distribution = SpawnDistribution::UniformDisc; // radius law (reference's)
-    float waterLevel = -1.0f;      // world y of the water, units (default -1)
-    float heightAboveWater = 1.0f; // spawn y = waterLevel + this, units (default 1, reference)
+    float waterLevel = -1.0f; // world y of the water, units (default -1)
+    // Spawn y = waterLevel + this, units (island 1, the reference's; fitted).
+    Fitted<float> heightAboveWater = Fitted<float>::follow(1.0f);
     // Horizontal drift: direction uniform in [0, 2*pi), speed uniform in [0, maxDriftSpeed),
     // units/s (default 1; the reference draws x and z each in [-1, 1]).
-    float maxDriftSpeed = 1.0f;
+    Fitted<float> maxDriftSpeed = Fitted<float>::follow(1.0f);
     // Alpha ramps 0 -> 1 over the first fadeIn seconds and 1 -> 0 over the last fadeOut seconds
     // of life (defaults 2 and 4; the reference pops in and out at full alpha).
     float fadeIn = 2.0f;
@@ -33,7 +36,7 @@ struct FogDesc {
     float size = 1000.0f;
     // Puff diameter in world units: nearer puffs are larger, and none is bigger than `size`
     // pixels (default 8). Far puffs cover less of the screen, which is most of their cost.
-    float worldSize = 8.0f;
+    Fitted<float> worldSize = Fitted<float>::follow(8.0f);
     // Linear RGBA; alpha times each particle's alpha. Alpha is low because every puff is a
     // screen-sized billboard and dozens overlap (the reference's glPointSize(1000)).
     glm::vec4 colour{0.8f, 0.8f, 0.85f, 0.08f};

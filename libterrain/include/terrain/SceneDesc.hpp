@@ -17,6 +17,8 @@
 
 namespace terrain {
 
+class Heightfield;
+
 // Every hyperparameter of a Scene, with the reference engine's defaults.
 struct SceneDesc {
     CameraDesc camera{};
@@ -35,6 +37,18 @@ struct SceneDesc {
 
     // The camera desc with collision's water level taken from water.level.
     CameraDesc cameraDesc() const;
+
+    // This desc with every Fitted value that follows the terrain resolved for `field` (given
+    // values are kept): distances, speeds and sizes scale with the terrain's extent relative to
+    // the island's 12.8 units, colouring bands and water depth with its relief above the water,
+    // the water sits at sea level 0 for a georeferenced field, and the camera frames a heightmap
+    // from a three-quarter view (docs/configuration.md lists which keys follow). The island at
+    // its default size gets exactly the reference's values. Scene does this itself; a caller
+    // needs it to see what a Scene will use (--print-config) or to place a Camera before one.
+    SceneDesc fittedTo(const Heightfield& field) const;
+    // This desc with every value that follows the terrain given its island value, so no fit
+    // changes it (referenceAssets does this: the reference's numbers are for its own map).
+    SceneDesc pinned() const;
 
     // Validates every component; throws Error naming the field at fault.
     void validate() const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/Fitted.hpp>
 #include <terrain/HeightfieldDesc.hpp>
 #include <terrain/IslandDesc.hpp>
 #include <terrain/LodQuadtreeDesc.hpp>
@@ -31,9 +32,10 @@ struct TerrainDesc {
     float diffuse = 0.8f;  // Phong diffuse strength (reference 0.8)
     float specular = 0.0f; // Phong specular strength (the reference has none)
     float shininess = 16.0f;
-    // Procedural colouring bands, world heights: sand up to coastHeight, snow from snowHeight.
-    float coastHeight = -0.8f;
-    float snowHeight = 1.9f;
+    // Procedural colouring bands, world heights: sand up to coastHeight, snow from snowHeight
+    // (island -0.8 and 1.9; fitted to the terrain's height range above the water, Fitted.hpp).
+    Fitted<float> coastHeight = Fitted<float>::follow(-0.8f);
+    Fitted<float> snowHeight = Fitted<float>::follow(1.9f);
     LodQuadtreeDesc lodTree{};
     LodSettings lod{};
 

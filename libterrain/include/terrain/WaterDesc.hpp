@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/Fitted.hpp>
 #include <terrain/GerstnerWaves.hpp>
 
 #include <glm/vec3.hpp>
@@ -10,11 +11,18 @@ namespace terrain {
 
 // The water surface: a grid in the plane y = level, displaced by Gerstner waves on the GPU,
 // textured, lit and reflecting the sky and the terrain. Defaults are the reference engine's.
+// Fitted fields follow the terrain (Fitted.hpp; the island's values given).
 struct WaterDesc {
-    float level = -1.0f;            // rest height of the water plane, world units (waterLevel)
-    float horizontalScale = 200.0f; // the grid spans [-1, 1]^2 times this (waterHorizontalScale)
-    int grid = 100;                 // quads per side (GRID); worldStep = 2 * scale / grid
-    float speed = 0.1f;             // texture scroll, texture repeats per second (waterSpeed)
+    // Draw the water (default true); false leaves the terrain dry, with no reflection pass.
+    bool enabled = true;
+    // Rest height of the water plane, world units (island -1, the reference's waterLevel; sea
+    // level 0 for a georeferenced terrain).
+    Fitted<float> level = Fitted<float>::follow(-1.0f);
+    // The grid spans [-1, 1]^2 times this around the terrain's centre (island 200, the
+    // reference's waterHorizontalScale; scaled with the terrain's extent).
+    Fitted<float> horizontalScale = Fitted<float>::follow(200.0f);
+    int grid = 100;     // quads per side (GRID); worldStep = 2 * scale / grid
+    float speed = 0.1f; // texture scroll, texture repeats per second (waterSpeed)
     // Colour texture, tiled with GL_REPEAT; empty: a procedural ripple texture.
     std::filesystem::path texture{};
     float textureRepeat = 100.0f; // texture repeats across the whole grid (default 100)
@@ -43,8 +51,11 @@ struct WaterDesc {
     // opaque. Off: the reference's uniform, opaque water.
     bool depthEffects = true;
     glm::vec3 shallowTint{0.6f, 0.85f, 0.8f}; // tint where the water is shallow (linear RGB)
-    float depthFalloff = 3.0f; // per world unit of depth: how fast the tint turns deep
-    float clarity = 3.0f;      // per world unit of depth: how fast the water turns opaque
+    // Per world unit of depth: how fast the tint turns deep (island 3; divided by the terrain's
+    // relief above the water relative to the island's).
+    Fitted<float> depthFalloff = Fitted<float>::follow(3.0f);
+    // Per world unit of depth: how fast the water turns opaque (island 3, fitted likewise).
+    Fitted<float> clarity = Fitted<float>::follow(3.0f);
 
     // Throws Error naming the field ("water.grid must be in 1..4096, got 0").
     void validate() const;

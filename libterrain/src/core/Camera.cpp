@@ -137,7 +137,8 @@ glm::mat4 Camera::viewMatrix() const {
 
 glm::mat4 Camera::projectionMatrix(float aspect) const {
     const float safeAspect = (aspect > 0.0f && std::isfinite(aspect)) ? aspect : 1.0f;
-    return glm::perspective(glm::radians(m_fov), safeAspect, m_desc.nearPlane, m_desc.farPlane);
+    return glm::perspective(glm::radians(m_fov), safeAspect, m_desc.nearPlane.value(),
+                            m_desc.farPlane.value());
 }
 
 void Camera::setPosition(const glm::vec3& position) {

@@ -65,7 +65,8 @@ void describe(V& v, GerstnerWave& d) {
 
 template <class V>
 void describe(V& v, WaterDesc& d) {
-    v.field("level", d.level, "rest height of the water plane, units (waterLevel)");
+    v.field("enabled", d.enabled, "draw the water (false: a dry terrain, no reflection pass)");
+    v.field("level", d.level, "rest height of the water plane, units (0 for georeferenced data)");
     v.field("horizontalScale", d.horizontalScale, "the grid spans [-1, 1]^2 times this");
     v.field("grid", d.grid, "quads per side (GRID)");
     v.field("speed", d.speed, "texture scroll, repeats per second (waterSpeed)");
@@ -106,7 +107,8 @@ void describe(V& v, ReflectionDesc& d) {
 template <class V>
 void describe(V& v, HeightfieldDesc& d) {
     v.field("horizontalScale", d.horizontalScale,
-            "units between samples along x and z (0: 0.05, the reference's)");
+            "units between samples of a plain image (0: 0.05, the reference's; georeferenced "
+            "rasters: from the geotransform, leave 0)");
     v.field("verticalScale", d.verticalScale,
             "units per integer step or float unit (0: 5/255 for 8-bit, 5/65535 for 16-bit, 1 for "
             "float)");
@@ -116,6 +118,9 @@ void describe(V& v, HeightfieldDesc& d) {
     v.field("normalizedLow", d.normalizedLow, "world height of the lowest sample when normalizing");
     v.field("normalizedHigh", d.normalizedHigh,
             "world height of the highest sample when normalizing");
+    v.field("verticalExaggeration", d.verticalExaggeration,
+            "multiplies every height after the mapping (1: true scale)");
+    v.field("band", d.band, "raster band of a GDAL source, 1-based (0: band 1)");
     v.field("maxBytes", d.maxBytes, "largest height storage accepted, bytes (0: 4 GiB)");
 }
 

@@ -9,11 +9,12 @@
 namespace terrain {
 
 glm::vec3 LightDesc::toLight() const {
-    return glm::normalize(position);
+    return glm::normalize(position.value());
 }
 
 void LightDesc::validate() const {
-    if (!(glm::length(position) > 0.0f) || !std::isfinite(glm::length(position))) {
+    const float length = glm::length(position.value());
+    if (!(length > 0.0f) || !std::isfinite(length)) {
         throw Error("light.position must be finite and not the origin (the sun shines from it "
                     "toward the origin)");
     }
@@ -26,7 +27,7 @@ void LightDesc::validate() const {
         throw Error("light.intensity must be finite and >= 0, got " + std::to_string(intensity));
     }
     if (!(markerSize > 0.0f)) {
-        throw Error("light.markerSize must be > 0, got " + std::to_string(markerSize));
+        throw Error("light.markerSize must be > 0, got " + std::to_string(markerSize.value()));
     }
 }
 

@@ -45,7 +45,7 @@ RainSimulation::RainSimulation(const RainDesc& desc, const glm::vec3& cameraPosi
     , m_recycleX(cameraPosition.x)
     , m_recycleZ(cameraPosition.z) {
     m_desc.validate();
-    m_velocity = glm::normalize(m_desc.direction) * m_desc.speed;
+    m_velocity = glm::normalize(m_desc.direction) * m_desc.speed.value();
     const auto n = static_cast<std::size_t>(m_desc.count);
     m_instances.resize(n);
     m_life.resize(n);

@@ -11,7 +11,9 @@ SceneDesc SceneDesc::referenceAssets(const std::filesystem::path& folder) {
     desc.skybox = SkyboxDesc::referenceFaces(folder / "skybox");
     desc.weather.rainTexture = folder / "rain.png";
     desc.weather.fogTexture = folder / "fog.png";
-    return desc;
+    // The reference's camera, speeds and distances are for its own 12.75-unit map: kept as they
+    // are rather than fitted to it.
+    return desc.pinned();
 }
 
 CameraDesc SceneDesc::cameraDesc() const {

@@ -154,6 +154,18 @@ private:
         read(j, path, value);
         out = value;
     }
+    // null follows the terrain again (with the default's island value: a desc is read into
+    // defaults); anything else is given.
+    template <class T>
+    void read(const json& j, const std::string& path, Fitted<T>& out) const {
+        if (j.is_null()) {
+            out = Fitted<T>::follow(out.value());
+            return;
+        }
+        T value = out.value();
+        read(j, path, value);
+        out = value;
+    }
     void read(const json& j, const std::string& path, bool& out) const {
         if (!j.is_boolean()) {
             fail(m_source, path, "must be true or false, got " + typeName(j));
@@ -239,6 +251,10 @@ public:
     }
     static json toJson(const std::optional<float>& v) { return v ? toJson(*v) : json(nullptr); }
     static json toJson(bool v) { return v; }
+    template <class T>
+    static json toJson(const Fitted<T>& v) {
+        return v.given() ? toJson(v.value()) : json(nullptr);
+    }
     static json toJson(const fs::path& v) { return v.string(); }
     template <int N>
     static json toJson(const glm::vec<N, float>& v) {
@@ -272,6 +288,12 @@ public:
     void field(const char* name, const T& value, const char* doc) {
         m_out << "| `" << pathOf(name) << "` | " << typeOf(value) << " | `"
               << JsonWriter::toJson(value).dump() << "` | " << doc << " |\n";
+    }
+    template <class T>
+    void field(const char* name, const Fitted<T>& value, const char* doc) {
+        m_out << "| `" << pathOf(name) << "` | " << typeOf(value.value())
+              << " or null | `null`: fitted (island `" << JsonWriter::toJson(value.value()).dump()
+              << "`) | " << doc << " |\n";
     }
     template <class T>
     void object(const char* name, T& value, const char* doc) {

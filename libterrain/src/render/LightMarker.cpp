@@ -49,8 +49,8 @@ LightMarker::LightMarker(const LightDesc& light)
 
 void LightMarker::draw(const glm::mat4& viewProjection) const {
     m_program.use();
-    m_program.set("uModel", glm::scale(glm::translate(glm::mat4(1.0f), m_light.position),
-                                       glm::vec3(m_light.markerSize)));
+    m_program.set("uModel", glm::scale(glm::translate(glm::mat4(1.0f), m_light.position.value()),
+                                       glm::vec3(m_light.markerSize.value())));
     m_program.set("uViewProjection", viewProjection);
     m_program.set("uTint", glm::vec4(m_light.colour * m_light.intensity, 1.0f));
     m_program.set("uLit", 0);

@@ -28,15 +28,18 @@ WeatherDesc weatherFor(const SceneDesc& d) {
 
 struct Scene::Impl {
     GlContext& context;
-    SceneDesc desc;
     // The heightfield loads (or is generated) on a worker thread while this thread builds the
-    // GL passes below and compiles their shaders: for a large field the two take about as long,
-    // so the first frame comes up to twice as soon. The terrain waits for it.
+    // GL passes whose settings do not follow the terrain and compiles their shaders: for a large
+    // field the two take about as long, so the first frame comes up to twice as soon.
     std::future<Heightfield> field;
     Skybox skybox;
-    Water water;
     ReflectionPass reflection;
     ShadowPass shadow;
+    // The loaded field, until the terrain takes it; the desc fitted to it (SceneDesc::fittedTo)
+    // is what every pass below is built from and what desc() returns.
+    Heightfield loaded;
+    SceneDesc desc;
+    Water water;
     Terrain terrain;
     WeatherSystem weather;
     detail::LightMarker marker;
@@ -48,18 +51,20 @@ struct Scene::Impl {
 
     Impl(GlContext& c, const SceneDesc& d)
         : context(c)
-        , desc(d)
         , field(std::async(
               std::launch::async,
               [terrainDesc = d.terrain] { return Terrain::loadHeightfield(terrainDesc); }))
+        // The sun's direction does not change with the fit (only its distance does).
         , skybox(c, d.skybox, d.light.toLight())
-        , water(c, d.water)
         , reflection(c, d.reflection)
         , shadow(c, d.shadow)
-        , terrain(c, field.get(), d.terrain)
-        , weather(c, weatherFor(d), d.camera.position,
+        , loaded(field.get())
+        , desc(d.fittedTo(loaded))
+        , water(c, desc.water)
+        , terrain(c, std::move(loaded), desc.terrain)
+        , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
-        , marker(d.light) {}
+        , marker(desc.light) {}
 
     FrameInputs frameFor(const RenderView& view) const {
         FrameInputs frame;
@@ -135,7 +140,9 @@ void Scene::render(const Camera& camera) {
         t.shadowRendered = s.shadow.update(s.terrain, s.desc.light);
     }
     mark(&t.shadow, start);
-    if (s.desc.reflection.enabled) {
+    // The planar reflection is the water's: no water, no reflection pass.
+    const bool reflecting = s.desc.reflection.enabled && s.desc.water.enabled;
+    if (reflecting) {
         s.reflection.render(camera, s.desc.water.level, size,
                             [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
     }
@@ -152,10 +159,12 @@ void Scene::render(const Camera& camera) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     FrameInputs frame = s.frameFor(mainView);
-    frame.reflection = s.desc.reflection.enabled ? &s.reflection : nullptr;
+    frame.reflection = reflecting ? &s.reflection : nullptr;
     s.terrain.draw(frame);
     mark(&t.terrain, start);
-    s.water.draw(frame);
+    if (s.desc.water.enabled) {
+        s.water.draw(frame);
+    }
     mark(&t.water, start);
     if (s.lightMarker) {
         s.marker.draw(projection * view);

@@ -11,7 +11,7 @@ void setSurfaceUniforms(const gl::Program& program, const FrameInputs& frame) {
                 frame.view.clipEnabled ? frame.view.clipPlane : glm::vec4(0, 0, 0, 1));
     program.set("uToLight", frame.light.toLight());
     program.set("uLightPosition",
-                glm::vec4(frame.light.position, frame.light.directional ? 0.0f : 1.0f));
+                glm::vec4(frame.light.position.value(), frame.light.directional ? 0.0f : 1.0f));
     program.set("uLightColour", frame.light.colour * frame.light.intensity);
     program.set("uLit", frame.lighting ? 1 : 0);
     program.set("uFogEnabled", frame.fog.enabled ? 1 : 0);
