@@ -11,6 +11,7 @@
 #include "export/GltfChunkStream.hpp"
 #include "export/GltfFiles.hpp"
 #include "export/GltfGeometry.hpp"
+#include "support/GdalRaster.hpp"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -766,6 +767,72 @@ TEST(GltfExportTest, InvalidRequestsAreErrorsNamingTheField) {
     badWater.scene.water.grid = 0;
     EXPECT_NE(message(dir / "x.glb", badWater).find("water.grid"), std::string::npos);
     EXPECT_TRUE(listing(dir).empty());
+}
+
+// A georeferenced DEM with a nodata rectangle exports in metres around the world origin, with no
+// triangle touching a hole, and its extras say where it is: the round trip lands on the samples.
+TEST(GltfExportTest, GeoreferencedDemExportsInMetresWithItsCrsAndWithoutItsHoles) {
+    const fs::path dir = scratch("georeferenced");
+    test::RasterSpec spec;
+    spec.width = 300; // more than one chunk along x
+    spec.height = 120;
+    spec.samples = test::hillSamples(spec.width, spec.height, -5.0f, 420.0f);
+    spec.nodata = -9999.0;
+    for (int i = 40; i < 50; ++i) {
+        for (int j = 250; j < 280; ++j) {
+            spec.samples[std::size_t(i) * 300 + std::size_t(j)] = -9999.0f;
+        }
+    }
+    spec.geotransform = {650000.0, 25.0, 0.0, 5100000.0, 0.0, -25.0};
+    spec.crs = "EPSG:32633";
+    test::writeRaster(dir / "dem.tif", spec);
+    const Heightfield field = Heightfield::load(dir / "dem.tif");
+    const TerrainMesh mesh(field);
+    const GltfExportStats stats = exportGltf(dir / "dem.glb", mesh);
+    EXPECT_EQ(stats.holeSamples, 300u);
+    // Cells with a hole corner: an 11 x 31 block around the 10 x 30 hole.
+    const std::size_t solid = std::size_t(299) * 119 - 31 * 11;
+    EXPECT_EQ(stats.terrainTriangles, 2 * solid);
+    EXPECT_EQ(mesh.triangleCount(), 2 * solid);
+
+    const tinygltf::Model model = load(dir / "dem.glb");
+    std::size_t triangles = 0;
+    for (const WorldPrimitive& p : terrainPrimitives(model)) {
+        for (std::size_t t = 0; t < p.indices.size(); ++t) {
+            const glm::vec3 v = p.positions[p.indices[t]];
+            const glm::vec2 at = field.sampleAt(v.x, v.z);
+            const int j = int(std::lround(at.x));
+            const int i = int(std::lround(at.y));
+            ASSERT_FALSE(field.isHole(i, j)) << "a triangle touches the hole at " << i << ", " << j;
+            // Metres around the origin: exactly the field's positions.
+            ASSERT_EQ(v, field.position(i, j));
+        }
+        triangles += p.indices.size() / 3;
+    }
+    EXPECT_EQ(triangles, 2 * solid);
+
+    // The extras as written: the GLB's JSON chunk (tinygltf's Value is awkward to walk).
+    const std::vector<char> bytes = bytesOf(dir / "dem.glb");
+    const std::uint32_t jsonLength = u32At(bytes, 12);
+    const nlohmann::json doc = nlohmann::json::parse(std::string(bytes.data() + 20, jsonLength));
+    nlohmann::json terrainNode;
+    for (const auto& node : doc["nodes"]) {
+        if (node["name"] == "terrain") {
+            terrainNode = node;
+        }
+    }
+    const nlohmann::json& geo = terrainNode["extras"]["georeference"];
+    EXPECT_EQ(geo["sourceEpsg"], 32633);
+    EXPECT_EQ(geo["gridEpsg"], 32633);
+    EXPECT_DOUBLE_EQ(geo["originInSource"][0].get<double>(), 650000.0 + 300 * 25.0 / 2);
+    EXPECT_DOUBLE_EQ(geo["originInSource"][1].get<double>(), 5100000.0 - 120 * 25.0 / 2);
+    EXPECT_EQ(geo["sourceGeotransform"][1], 25.0);
+    EXPECT_NE(geo["sourceCrsWkt"].get<std::string>().find("UTM zone 33N"), std::string::npos);
+    EXPECT_EQ(terrainNode["extras"]["holeSamples"], 300);
+    // Placing it back: a vertex at world (x, z) is at easting origin + x, northing origin - z.
+    const glm::vec3 corner = field.position(0, 0);
+    EXPECT_DOUBLE_EQ(geo["originInSource"][0].get<double>() + double(corner.x), 650000.0 + 12.5);
+    EXPECT_DOUBLE_EQ(geo["originInSource"][1].get<double>() - double(corner.z), 5100000.0 - 12.5);
 }
 
 } // namespace

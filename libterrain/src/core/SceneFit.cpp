@@ -23,6 +23,8 @@ constexpr float kIslandWater = -1.0f;
 // the eye) looking down more steeply, so a wide field shows its shape.
 constexpr float kFramingYaw = 45.0f;
 constexpr float kFramingPitch = -35.0f;
+// The narrowest view the framing keeps the whole field in (width / height).
+constexpr float kFramingAspect = 4.0f / 3.0f;
 
 // Resolves every Fitted field to the value it has now: what SceneDesc::pinned does.
 struct Pin {
@@ -52,7 +54,9 @@ glm::vec3 frontOf(float yawDegrees, float pitchDegrees) {
 
 // A heightmap's camera: the whole field in view from a three-quarter pose, or, with only a
 // position given, that position looking at the field's centre.
-void frameHeightmap(CameraDesc& camera, const glm::vec3& lo, const glm::vec3& hi) {
+void frameHeightmap(CameraDesc& camera, const Heightfield& field) {
+    const glm::vec3 lo = field.worldMin();
+    const glm::vec3 hi = field.worldMax();
     const glm::vec3 centre = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
     if (camera.position.given() && !camera.yaw.given() && !camera.pitch.given()) {
@@ -65,10 +69,28 @@ void frameHeightmap(CameraDesc& camera, const glm::vec3& lo, const glm::vec3& hi
     }
     camera.yaw.resolve(kFramingYaw);
     camera.pitch.resolve(kFramingPitch);
-    // The bounding sphere just inside the vertical field of view (the wider horizontal one holds
-    // it too at any landscape aspect).
-    const float distance = radius / std::tan(glm::radians(camera.fov) * 0.5f);
-    camera.position.resolve(centre - frontOf(camera.yaw, camera.pitch) * distance);
+    // The nearest distance from the centre at which the surface is inside the field of view,
+    // vertically and horizontally for a 4:3 view or a wider one: judged on a 33 x 33 grid of its
+    // samples, with 3% to spare for what lies between them. The bounding box or sphere would
+    // stand much farther off, since a DEM's peaks are not at its corners.
+    const glm::vec3 front = frontOf(camera.yaw, camera.pitch);
+    const glm::vec3 right = glm::normalize(glm::cross(front, glm::vec3(0.0f, 1.0f, 0.0f)));
+    const glm::vec3 up = glm::cross(right, front);
+    const float tanHalf = std::tan(glm::radians(camera.fov) * 0.5f);
+    float distance = 0.0f;
+    constexpr int kGrid = 33;
+    for (int a = 0; a < kGrid; ++a) {
+        for (int b = 0; b < kGrid; ++b) {
+            const int i = int(std::lround(double(a) * (field.height() - 1) / (kGrid - 1)));
+            const int j = int(std::lround(double(b) * (field.width() - 1) / (kGrid - 1)));
+            const glm::vec3 q = field.position(i, j) - centre;
+            const float lateral =
+                std::max(std::abs(glm::dot(q, right)) / kFramingAspect, std::abs(glm::dot(q, up)));
+            distance = std::max(distance, lateral / tanHalf - glm::dot(q, front));
+        }
+    }
+    distance = std::max(distance * 1.03f, radius * 0.1f);
+    camera.position.resolve(centre - front * distance);
 }
 
 } // namespace
@@ -116,7 +138,7 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
         c.yaw.resolve(c.yaw.value());
         c.pitch.resolve(c.pitch.value());
     } else {
-        frameHeightmap(c, lo, hi);
+        frameHeightmap(c, field);
     }
 
     d.light.position.resolve(d.light.position.value() * k); // the sun's direction is unchanged
