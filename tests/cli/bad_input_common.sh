@@ -83,6 +83,7 @@ make_inputs() {
         done
         convert -size 16x16 xc:skyblue "$in/face-big.png"
     fi
+    make_dem_inputs
     echo '{"water": {"grid": ' >"$in/broken.json"
     echo '{"water": {"gird": 3}}' >"$in/unknown-key.json"
     echo '{"water": {"grid": "many"}}' >"$in/wrong-type.json"
@@ -91,6 +92,63 @@ make_inputs() {
     echo '{"water": {"grid": 0}}' >"$in/grid0.json"
     echo '{"water": {"grid": 1000000000}}' >"$in/grid1e9.json"
     echo '{"water": {"waves": [{"steepness": 1.5}]}}' >"$in/steep.json"
+}
+
+# A VRT (GDAL's XML raster) with one source-less band and the given geotransform, for headers no
+# driver writes (a zero or rotated pixel grid).
+vrt_with() { # vrt_with FILE GEOTRANSFORM
+    printf '<VRTDataset rasterXSize="8" rasterYSize="8"><SRS>EPSG:32632</SRS><GeoTransform>%s</GeoTransform><VRTRasterBand dataType="Float32" band="1"/></VRTDataset>\n' \
+        "$2" >"$1"
+}
+
+# The DEM rows: rasters GDAL opens but libterrain cannot use, made with GDAL's own tools.
+make_dem_inputs() {
+    command -v gdal_create >/dev/null || return 0
+    local utm=(-a_srs EPSG:32632 -a_ullr 500000 4200360 500480 4200000)
+    gdal_create -q -of GTiff -outsize 16 12 -bands 1 -ot Float32 "${utm[@]}" -burn 50 "$in/dem.tif"
+    gdal_create -q -of GTiff -outsize 16 12 -bands 2 -ot Float32 "${utm[@]}" -burn 50 "$in/two-bands.tif"
+    gdal_create -q -of GTiff -outsize 16 12 -bands 3 -ot Byte "${utm[@]}" -burn 90 "$in/rgb.tif"
+    gdal_translate -q -colorinterp red,green,blue "$in/rgb.tif" "$in/photo.tif"
+    gdal_create -q -of GTiff -outsize 16 12 -bands 1 -ot Int16 "${utm[@]}" -burn -9999 -a_nodata -9999 \
+        "$in/all-nodata.tif"
+    gdal_create -q -of GTiff -outsize 16 12 -bands 1 -ot Float32 -a_srs EPSG:4978 \
+        -a_ullr 0 360 480 0 -burn 50 "$in/geocentric.tif"
+    gdal_create -q -of GTiff -outsize 200 200 -bands 1 -ot Float32 "${utm[@]}" -burn 50 "$in/full-dem.tif"
+    head -c $(($(stat -c %s "$in/full-dem.tif") / 2)) "$in/full-dem.tif" >"$in/cut-dem.tif"
+    # Sparse and tiled: a header and empty tile tables (700 KB) claiming 2 TB of samples.
+    gdal_create -q -of GTiff -outsize 1000000 1000000 -bands 1 -ot Int16 -a_srs EPSG:32632 \
+        -a_ullr 0 1000000 1000000 0 -co SPARSE_OK=TRUE -co TILED=YES -co BLOCKXSIZE=4096 \
+        -co BLOCKYSIZE=4096 "$in/huge-dem.tif"
+    vrt_with "$in/zero-pixel.vrt" "500000, 0, 0, 4200000, 0, -30"
+    vrt_with "$in/rotated.vrt" "500000, 30, 5, 4200000, 5, -30"
+    echo '{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},' \
+        '"geometry": {"type": "Point", "coordinates": [9.5, 45.5]}}]}' >"$in/roads.geojson"
+}
+
+# The catalogue's DEM rows, shared by both tools.
+dem_cases() {
+    if [[ ! -f $in/dem.tif ]]; then
+        skip "DEM rows (GDAL's gdal_create is missing)"
+        return
+    fi
+    bad "band beyond the raster's" "$in/two-bands.tif" "has 2 band\(s\); band 3 is not one" -- \
+        --heightmap "$in/two-bands.tif" --set terrain.heightfield.band=3
+    bad "colour picture as a DEM" "$in/photo.tif" "3 bands of colour" -- --heightmap "$in/photo.tif"
+    bad "every sample nodata" "$in/all-nodata.tif" "every one of its 192 samples is nodata" -- \
+        --heightmap "$in/all-nodata.tif"
+    bad "zero pixel size" "$in/zero-pixel.vrt" "pixel size 0 x -30 is zero or not finite" -- \
+        --heightmap "$in/zero-pixel.vrt"
+    bad "rotated geotransform" "$in/rotated.vrt" "geotransform is rotated" -- \
+        --heightmap "$in/rotated.vrt"
+    bad "CRS not turned into metres" "$in/geocentric.tif" "cannot be turned into metres" -- \
+        --heightmap "$in/geocentric.tif"
+    bad "truncated GeoTIFF" "$in/cut-dem.tif" "truncated" -- --heightmap "$in/cut-dem.tif"
+    bad "GeoTIFF header claims 10^6 x 10^6" "$in/huge-dem.tif" "1000000x1000000 .*limit" -- \
+        --heightmap "$in/huge-dem.tif"
+    bad "vector file as a heightmap" "$in/roads.geojson" "vector data, not a raster" -- \
+        --heightmap "$in/roads.geojson"
+    bad "horizontalScale for a georeferenced DEM" "$in/dem.tif" "georeferenced.*leave horizontalScale at 0" -- \
+        --heightmap "$in/dem.tif" --set terrain.heightfield.horizontalScale=2
 }
 
 # A listing of "$out" with every file's checksum, to compare before and after a case.

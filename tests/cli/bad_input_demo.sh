@@ -20,9 +20,14 @@ common_cases_with_base() {
     local saved=("${default_out[@]}")
     default_out=("${base[@]}" "${saved[@]}")
     common_cases
+    dem_cases
     default_out=("${saved[@]}")
 }
 common_cases_with_base
+good "NaN height is a hole" "${base[@]}" --heightmap "$in/nan.pfm" --screenshot "$out/nan.png"
+if [[ -f $in/dem.tif ]]; then
+    good "georeferenced DEM" "${base[@]}" --heightmap "$in/dem.tif" --screenshot "$out/dem.png"
+fi
 
 # Skybox faces of different sizes: refused when the faces are loaded, naming the odd one.
 if [[ -f $in/face0.png ]]; then

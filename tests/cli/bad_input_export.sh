@@ -15,6 +15,11 @@ make_inputs
 # Inputs (heightmap, config, --set). terrain-export reads no skybox, so faces of different sizes
 # cannot reach it.
 common_cases
+dem_cases
+good "NaN height is a hole" --heightmap "$in/nan.pfm" --out "$out/nan.glb"
+if [[ -f $in/dem.tif ]]; then
+    good "georeferenced DEM" --heightmap "$in/dem.tif" --out "$out/dem.glb"
+fi
 if [[ -f $in/odd-33x17.png ]]; then
     good "non-square odd-sized heightmap" --heightmap "$in/odd-33x17.png" --out "$out/odd.glb"
 fi

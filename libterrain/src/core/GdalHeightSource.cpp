@@ -368,9 +368,26 @@ std::unique_ptr<HeightfieldSource> openGdalHeightSource(const std::filesystem::p
                                                         const HeightfieldDesc& desc) {
     ensureGdalRegistered();
     GdalErrorScope errors;
-    DatasetPtr file = adopt(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    // Vector too, so that a container without bands (netCDF or HDF with several variables) or
+    // a vector file given as a heightmap gets its own message rather than OpenImageIO's.
+    DatasetPtr file =
+        adopt(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_VECTOR | GDAL_OF_READONLY));
     if (!file) {
         return nullptr;
+    }
+    if (file->GetRasterCount() == 0) {
+        const std::string name = path.string();
+        char** subdatasets = file->GetMetadata("SUBDATASETS");
+        if (CSLCount(subdatasets) > 0) {
+            const char* first = CSLFetchNameValue(subdatasets, "SUBDATASET_1_NAME");
+            fail(name, "it has no raster band of its own but " +
+                           std::to_string(CSLCount(subdatasets) / 2) +
+                           " subdatasets; give one of them as the heightmap, e.g. " +
+                           (first != nullptr ? first : "its first"));
+        }
+        fail(name, file->GetLayerCount() > 0
+                       ? "it is vector data, not a raster; a DEM needs one band of heights"
+                       : "it has no raster band; a DEM needs one band of heights");
     }
     double gt[6];
     const bool georeferenced =
