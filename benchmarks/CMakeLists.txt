@@ -5,7 +5,8 @@ if(TERRAIN_BENCHMARK_SOURCES)
     add_executable(terrain_benchmarks ${TERRAIN_BENCHMARK_SOURCES})
     target_include_directories(terrain_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/libterrain/src
         ${PROJECT_BINARY_DIR}/libterrain/generated)
-    target_link_libraries(terrain_benchmarks PRIVATE terrain terrain_warnings benchmark::benchmark)
+    target_link_libraries(terrain_benchmarks PRIVATE terrain terrain_warnings benchmark::benchmark
+        GDAL::GDAL)
     target_compile_definitions(terrain_benchmarks PRIVATE
         TERRAIN_SEED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/seed/assets")
 endif()

@@ -4,7 +4,7 @@
 # otherwise; those files are never committed, only pictures made from them).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
-configure_and_build release terrain-demo
+configure_and_build release terrain-demo terrain-make-dem
 cd "$ROOT"
 demo=build/release/demo/terrain-demo
 out=docs/images
@@ -21,6 +21,11 @@ shot wireframe --camera -2,6,-2,45,-35 --debug-view wireframe
 shot waves --camera -6,1,-6,45,-12 --set 'water.waves=[{"direction":[1,0],"amplitude":0.3},{"direction":[0,1],"amplitude":0.3}]' --time 2.5
 shot weather --frames 60 --set weather.enabled=true --set weather.fog.prewarm=true
 shot shallow-water --camera -3,2.5,4,10,-30
+# Real terrain: a procedural DEM in metres with the sea as nodata, no camera or scale given.
+dem=$(mktemp -d)
+build/release/demo/terrain-make-dem "$dem/dem.tif" --size 2049 --pixel 30 --relief 1500 --nodata-below 0
+shot real-terrain --heightmap "$dem/dem.tif" --set water.enabled=false
+rm -rf "$dem"
 seed=../shared/seed/assets
 if [[ -f $seed/heightmap.bmp ]]; then
     faces="[\"$seed/skybox/SkyBox1.bmp\",\"$seed/skybox/SkyBox3.bmp\",\"$seed/skybox/SkyBox4.bmp\",\"$seed/skybox/SkyBox4.bmp\",\"$seed/skybox/SkyBox0.bmp\",\"$seed/skybox/SkyBox2.bmp\"]"

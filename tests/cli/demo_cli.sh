@@ -100,6 +100,30 @@ assert float(out.split()[0]) < 96 * 72 * 0.01, out
 "
 fi
 
+# A DEM from terrain-make-dem: georeferenced, metres, the sea as nodata, framed and rendered.
+dem_tool="$(dirname "$demo")/terrain-make-dem"
+if [[ -x $dem_tool ]]; then
+    check "make dem" "$dem_tool" "$work/dem.tif" --size 129 --pixel 30 --relief 800 --nodata-below 0
+    check "render dem" expect_exit 0 --headless --backend "$backend" --size 96x72 \
+        --heightmap "$work/dem.tif" --screenshot "$work/dem.png" --stats
+    check "dem stats" python3 -c "
+import json
+t = json.loads(open('$work/out.txt').read())['terrain']
+assert t['georeferenced'] and t['epsg'] == 32632, t
+assert t['spacing'] == [30, 30] and t['extent'] == [3840, 3840], t
+assert abs(t['height_range'][1] - 800) < 1e-3 and t['height_range'][0] >= 0, t
+assert t['hole_samples'] > 0, t
+"
+    check "dem print-config is fitted" expect_exit 0 --print-config --heightmap "$work/dem.tif"
+    check "dem sea level and scale" python3 -c "
+import json
+c = json.loads(open('$work/out.txt').read())
+assert c['water']['level'] == 0 and c['camera']['farPlane'] > 1000, c['camera']
+"
+    check "make dem refuses a bad pixel" test "$("$dem_tool" "$work/bad.tif" --pixel -1 2>/dev/null; echo $?)" = 2
+    check "no partial dem" test ! -e "$work/bad.tif"
+fi
+
 check "help" expect_exit 0 --help
 check "help lists flags" grep -q -- "--print-config" "$work/out.txt"
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace terrain {
 
@@ -46,6 +47,38 @@ struct Pin {
     }
 };
 
+// The box of the valid samples: a DEM of an island with the sea as nodata is as big as its
+// island, not as its raster.
+struct Bounds {
+    glm::vec3 lo;
+    glm::vec3 hi;
+    // Rows and columns with valid samples.
+    int firstRow, lastRow, firstColumn, lastColumn;
+};
+
+Bounds validBounds(const Heightfield& field) {
+    Bounds b{field.worldMin(), field.worldMax(), 0, field.height() - 1, 0, field.width() - 1};
+    if (field.holeCount() == 0) {
+        return b;
+    }
+    b = {b.lo, b.hi, field.height(), -1, field.width(), -1};
+    for (int i = 0; i < field.height(); ++i) {
+        for (int j = 0; j < field.width(); ++j) {
+            if (!field.isHole(i, j)) {
+                b.firstRow = std::min(b.firstRow, i);
+                b.lastRow = std::max(b.lastRow, i);
+                b.firstColumn = std::min(b.firstColumn, j);
+                b.lastColumn = std::max(b.lastColumn, j);
+            }
+        }
+    }
+    const glm::vec3 a = field.position(b.firstRow, b.firstColumn);
+    const glm::vec3 c = field.position(b.lastRow, b.lastColumn);
+    b.lo = {a.x, field.minHeight(), a.z};
+    b.hi = {c.x, field.maxHeight(), c.z};
+    return b;
+}
+
 glm::vec3 frontOf(float yawDegrees, float pitchDegrees) {
     const float yaw = glm::radians(yawDegrees);
     const float pitch = glm::radians(pitchDegrees);
@@ -54,9 +87,9 @@ glm::vec3 frontOf(float yawDegrees, float pitchDegrees) {
 
 // A heightmap's camera: the whole field in view from a three-quarter pose, or, with only a
 // position given, that position looking at the field's centre.
-void frameHeightmap(CameraDesc& camera, const Heightfield& field) {
-    const glm::vec3 lo = field.worldMin();
-    const glm::vec3 hi = field.worldMax();
+void frameHeightmap(CameraDesc& camera, const Heightfield& field, const Bounds& bounds) {
+    const glm::vec3 lo = bounds.lo;
+    const glm::vec3 hi = bounds.hi;
     const glm::vec3 centre = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
     if (camera.position.given() && !camera.yaw.given() && !camera.pitch.given()) {
@@ -69,28 +102,54 @@ void frameHeightmap(CameraDesc& camera, const Heightfield& field) {
     }
     camera.yaw.resolve(kFramingYaw);
     camera.pitch.resolve(kFramingPitch);
-    // The nearest distance from the centre at which the surface is inside the field of view,
-    // vertically and horizontally for a 4:3 view or a wider one: judged on a 33 x 33 grid of its
-    // samples, with 3% to spare for what lies between them. The bounding box or sphere would
-    // stand much farther off, since a DEM's peaks are not at its corners.
+    // The nearest distance at which the surface is inside the field of view, vertically and
+    // horizontally for a 4:3 view or a wider one: judged on a 65 x 65 grid of its valid samples,
+    // with 3% to spare for what lies between them (the bounding box or sphere would stand much
+    // farther off, since a DEM's peaks are not at its corners). The point looked at then moves
+    // to the middle of what is seen, since the near side of a field takes more of the screen
+    // than the far side; a few rounds settle it.
     const glm::vec3 front = frontOf(camera.yaw, camera.pitch);
     const glm::vec3 right = glm::normalize(glm::cross(front, glm::vec3(0.0f, 1.0f, 0.0f)));
     const glm::vec3 up = glm::cross(right, front);
     const float tanHalf = std::tan(glm::radians(camera.fov) * 0.5f);
-    float distance = 0.0f;
-    constexpr int kGrid = 33;
+    constexpr int kGrid = 65;
+    const int rows = bounds.lastRow - bounds.firstRow;
+    const int columns = bounds.lastColumn - bounds.firstColumn;
+    std::vector<glm::vec3> points;
     for (int a = 0; a < kGrid; ++a) {
         for (int b = 0; b < kGrid; ++b) {
-            const int i = int(std::lround(double(a) * (field.height() - 1) / (kGrid - 1)));
-            const int j = int(std::lround(double(b) * (field.width() - 1) / (kGrid - 1)));
-            const glm::vec3 q = field.position(i, j) - centre;
+            const int i = bounds.firstRow + int(std::lround(double(a) * rows / (kGrid - 1)));
+            const int j = bounds.firstColumn + int(std::lround(double(b) * columns / (kGrid - 1)));
+            if (!field.isHole(i, j)) {
+                points.push_back(field.position(i, j));
+            }
+        }
+    }
+    glm::vec3 aim = centre;
+    float distance = radius;
+    for (int round = 0; round < 4; ++round) {
+        distance = 0.0f;
+        for (const glm::vec3& p : points) {
+            const glm::vec3 q = p - aim;
             const float lateral =
                 std::max(std::abs(glm::dot(q, right)) / kFramingAspect, std::abs(glm::dot(q, up)));
             distance = std::max(distance, lateral / tanHalf - glm::dot(q, front));
         }
+        distance = std::max(distance * 1.03f, radius * 0.1f);
+        const glm::vec3 eye = aim - front * distance;
+        float lowUp = 1e30f, highUp = -1e30f, lowRight = 1e30f, highRight = -1e30f;
+        for (const glm::vec3& p : points) {
+            const glm::vec3 q = p - eye;
+            const float depth = std::max(glm::dot(q, front), 1e-6f * distance);
+            lowUp = std::min(lowUp, glm::dot(q, up) / depth);
+            highUp = std::max(highUp, glm::dot(q, up) / depth);
+            lowRight = std::min(lowRight, glm::dot(q, right) / depth);
+            highRight = std::max(highRight, glm::dot(q, right) / depth);
+        }
+        aim += (up * (0.5f * (lowUp + highUp)) + right * (0.5f * (lowRight + highRight))) *
+               distance;
     }
-    distance = std::max(distance * 1.03f, radius * 0.1f);
-    camera.position.resolve(centre - front * distance);
+    camera.position.resolve(aim - front * distance);
 }
 
 } // namespace
@@ -104,8 +163,9 @@ SceneDesc SceneDesc::pinned() const {
 
 SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
     SceneDesc d = *this;
-    const glm::vec3 lo = field.worldMin();
-    const glm::vec3 hi = field.worldMax();
+    const Bounds bounds = validBounds(field);
+    const glm::vec3 lo = bounds.lo;
+    const glm::vec3 hi = bounds.hi;
     // Horizontal scale against the island: exactly 1 for the default island, whose extent is
     // (257 - 1) * (12.8 / 256) = 12.8 in float arithmetic too.
     const float k = std::max(hi.x - lo.x, hi.z - lo.z) / IslandDesc::kDefaultWorldSize;
@@ -138,7 +198,7 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
         c.yaw.resolve(c.yaw.value());
         c.pitch.resolve(c.pitch.value());
     } else {
-        frameHeightmap(c, field);
+        frameHeightmap(c, field, bounds);
     }
 
     d.light.position.resolve(d.light.position.value() * k); // the sun's direction is unchanged
