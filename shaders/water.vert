@@ -2,7 +2,7 @@
 #include "shadow_vertex.glsl"
 #include "gerstner.glsl"
 
-layout(location = 0) in vec2 aRest; // rest-plane position (world x, z)
+layout(location = 0) in vec2 aUnit; // rest-plane position in [-1, 1]^2 (times uExtent / 2)
 
 uniform mat4 uViewProjection;
 uniform float uLevel;
@@ -17,6 +17,9 @@ out vec2 vUv;
 out vec4 vClip;
 
 void main() {
+    // The grid is unit-sized so its extent (water.horizontalScale, which follows the terrain) is
+    // a uniform, not a rebuild.
+    vec2 aRest = aUnit * (0.5 * uExtent);
     vec3 displaced;
     vec3 normal;
     gerstnerEvaluate(aRest, displaced, normal);

@@ -5,7 +5,8 @@ A region of an example is the lines between two `// [name]` marker lines. In tho
 `<!-- example: name -->` must be followed by a ```cpp block holding exactly that region
 (dedented). `--update` rewrites those blocks from the files; `--check` (the ctest
 `example-snippets`) fails when a block differs, a marker names no region, a region is quoted
-nowhere, or a public header in libterrain/include/terrain is not mentioned in api.md.
+nowhere, or a public header in libterrain/include/terrain is not mentioned in api.md or not
+included by terrain.hpp.
 """
 import pathlib
 import re
@@ -97,10 +98,14 @@ def main(argv):
     for name in sorted(set(found) - set(quoted)):
         problems.append(f"region '{name}' ({found[name][0]}) is quoted nowhere")
     api = API_MD.read_text()
+    umbrella = (HEADERS / "terrain.hpp").read_text()
     for header in sorted(HEADERS.glob("*.hpp")):
         if header.name != "terrain.hpp" and f"`{header.name}`" not in api:
             problems.append(f"public header {header.name} is not described in docs/api.md: add "
                             f"a paragraph naming `{header.name}` and an example region")
+        if header.name != "terrain.hpp" and f"<terrain/{header.name}>" not in umbrella:
+            problems.append(f"public header {header.name} is not included by terrain.hpp, "
+                            "which promises every public header")
     for where in stale:
         problems.append(f"{where}: a code block differs from its example; run "
                         "docs/examples/api_snippets.py --update")

@@ -149,9 +149,11 @@ public:
     glm::vec3 normalAt(float x, float z) const;
 
 private:
-    // Maps raw samples (as `info` describes them) by `desc`, places them and fills the holes.
+    // Maps raw samples (as `info` describes them) by `desc`, places them and fills the holes;
+    // rawMin..rawMax is the range of the finite raw samples, holes the count of NaN ones.
     static Heightfield build(std::vector<float> raw, const HeightfieldSourceInfo& info,
-                             const HeightfieldDesc& desc);
+                             const HeightfieldDesc& desc, float rawMin, float rawMax,
+                             std::size_t holes);
 
     int m_width = 0;
     int m_height = 0;

@@ -8,12 +8,14 @@
 #include <terrain/EglContext.hpp>
 #include <terrain/Error.hpp>
 #include <terrain/Extent.hpp>
+#include <terrain/Fitted.hpp>
 #include <terrain/FogDesc.hpp>
 #include <terrain/FogSimulation.hpp>
 #include <terrain/FogState.hpp>
 #include <terrain/FrameInputs.hpp>
 #include <terrain/FrameTimings.hpp>
 #include <terrain/Frustum.hpp>
+#include <terrain/Georeference.hpp>
 #include <terrain/GerstnerGrid.hpp>
 #include <terrain/GerstnerGridOutput.hpp>
 #include <terrain/GerstnerSample.hpp>
@@ -29,6 +31,7 @@
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/HeightfieldDesc.hpp>
+#include <terrain/HeightfieldSource.hpp>
 #include <terrain/Image.hpp>
 #include <terrain/ImageLoadOptions.hpp>
 #include <terrain/IslandDesc.hpp>

@@ -124,9 +124,10 @@ struct RawScan {
     std::size_t holes = 0;
 };
 
-RawScan scanRaw(std::span<const float> raw, int width, std::string_view name) {
-    RawScan scan;
-    for (std::size_t k = 0; k < raw.size(); ++k) {
+// Adds the samples raw[first, end) to `scan`; an infinite one is an error naming its place.
+void scanInto(RawScan& scan, std::span<const float> raw, std::size_t first, std::size_t end,
+              int width, std::string_view name) {
+    for (std::size_t k = first; k < end; ++k) {
         const float v = raw[k];
         if (std::isnan(v)) {
             ++scan.holes;
@@ -137,12 +138,14 @@ RawScan scanRaw(std::span<const float> raw, int width, std::string_view name) {
             scan.max = std::max(scan.max, v);
         }
     }
-    if (scan.holes == raw.size()) {
+}
+
+void checkSomeValid(const RawScan& scan, std::size_t count, std::string_view name) {
+    if (scan.holes == count) {
         throw Error("heightfield " + inQuotes(name) + ": every one of its " +
-                    std::to_string(raw.size()) +
+                    std::to_string(count) +
                     " samples is nodata or NaN; there is no terrain to draw");
     }
-    return scan;
 }
 
 // Spacing and origin: a georeferenced source's from its metres, centred on its extent; a plain
@@ -198,8 +201,10 @@ void HeightfieldDesc::validate() const {
 }
 
 Heightfield Heightfield::build(std::vector<float> raw, const HeightfieldSourceInfo& info,
-                               const HeightfieldDesc& desc) {
-    const RawScan scan = scanRaw(raw, info.width, info.name);
+                               const HeightfieldDesc& desc, float rawMin, float rawMax,
+                               std::size_t holes) {
+    const RawScan scan{rawMin, rawMax, holes};
+    checkSomeValid(scan, raw.size(), info.name);
     const Mapping m = resolveMapping(desc, info.type, scan.min, scan.max, info.name);
     Heightfield field;
     field.m_width = info.width;
@@ -240,9 +245,20 @@ Heightfield Heightfield::fromSource(HeightfieldSource& source, const Heightfield
     desc.validate();
     const HeightfieldSourceInfo& info = source.info();
     checkSize(info.width, info.height, desc.maxBytes, info.name);
-    std::vector<float> raw(std::size_t(info.width) * std::size_t(info.height));
-    source.readRows(0, info.height, raw);
-    return build(std::move(raw), info, desc);
+    const auto w = std::size_t(info.width);
+    std::vector<float> raw(w * std::size_t(info.height));
+    // Bands of rows, each scanned while it is still in the cache: one sweep over memory for
+    // reading and checking instead of two.
+    constexpr int kBandRows = 64;
+    RawScan scan;
+    for (int row = 0; row < info.height; row += kBandRows) {
+        const int rows = std::min(kBandRows, info.height - row);
+        const std::size_t first = std::size_t(row) * w;
+        const std::size_t end = first + std::size_t(rows) * w;
+        source.readRows(row, rows, std::span<float>(raw).subspan(first, end - first));
+        scanInto(scan, raw, first, end, info.width, info.name);
+    }
+    return build(std::move(raw), info, desc, scan.min, scan.max, scan.holes);
 }
 
 Heightfield Heightfield::fromImage(const Image& image, const HeightfieldDesc& desc,
@@ -276,7 +292,9 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
     info.width = width;
     info.height = height;
     info.type = PixelType::F32;
-    return build(std::move(samples), info, desc);
+    RawScan scan;
+    scanInto(scan, samples, 0, samples.size(), width, sourceName);
+    return build(std::move(samples), info, desc, scan.min, scan.max, scan.holes);
 }
 
 glm::vec3 Heightfield::normal(int i, int j) const {

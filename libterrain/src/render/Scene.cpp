@@ -35,11 +35,13 @@ struct Scene::Impl {
     Skybox skybox;
     ReflectionPass reflection;
     ShadowPass shadow;
+    // Built from the unfitted desc, its settings that follow the terrain (level, extent, depth
+    // colours) set again once it is known: they are uniforms, so its shader compiles meanwhile.
+    Water water;
     // The loaded field, until the terrain takes it; the desc fitted to it (SceneDesc::fittedTo)
     // is what every pass below is built from and what desc() returns.
     Heightfield loaded;
     SceneDesc desc;
-    Water water;
     Terrain terrain;
     WeatherSystem weather;
     detail::LightMarker marker;
@@ -58,13 +60,15 @@ struct Scene::Impl {
         , skybox(c, d.skybox, d.light.toLight())
         , reflection(c, d.reflection)
         , shadow(c, d.shadow)
+        , water(c, d.water)
         , loaded(field.get())
         , desc(d.fittedTo(loaded))
-        , water(c, desc.water)
         , terrain(c, std::move(loaded), desc.terrain)
         , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
-        , marker(desc.light) {}
+        , marker(desc.light) {
+        water.setDesc(desc.water);
+    }
 
     FrameInputs frameFor(const RenderView& view) const {
         FrameInputs frame;

@@ -51,7 +51,19 @@ struct Water::Impl {
     gl::VertexArray vao;
     gl::Texture texture;
     GLsizei indexCount = 0;
+
+    void buildGrid(int grid);
 };
+
+namespace {
+
+gl::Texture waterTexture(const WaterDesc& desc) {
+    return gl::Texture::create2D(desc.texture.empty() ? detail::rippleTexture(128, 7)
+                                                      : Image::load(desc.texture),
+                                 {.srgb = true});
+}
+
+} // namespace
 
 Water::Water(GlContext& context, const WaterDesc& desc)
     : m_impl(std::make_unique<Impl>()) {
@@ -59,27 +71,27 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     context.makeCurrent();
     Impl& s = *m_impl;
     s.desc = desc;
-    s.texture = gl::Texture::create2D(desc.texture.empty() ? detail::rippleTexture(128, 7)
-                                                           : Image::load(desc.texture),
-                                      {.srgb = true});
+    s.texture = waterTexture(desc);
     s.program = gl::Program::fromFiles("water.vert", "water.frag");
+    s.buildGrid(desc.grid);
+}
 
-    // The rest grid: (grid + 1)^2 vertices over [-scale, scale]^2, two triangles per quad, wound
-    // counter-clockwise seen from above.
-    const int n = desc.grid + 1;
-    const float extent = 2.0f * desc.horizontalScale;
+void Water::Impl::buildGrid(int grid) {
+    // The rest grid: (grid + 1)^2 vertices over [-1, 1]^2 (the shader scales it by
+    // horizontalScale), two triangles per quad, wound counter-clockwise seen from above.
+    const int n = grid + 1;
     std::vector<float> rest(std::size_t(n) * std::size_t(n) * 2);
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
             const std::size_t v = (std::size_t(j) * std::size_t(n) + std::size_t(i)) * 2;
-            rest[v] = -desc.horizontalScale + extent * float(i) / float(desc.grid);
-            rest[v + 1] = -desc.horizontalScale + extent * float(j) / float(desc.grid);
+            rest[v] = -1.0f + 2.0f * float(i) / float(grid);
+            rest[v + 1] = -1.0f + 2.0f * float(j) / float(grid);
         }
     }
     std::vector<std::uint32_t> index;
-    index.reserve(std::size_t(desc.grid) * std::size_t(desc.grid) * 6);
-    for (int j = 0; j < desc.grid; ++j) {
-        for (int i = 0; i < desc.grid; ++i) {
+    index.reserve(std::size_t(grid) * std::size_t(grid) * 6);
+    for (int j = 0; j < grid; ++j) {
+        for (int i = 0; i < grid; ++i) {
             const auto a = std::uint32_t(j * n + i);
             const auto b = a + 1;
             const auto c = a + std::uint32_t(n);
@@ -87,13 +99,25 @@ Water::Water(GlContext& context, const WaterDesc& desc)
             index.insert(index.end(), {a, c, b, b, c, d});
         }
     }
-    s.indexCount = GLsizei(index.size());
-    s.vao = gl::VertexArray::create();
-    s.vao.bind();
-    s.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(rest));
-    s.vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
-    s.indices = gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint32_t>(index));
+    indexCount = GLsizei(index.size());
+    vao = gl::VertexArray::create();
+    vao.bind();
+    vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(rest));
+    vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
+    indices = gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint32_t>(index));
     glBindVertexArray(0);
+}
+
+void Water::setDesc(const WaterDesc& desc) {
+    desc.validate();
+    Impl& s = *m_impl;
+    if (desc.texture != s.desc.texture) {
+        s.texture = waterTexture(desc);
+    }
+    if (desc.grid != s.desc.grid) {
+        s.buildGrid(desc.grid);
+    }
+    s.desc = desc;
 }
 
 Water::~Water() = default;
