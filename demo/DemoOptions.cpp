@@ -133,7 +133,8 @@ Options:
   --stats                 print one JSON object at the end: frames, median and p95 frame ms,
                           backend, GL renderer, triangles drawn
   --config FILE.json      scene configuration (keys: docs/configuration.md)
-  --heightmap FILE        height image (8/16-bit or float), instead of the procedural island
+  --heightmap FILE        a DEM (GeoTIFF, .hgt, .asc, VRT, ...: metres, framed whole) or a
+                          height image (8/16-bit or float), instead of the procedural island
   --set key.path=value    override one configuration key (repeatable), e.g. --set water.grid=200
   --print-config          write the effective configuration as JSON to stdout and exit
   --path FILE             play back a recorded camera path (one "t x y z yaw pitch" per line)

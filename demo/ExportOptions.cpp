@@ -116,7 +116,8 @@ Usage: terrain-export [--config FILE | --heightmap FILE] --out FILE.glb|FILE.glt
 
 Input (default: the procedural island of the default scene):
   --config FILE           scene JSON (docs/configuration.md)
-  --heightmap FILE        height image (8/16-bit, float); the rest of the scene is the default
+  --heightmap FILE        a DEM (GeoTIFF, .hgt, .asc, VRT, ...: metres, with its CRS) or a
+                          height image (8/16-bit, float); the rest of the scene is the default
   --set key.path=value    override one configuration key (repeatable), e.g. --set water.grid=200
 Output:
   --out FILE.glb          one binary file with everything embedded

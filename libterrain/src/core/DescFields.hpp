@@ -157,7 +157,8 @@ void describe(V& v, LodSettings& d) {
 template <class V>
 void describe(V& v, TerrainDesc& d) {
     v.field("heightmap", d.heightmap,
-            "height image (8/16-bit or float); \"\": the procedural island");
+            "a DEM GDAL reads (GeoTIFF, .hgt, ...) or a height image (8/16-bit or float); \"\": "
+            "the procedural island");
     v.object("heightfield", d.heightfield, "how samples become world heights");
     v.object("island", d.island, "the procedural island, when heightmap is \"\"");
     v.field("colourTexture", d.colourTexture,
