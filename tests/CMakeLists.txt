@@ -33,6 +33,11 @@ foreach(backend egl osmesa)
     add_test(NAME gl-${backend} COMMAND terrain_gl_tests --gtest_brief=1 --gtest_filter=-*Soak*)
     set_tests_properties(gl-${backend} PROPERTIES LABELS "gl-${backend}"
         ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")
+    # The glGetError path of drivers without KHR_debug, on the tests that drive whole scenes.
+    add_test(NAME gl-errors-polled-${backend} COMMAND terrain_gl_tests --gtest_brief=1
+             --gtest_filter=ContextGLTest.*:SceneGLTest.*)
+    set_tests_properties(gl-errors-polled-${backend} PROPERTIES LABELS "gl-${backend}"
+        ENVIRONMENT "TERRAIN_GL_BACKEND=${backend};TERRAIN_GL_POLL_ERRORS=1")
     add_test(NAME soak-${backend} COMMAND terrain_gl_tests --gtest_brief=1 --gtest_filter=*Soak*)
     set_tests_properties(soak-${backend} PROPERTIES LABELS "soak" TIMEOUT 1800
         ENVIRONMENT "TERRAIN_GL_BACKEND=${backend}")

@@ -23,6 +23,22 @@ TEST_F(ContextGLTest, EveryRequiredEntryPointResolves) {
     EXPECT_FALSE(context->rendererName().empty());
 }
 
+// What makes every GL test fail on a GL error (GlTest::TearDown): the error is counted and named,
+// through KHR_debug or, with TERRAIN_GL_POLL_ERRORS=1 (the gl-errors-polled tests), glGetError.
+// On a context of its own, so the fixture's stays clean.
+TEST_F(ContextGLTest, AGlErrorIsCountedAndNamed) {
+    auto other = makeContext(8, 8);
+    other->makeCurrent();
+    EXPECT_EQ(other->glErrorCount(), 0u);
+    glEnable(0x1234); // not a capability: GL_INVALID_ENUM
+    other->checkGlErrors("a bad glEnable");
+    EXPECT_EQ(other->glErrorCount(), 1u);
+    EXPECT_NE(other->lastGlError().find("INVALID_ENUM"), std::string::npos) << other->lastGlError();
+    other->checkGlErrors("nothing more");
+    EXPECT_EQ(other->glErrorCount(), 1u) << "one error counts once";
+    context->makeCurrent();
+}
+
 TEST_F(ContextGLTest, ClearAndReadBackTheDefaultFramebuffer) {
     EXPECT_EQ(context->framebufferSize(), (Extent{width, height}));
     glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebuffer());

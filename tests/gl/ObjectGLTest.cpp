@@ -39,6 +39,25 @@ TEST_F(ObjectGLTest, EachObjectIsDeletedExactlyOnce) {
     EXPECT_EQ(liveGlObjectCount(), before);
 }
 
+// Labels name objects in the driver's messages and in GL debuggers; a program is labelled with
+// its shader files by itself.
+TEST_F(ObjectGLTest, ObjectsCarryTheirLabels) {
+    if (!gl::isLoaded(context->functions(), "glGetObjectLabel")) {
+        GTEST_SKIP() << "no KHR_debug on " << tag();
+    }
+    auto labelOf = [](GLenum type, GLuint id) {
+        char text[128] = {};
+        GLsizei length = 0;
+        glGetObjectLabel(type, id, GLsizei(sizeof text), &length, text);
+        return std::string(text, std::size_t(length));
+    };
+    gl::Buffer buffer = gl::Buffer::create();
+    buffer.setLabel("test buffer");
+    EXPECT_EQ(labelOf(GL_BUFFER, buffer.id()), "test buffer");
+    const gl::Program program = gl::Program::fromFiles("skybox.vert", "skybox.frag");
+    EXPECT_EQ(labelOf(GL_PROGRAM, program.id()), "skybox.vert+skybox.frag");
+}
+
 TEST_F(ObjectGLTest, MoveAssignmentDeletesTheOldObject) {
     const std::int64_t before = liveGlObjectCount();
     gl::Texture a = gl::Texture::createStorage2D(4, 4, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);

@@ -18,6 +18,7 @@ std::unique_ptr<GlContext> GlTest::makeContext(int w, int h) const {
     ContextDesc desc;
     desc.width = w;
     desc.height = h;
+    desc.debug = true; // GL errors are counted, and TearDown fails on any
     return createHeadlessContext(desc);
 }
 
@@ -34,6 +35,12 @@ void GlTest::SetUp() {
 }
 
 void GlTest::TearDown() {
+    if (context) {
+        context->makeCurrent();
+        context->checkGlErrors("the test");
+        EXPECT_EQ(context->glErrorCount(), 0u)
+            << "GL errors during the test; the last: " << context->lastGlError();
+    }
     context.reset();
 }
 

@@ -12,7 +12,9 @@ namespace terrain::test {
 
 // A fixture with a headless context on the back-end named by TERRAIN_GL_BACKEND (egl or osmesa;
 // ctest runs the GL tests once per back-end). A back-end that is absent skips the test with the
-// reason, unless TERRAIN_REQUIRE_BACKENDS=1 (CI) makes that a failure.
+// reason, unless TERRAIN_REQUIRE_BACKENDS=1 (CI) makes that a failure. Contexts are made with
+// debug output on, and a test fails when its context saw any GL error (GlContext::glErrorCount);
+// ctest also runs the GL tests with TERRAIN_GL_POLL_ERRORS=1, the glGetError path.
 class GlTest : public ::testing::Test {
 protected:
     void SetUp() override;

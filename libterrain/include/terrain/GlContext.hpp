@@ -50,6 +50,16 @@ public:
 
     std::string rendererName() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string versionString() const; // GL_VERSION
+
+    // GL errors on this context since it was made, with ContextDesc::debug on: reported by the
+    // driver through KHR_debug as they happen, or, where the driver lacks it, found by
+    // checkGlErrors (which Scene calls after every pass). Each is logged too. The GL tests fail
+    // on any. 0 and "" with debug off.
+    std::uint64_t glErrorCount() const { return m_glErrors; }
+    const std::string& lastGlError() const { return m_lastGlError; }
+    // With debug on and no KHR_debug: drains glGetError, counting and logging each error with
+    // `where` (the pass) in its message. Otherwise nothing (the callback has counted already).
+    void checkGlErrors(const char* where);
     const gl::Functions& functions() const { return *m_functions; }
 
 protected:
@@ -65,7 +75,14 @@ protected:
     bool wasLastCurrent() const;
 
 private:
+    friend struct GlErrorSink;
+    void recordGlError(std::string message);
+
     std::unique_ptr<gl::Functions> m_functions;
+    enum class ErrorWatch { None, DebugOutput, Polling };
+    ErrorWatch m_errorWatch = ErrorWatch::None;
+    std::uint64_t m_glErrors = 0;
+    std::string m_lastGlError;
 };
 
 } // namespace terrain

@@ -8,6 +8,7 @@
 namespace terrain::gl {
 
 struct BufferDeleter {
+    static constexpr GLenum kLabelType = GL_BUFFER;
     static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 

@@ -9,6 +9,7 @@
 namespace terrain::gl {
 
 struct FramebufferDeleter {
+    static constexpr GLenum kLabelType = GL_FRAMEBUFFER;
     static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
 

@@ -4,6 +4,7 @@
 
 #include "gl/Gl.hpp"
 
+#include <cstdlib>
 #include <string>
 
 namespace terrain {
@@ -13,19 +14,49 @@ void (*loadThrough(const char* name, void* context))() {
     return static_cast<const GlContext*>(context)->getProcAddress(name);
 }
 
-void APIENTRY debugMessage(GLenum /*source*/, GLenum type, GLuint id, GLenum severity,
-                           GLsizei length, const GLchar* message, const void* /*user*/) {
-    LogLevel level = LogLevel::Debug;
-    if (severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR) {
-        level = LogLevel::Error;
-    } else if (severity == GL_DEBUG_SEVERITY_MEDIUM) {
-        level = LogLevel::Warning;
+const char* errorName(GLenum error) {
+    switch (error) {
+    case GL_INVALID_ENUM:
+        return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+        return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+        return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+        return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+        return "GL_OUT_OF_MEMORY";
+    default:
+        return "an unknown GL error";
     }
-    std::string text = "GL debug (id " + std::to_string(id) + "): ";
-    text.append(message,
-                length < 0 ? std::char_traits<char>::length(message) : std::size_t(length));
-    log(level, text);
 }
+
+} // namespace
+
+// Where the driver's debug messages arrive; errors are counted on the context they came from.
+struct GlErrorSink {
+    static void APIENTRY message(GLenum source, GLenum type, GLuint id, GLenum severity,
+                                 GLsizei length, const GLchar* text, const void* user) {
+        std::string line = "GL debug (id " + std::to_string(id) + "): ";
+        line.append(text, length < 0 ? std::char_traits<char>::length(text) : std::size_t(length));
+        if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+            // A shader that does not compile throws an Error carrying the same log.
+            log(LogLevel::Debug, line);
+            return;
+        }
+        if (type == GL_DEBUG_TYPE_ERROR) {
+            // The context registered itself as the callback's user pointer.
+            const_cast<GlContext*>(static_cast<const GlContext*>(user))->recordGlError(line);
+            return;
+        }
+        log(severity == GL_DEBUG_SEVERITY_HIGH     ? LogLevel::Error
+            : severity == GL_DEBUG_SEVERITY_MEDIUM ? LogLevel::Warning
+                                                   : LogLevel::Debug,
+            line);
+    }
+};
+
+namespace {
 
 std::string glString(GLenum name) {
     const auto* text = reinterpret_cast<const char*>(glGetString(name));
@@ -91,12 +122,38 @@ void GlContext::finishCreation(bool debugOutput) {
         m_functions.reset();
         throw Error(who + ": OpenGL 3.3 core is required, the driver gives " + got);
     }
-    if (debugOutput && m_functions->hasDebugOutput) {
+    // TERRAIN_GL_POLL_ERRORS=1 takes the path of a driver without KHR_debug, so tests reach it.
+    const char* poll = std::getenv("TERRAIN_GL_POLL_ERRORS");
+    const bool forcePolling = poll != nullptr && std::string(poll) == "1";
+    if (debugOutput && m_functions->hasDebugOutput && !forcePolling) {
         glEnable(GL_DEBUG_OUTPUT);
         glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-        glDebugMessageCallback(&debugMessage, nullptr);
+        glDebugMessageCallback(&GlErrorSink::message, this);
         glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DEBUG_SEVERITY_NOTIFICATION, 0,
                               nullptr, GL_FALSE);
+        m_errorWatch = ErrorWatch::DebugOutput;
+    } else if (debugOutput) {
+        m_errorWatch = ErrorWatch::Polling;
+    }
+}
+
+void GlContext::recordGlError(std::string message) {
+    ++m_glErrors;
+    log(LogLevel::Error, message);
+    m_lastGlError = std::move(message);
+}
+
+void GlContext::checkGlErrors(const char* where) {
+    if (m_errorWatch != ErrorWatch::Polling) {
+        return;
+    }
+    // glGetError returns one error flag at a time; a few at most are pending.
+    for (int i = 0; i < 8; ++i) {
+        const GLenum error = glGetError();
+        if (error == GL_NO_ERROR) {
+            return;
+        }
+        recordGlError(std::string("GL error after ") + where + ": " + errorName(error));
     }
 }
 

@@ -20,6 +20,7 @@ std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const ch
 #include "gl/GlFunctionList.inc"
 #undef TERRAIN_GL_FN
 #undef TERRAIN_GL_FN_OPTIONAL
+    table.hasObjectLabel = table.glObjectLabel != nullptr;
     table.hasDebugOutput =
         table.glDebugMessageCallback != nullptr && table.glDebugMessageControl != nullptr;
     return missing;

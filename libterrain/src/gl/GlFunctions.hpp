@@ -20,6 +20,7 @@ struct Functions {
     int majorVersion = 0;
     int minorVersion = 0;
     bool hasDebugOutput = false; // KHR_debug / GL 4.3 entry points resolved
+    bool hasObjectLabel = false; // glObjectLabel resolved
 };
 
 // Fills `table` through `load`; returns the names of required entry points that did not resolve.

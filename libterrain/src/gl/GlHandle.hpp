@@ -2,6 +2,7 @@
 
 #include "gl/Gl.hpp"
 
+#include <string_view>
 #include <utility>
 
 namespace terrain::gl {
@@ -12,7 +13,8 @@ void countDeleted();
 } // namespace detail
 
 // Owner of one GL object name: move-only, deletes its name once, in the destructor. A moved-from
-// handle holds 0 and deletes nothing. `Deleter` is a type with `static void destroy(GLuint)`.
+// handle holds 0 and deletes nothing. `Deleter` is a type with `static void destroy(GLuint)` and
+// `kLabelType`, the object's glObjectLabel identifier.
 // Objects must be destroyed while their context (or one sharing with it) is current.
 template <class Deleter>
 class GlHandle {
@@ -38,6 +40,14 @@ public:
     }
 
     GLuint id() const { return m_id; }
+    // Names the object in the driver's debug messages and in GL debuggers (glObjectLabel, where
+    // the driver has KHR_debug; nothing otherwise). Returns *this, for chaining at creation.
+    GlHandle& setLabel(std::string_view label) {
+        if (m_id != 0 && detail::t_current != nullptr && detail::t_current->hasObjectLabel) {
+            glObjectLabel(Deleter::kLabelType, m_id, GLsizei(label.size()), label.data());
+        }
+        return *this;
+    }
     explicit operator bool() const { return m_id != 0; }
     // Gives up ownership without deleting; the caller deletes the name.
     GLuint release() {

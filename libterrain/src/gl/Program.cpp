@@ -106,6 +106,7 @@ Program Program::create(std::initializer_list<ShaderStage> stages,
         shaders.push_back(compile(stage));
     }
     Program program(glCreateProgram(), name);
+    program.setLabel(name);
     for (const Shader& shader : shaders) {
         glAttachShader(program.id(), shader.id());
     }

@@ -16,6 +16,7 @@
 namespace terrain::gl {
 
 struct ProgramDeleter {
+    static constexpr GLenum kLabelType = GL_PROGRAM;
     static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 

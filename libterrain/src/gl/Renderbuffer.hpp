@@ -5,6 +5,7 @@
 namespace terrain::gl {
 
 struct RenderbufferDeleter {
+    static constexpr GLenum kLabelType = GL_RENDERBUFFER;
     static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
 };
 

@@ -9,6 +9,7 @@
 namespace terrain::gl {
 
 struct TextureDeleter {
+    static constexpr GLenum kLabelType = GL_TEXTURE;
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 

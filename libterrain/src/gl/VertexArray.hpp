@@ -5,6 +5,7 @@
 namespace terrain::gl {
 
 struct VertexArrayDeleter {
+    static constexpr GLenum kLabelType = GL_VERTEX_ARRAY;
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 

@@ -47,7 +47,9 @@ struct ReflectionPass::Impl {
                                               GL_UNSIGNED_BYTE,
                                               {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
         depth = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, wanted.width, wanted.height);
+        colour.setLabel("reflection colour");
         framebuffer = gl::Framebuffer::create();
+        framebuffer.setLabel("reflection target");
         framebuffer.attach(GL_COLOR_ATTACHMENT0, colour);
         framebuffer.attach(GL_DEPTH_ATTACHMENT, depth);
         framebuffer.checkComplete("reflection target");

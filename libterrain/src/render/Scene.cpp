@@ -113,8 +113,11 @@ void Scene::render(const Camera& camera) {
     Impl& s = *m_impl;
     s.context.makeCurrent();
     using Clock = std::chrono::steady_clock;
-    // With timing on, each pass is fenced by glFinish so its time is its own.
-    auto mark = [&s](double* into, Clock::time_point& since) {
+    // After each pass: GL errors are looked for (only where the driver has no KHR_debug to report
+    // them as they happen), and with timing on the pass is fenced by glFinish so its time is its
+    // own.
+    auto mark = [&s](double* into, Clock::time_point& since, const char* pass) {
+        s.context.checkGlErrors(pass);
         if (!s.timing) {
             return;
         }
@@ -127,7 +130,7 @@ void Scene::render(const Camera& camera) {
     };
     FrameTimings t;
     Clock::time_point start = Clock::now();
-    mark(nullptr, start);
+    mark(nullptr, start, "the work before the frame");
     const Clock::time_point frameStart = start;
 
     const Extent size = s.context.framebufferSize();
@@ -143,14 +146,14 @@ void Scene::render(const Camera& camera) {
     if (s.desc.shadow.enabled) {
         t.shadowRendered = s.shadow.update(s.terrain, s.desc.light);
     }
-    mark(&t.shadow, start);
+    mark(&t.shadow, start, "the shadow pass");
     // The planar reflection is the water's: no water, no reflection pass.
     const bool reflecting = s.desc.reflection.enabled && s.desc.water.enabled;
     if (reflecting) {
         s.reflection.render(camera, s.desc.water.level, size,
                             [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
     }
-    mark(&t.reflection, start);
+    mark(&t.reflection, start, "the reflection pass");
 
     glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
     glViewport(0, 0, size.width, size.height);
@@ -165,18 +168,18 @@ void Scene::render(const Camera& camera) {
     FrameInputs frame = s.frameFor(mainView);
     frame.reflection = reflecting ? &s.reflection : nullptr;
     s.terrain.draw(frame);
-    mark(&t.terrain, start);
+    mark(&t.terrain, start, "the terrain");
     if (s.desc.water.enabled) {
         s.water.draw(frame);
     }
-    mark(&t.water, start);
+    mark(&t.water, start, "the water");
     if (s.lightMarker) {
         s.marker.draw(projection * view);
     }
     s.skybox.draw(view, projection, frame.fog);
-    mark(&t.sky, start);
+    mark(&t.sky, start, "the sky");
     s.weather.draw(frame);
-    mark(&t.particles, start);
+    mark(&t.particles, start, "the particles");
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (s.timing) {

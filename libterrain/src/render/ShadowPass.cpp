@@ -88,7 +88,9 @@ ShadowPass::ShadowPass(GlContext& context, const ShadowDesc& desc)
     Impl& s = *m_impl;
     s.desc = desc;
     s.depth = gl::Texture::createDepth(desc.resolution, desc.resolution, true);
+    s.depth.setLabel("shadow map");
     s.framebuffer = gl::Framebuffer::create();
+    s.framebuffer.setLabel("shadow pass");
     s.framebuffer.attach(GL_DEPTH_ATTACHMENT, s.depth);
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);

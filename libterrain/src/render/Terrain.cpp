@@ -238,10 +238,13 @@ struct Terrain::Impl {
         // Straight from the field's samples: a copy into an Image first would cost a second
         // 268 MB at 8193^2.
         heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
+        heights.setLabel("terrain heights");
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
+        lodHeights.setLabel("terrain LOD heights");
         if (field.holeCount() > 0) {
             cellHoles = cellHoleTexture(field);
+            cellHoles.setLabel("terrain cell holes");
         }
         if (!desc.colourTexture.empty()) {
             // Raw, not sRGB: the shader combines it with the detail texture on the encoded values,
@@ -255,6 +258,7 @@ struct Terrain::Impl {
         program = gl::Program::fromFiles("terrain.vert", "terrain.frag");
         depthProgram = gl::Program::fromFiles("terrain_depth.vert", "terrain_depth.frag");
         instances = gl::Buffer::create();
+        instances.setLabel("terrain patch instances");
         full = makeGrid(tree->patchSize(), instances);
         quarter = makeGrid(tree->patchSize() / 2, instances);
     }

@@ -72,6 +72,7 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     Impl& s = *m_impl;
     s.desc = desc;
     s.texture = waterTexture(desc);
+    s.texture.setLabel("water texture");
     s.program = gl::Program::fromFiles("water.vert", "water.frag");
     s.buildGrid(desc.grid);
 }
