@@ -199,6 +199,26 @@ TEST_F(HeightfieldTest, InfiniteSamplesNameTheFirstBadSample) {
                 {"inf.exr", "row 1", "column 1", "infinite"});
 }
 
+// A hole is filled with the mean of its valid neighbours; that mean must stay inside the range of
+// the valid samples even where float arithmetic would not (a found by fuzzing: neighbours near
+// FLT_MAX overflowed the sum, and (3a)/3 rounds past a).
+TEST_F(HeightfieldTest, FilledHolesStayInsideTheValidRange) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (const float value : {3.0e38f, -3.0e38f, 0.1f, 1.0f / 3.0f, 7.77777e-20f}) {
+        std::vector<float> samples(5 * 5, value);
+        for (const int k : {6, 7, 8, 11, 12, 13, 16, 17, 18}) {
+            samples[std::size_t(k)] = nan; // a 3x3 hole: its centre is filled from filled ones
+        }
+        const Heightfield field = Heightfield::fromSamples(5, 5, samples, {}, "fill");
+        ASSERT_EQ(field.holeCount(), 9u);
+        EXPECT_EQ(field.minHeight(), value);
+        EXPECT_EQ(field.maxHeight(), value);
+        for (const float h : field.heights()) {
+            EXPECT_EQ(h, value) << "a filled sample left the valid range " << value;
+        }
+    }
+}
+
 TEST_F(HeightfieldTest, TooSmallAndTooLargeAreErrors) {
     expectError([] { Heightfield::fromImage(Image(), {}, "blank"); }, {"blank", "0x0", "empty"});
     expectError([] { Heightfield::fromSamples(0, 0, std::span<const float>(), {}, "nothing"); },

@@ -1,5 +1,6 @@
 #include "core/HoleFill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -50,15 +51,23 @@ void fillHoles(std::span<float> heights, int width, int height, std::span<std::u
         // on the order of the ring.
         values.resize(ring.size());
         for (std::size_t r = 0; r < ring.size(); ++r) {
-            float sum = 0.0f;
+            // The mean in double, kept between its neighbours' lowest and highest: in float
+            // the sum of large heights overflows and (3a)/3 can round past a, which would put a
+            // filled sample outside the field's range of valid ones.
+            double sum = 0.0;
             int valued = 0;
+            float lo = INFINITY;
+            float hi = -INFINITY;
             forNeighbours(ring[r], [&](std::size_t n) {
-                if (!std::isnan(heights[n])) {
-                    sum += heights[n];
+                const float h = heights[n];
+                if (!std::isnan(h)) {
+                    sum += h;
                     ++valued;
+                    lo = std::min(lo, h);
+                    hi = std::max(hi, h);
                 }
             });
-            values[r] = sum / float(valued);
+            values[r] = std::clamp(float(sum / valued), lo, hi);
         }
         next.clear();
         for (std::size_t r = 0; r < ring.size(); ++r) {
