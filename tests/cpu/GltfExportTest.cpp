@@ -352,6 +352,38 @@ TEST(GltfExportTest, PlainGlbReadsBackWithTheRenderersMappingAndExactBounds) {
     EXPECT_TRUE(m.scenes[0].extras.Get("scene").Has("water"));
 }
 
+// The scene recorded in the extras names its files without the folders they were in: an asset
+// handed on must not reveal the exporter's local paths.
+TEST(GltfExportTest, TheRecordedSceneNamesFilesWithoutTheirFolders) {
+    const fs::path dir = fs::absolute(scratch("privacy"));
+    GltfExportDesc desc;
+    desc.textures = false;
+    desc.scene.terrain.heightmap = dir / "private" / "dem.tif";
+    desc.scene.terrain.detailTexture = dir / "private" / "detail.png";
+    desc.scene.skybox.panorama = dir / "private" / "sky.hdr";
+    for (std::size_t f = 0; f < 6; ++f) {
+        if (f != 3) { // the bottom face may be left out
+            desc.scene.skybox.faces[f] = dir / "private" / ("face" + std::to_string(f) + ".jpg");
+        }
+    }
+    const TerrainMesh mesh(island(33));
+    exportGltf(dir / "scene.gltf", mesh, desc);
+
+    const nlohmann::json doc = nlohmann::json::parse(bytesOf(dir / "scene.gltf"));
+    const std::string recorded = doc["scenes"][0]["extras"]["scene"].dump();
+    EXPECT_EQ(recorded.find(dir.string()), std::string::npos) << recorded;
+    EXPECT_EQ(recorded.find("private"), std::string::npos) << recorded;
+    const nlohmann::json& scene = doc["scenes"][0]["extras"]["scene"];
+    EXPECT_EQ(scene["terrain"]["heightmap"], "dem.tif");
+    EXPECT_EQ(scene["terrain"]["detailTexture"], "detail.png");
+    EXPECT_EQ(scene["skybox"]["panorama"], "sky.hdr");
+    EXPECT_EQ(scene["skybox"]["faces"][2], "face2.jpg");
+    EXPECT_EQ(scene["skybox"]["faces"][3], ""); // an empty path stays empty
+    // The desc itself keeps its paths: only what is written loses the folders.
+    EXPECT_EQ(SceneDesc::fromJson(desc.scene.toJson()).terrain.heightmap,
+              desc.scene.terrain.heightmap);
+}
+
 TEST(GltfExportTest, LargeTerrainsSplitIntoUint16ChunksThatShareTheirBorders) {
     const fs::path dir = scratch("chunks");
     const Heightfield field = island(300);

@@ -60,9 +60,12 @@ struct SceneDesc {
     // The same from text; `sourceName` names it in errors, `baseDir` anchors relative paths.
     static SceneDesc fromJson(std::string_view json, const std::string& sourceName = "config",
                               const std::filesystem::path& baseDir = {});
+    // How toJson writes file paths: as given, or their file name alone (for a file handed to
+    // others, such as an export's record of its scene, which should not reveal local folders).
+    enum class PathForm { AsGiven, FileNameOnly };
     // Every key with its value, as JSON (pretty-printed). fromJson(toJson()) == *this. Throws
     // Error naming the key of a path that is not UTF-8 (JSON text cannot hold it).
-    std::string toJson() const;
+    std::string toJson(PathForm paths = PathForm::AsGiven) const;
     // Writes toJson() atomically (temporary file + rename). Throws Error naming the path.
     void save(const std::filesystem::path& path) const;
     // Overrides one key from text, as `--set water.grid=200` does: `keyPath` is a dotted JSON

@@ -209,8 +209,10 @@ private:
 // Writes every field of a desc into a JSON object.
 class JsonWriter {
 public:
-    explicit JsonWriter(json& object)
-        : m_object(object) {
+    // With fileNamesOnly, paths keep their file name alone (for files handed to others).
+    explicit JsonWriter(json& object, bool fileNamesOnly = false)
+        : m_object(object)
+        , m_fileNamesOnly(fileNamesOnly) {
         m_object = json::object();
     }
 
@@ -218,10 +220,21 @@ public:
     void field(const char* name, const T& value, const char* /*doc*/) {
         m_object[name] = toJson(value);
     }
+    void field(const char* name, const fs::path& value, const char* /*doc*/) {
+        m_object[name] = toJson(m_fileNamesOnly ? value.filename() : value);
+    }
+    template <std::size_t N>
+    void field(const char* name, const std::array<fs::path, N>& value, const char* /*doc*/) {
+        std::array<fs::path, N> written = value;
+        for (fs::path& p : written) {
+            p = m_fileNamesOnly ? p.filename() : p;
+        }
+        m_object[name] = toJson(written);
+    }
     template <class T>
     void object(const char* name, T& value, const char* /*doc*/) {
         json nested;
-        JsonWriter writer(nested);
+        JsonWriter writer(nested, m_fileNamesOnly);
         detail::describe(writer, value);
         m_object[name] = nested;
     }
@@ -230,7 +243,7 @@ public:
         json array = json::array();
         for (T& value : values) {
             json nested;
-            JsonWriter writer(nested);
+            JsonWriter writer(nested, m_fileNamesOnly);
             detail::describe(writer, value);
             array.push_back(nested);
         }
@@ -275,6 +288,7 @@ public:
 
 private:
     json& m_object;
+    bool m_fileNamesOnly;
 };
 
 // Lists every key with its type, default and meaning, for docs/configuration.md.
@@ -418,9 +432,9 @@ SceneDesc SceneDesc::load(const fs::path& path) {
     return fromJson(text.str(), "config '" + name + "'", fs::absolute(path).parent_path());
 }
 
-std::string SceneDesc::toJson() const {
+std::string SceneDesc::toJson(PathForm paths) const {
     json j;
-    JsonWriter writer(j);
+    JsonWriter writer(j, paths == PathForm::FileNameOnly);
     detail::describe(writer, const_cast<SceneDesc&>(*this)); // the writer only reads
     if (const auto key = firstNonUtf8(j, "")) {
         throw Error("SceneDesc: " + *key +

@@ -582,19 +582,22 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
             d.doc.erase(key); // empty arrays are not allowed by the schema
         }
     }
-    d.doc["scenes"] = json::array({{{"name", "libterrain"},
-                                    {"nodes", sceneNodes},
-                                    {"extras",
-                                     {{"scene", json::parse(desc.scene.toJson())},
-                                      {"export",
-                                       {{"water", desc.water},
-                                        {"time", desc.time},
-                                        {"lodLevel", desc.lodLevel},
-                                        {"maxError", desc.maxError},
-                                        {"maxTriangles", desc.maxTriangles},
-                                        {"quantize", desc.quantize},
-                                        {"compression", options.compress ? "meshopt" : "none"},
-                                        {"textures", desc.textures}}}}}}});
+    d.doc["scenes"] = json::array(
+        {{{"name", "libterrain"},
+          {"nodes", sceneNodes},
+          {"extras",
+           // File names only: an asset handed on should not
+           // reveal the exporter's folders.
+           {{"scene", json::parse(desc.scene.toJson(SceneDesc::PathForm::FileNameOnly))},
+            {"export",
+             {{"water", desc.water},
+              {"time", desc.time},
+              {"lodLevel", desc.lodLevel},
+              {"maxError", desc.maxError},
+              {"maxTriangles", desc.maxTriangles},
+              {"quantize", desc.quantize},
+              {"compression", options.compress ? "meshopt" : "none"},
+              {"textures", desc.textures}}}}}}});
     d.doc["scene"] = 0;
     if (progress) {
         progress(0.6);
