@@ -12,7 +12,8 @@ target_compile_definitions(terrain_test_support PUBLIC
     TERRAIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     TERRAIN_SEED_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/seed/assets"
     TERRAIN_PROJECT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-    TERRAIN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+    TERRAIN_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+    TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(terrain_test_support terrain)
 
 # CPU tests: no GL context needed.

@@ -13,13 +13,47 @@ namespace {
 
 using ContextGLTest = GlTest;
 
-TEST_F(ContextGLTest, EveryRequiredEntryPointResolves) {
-    const gl::Functions& table = context->functions();
-    for (const char* name : gl::requiredFunctionNames()) {
-        EXPECT_TRUE(gl::isLoaded(table, name)) << name << " did not resolve on " << tag();
+// The real context with one entry point hidden, as a driver that lacks it would be.
+class HidingContext final : public GlContext {
+public:
+    HidingContext(GlContext& real, std::string hidden)
+        : m_real(real)
+        , m_hidden(std::move(hidden)) {}
+    void create() {
+        makeCurrentImpl();
+        finishCreation(false);
     }
-    EXPECT_GT(gl::requiredFunctionNames().size(), 100u);
-    EXPECT_GE(table.majorVersion * 10 + table.minorVersion, 33);
+    ~HidingContext() override { releaseCurrentTable(); }
+    Backend backend() const override { return m_real.backend(); }
+    ProcAddress getProcAddress(const char* name) const override {
+        return name == m_hidden ? nullptr : m_real.getProcAddress(name);
+    }
+    Extent framebufferSize() const override { return m_real.framebufferSize(); }
+    std::uint32_t defaultFramebuffer() const override { return m_real.defaultFramebuffer(); }
+    void swapBuffers() override {}
+    void resize(Extent) override {}
+
+protected:
+    void makeCurrentImpl() override { m_real.makeCurrent(); }
+
+private:
+    GlContext& m_real;
+    std::string m_hidden;
+};
+
+TEST_F(ContextGLTest, ADriverLackingARequiredEntryPointIsRefusedByName) {
+    HidingContext lacking(*context, "glGenBuffers");
+    try {
+        lacking.create();
+        ADD_FAILURE() << "a driver without glGenBuffers was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("glGenBuffers"), std::string::npos) << e.what();
+    }
+    // An entry point the library never calls is optional: its absence is no reason to refuse.
+    HidingContext unused(*context, "glScissor");
+    EXPECT_NO_THROW(unused.create());
+    context->makeCurrent();
+    EXPECT_GE(context->functions().majorVersion * 10 + context->functions().minorVersion, 33);
     EXPECT_FALSE(context->rendererName().empty());
 }
 
