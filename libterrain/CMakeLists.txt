@@ -43,11 +43,9 @@ target_link_libraries(terrain
     PRIVATE $<BUILD_INTERFACE:terrain_warnings> PkgConfig::OpenImageIO GDAL::GDAL nlohmann_json::nlohmann_json
             TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(terrain PRIVATE
-    TERRAIN_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     $<$<BOOL:${TERRAIN_HAVE_EGL}>:TERRAIN_HAVE_EGL=1>
     $<$<BOOL:${TERRAIN_HAVE_OSMESA}>:TERRAIN_HAVE_OSMESA=1>
-    $<$<BOOL:${TERRAIN_HAVE_GLFW}>:TERRAIN_HAVE_GLFW=1>
-    $<$<CONFIG:Debug>:TERRAIN_GL_DEBUG=1>)
+    $<$<BOOL:${TERRAIN_HAVE_GLFW}>:TERRAIN_HAVE_GLFW=1>)
 # Only the window-system libraries are linked; GL entry points come from get-proc-address.
 if(TERRAIN_HAVE_EGL)
     # libEGL alone: the OpenGL::EGL target would also pull in libOpenGL, whose symbols the

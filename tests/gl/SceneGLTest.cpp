@@ -40,6 +40,18 @@ protected:
     }
 };
 
+// Turning the wireframe off does not clear another debug view.
+TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
+    Scene scene(*context, SceneDesc{});
+    scene.terrain().setDebugView(TerrainDebugView::LodLevels);
+    scene.setWireframe(false);
+    EXPECT_EQ(scene.terrain().debugView(), TerrainDebugView::LodLevels);
+    scene.setWireframe(true);
+    EXPECT_TRUE(scene.wireframe());
+    scene.setWireframe(false);
+    EXPECT_EQ(scene.terrain().debugView(), TerrainDebugView::None);
+}
+
 TEST_F(SceneGLTest, DefaultIslandMatchesGolden) {
     const SceneDesc desc;
     Scene scene(*context, desc);

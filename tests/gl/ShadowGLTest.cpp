@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
+#include <optional>
 
 namespace terrain::test {
 namespace {
@@ -133,6 +134,23 @@ TEST_F(ShadowGLTest, FlatPlaneLitAt45DegreesHasNoAcne) {
     const ImageDifference d = compareImages(on, off, 2);
     EXPECT_LE(d.maxDifference, 2) << "a flat plane cannot shadow itself: any difference is acne";
     EXPECT_TRUE(matchesGolden(on, "shadow_flat_plane", tag()));
+}
+
+// A terrain made where an old one was (the same address) is another terrain: its shadow map
+// must be rendered, not taken from the old one's cache.
+TEST_F(ShadowGLTest, ANewTerrainAtAnOldOnesAddressGetsItsOwnShadowMap) {
+    ShadowPass pass(*context, {});
+    const LightDesc light;
+    std::optional<Terrain> terrain;
+    terrain.emplace(*context, TerrainDesc{});
+    const Terrain* first = &*terrain;
+    const std::uint64_t version = terrain->contentVersion();
+    EXPECT_TRUE(pass.update(*terrain, light));
+    terrain.reset();
+    terrain.emplace(*context, TerrainDesc{.island = {.seed = 5}});
+    ASSERT_EQ(&*terrain, first) << "the test needs the same address";
+    EXPECT_NE(terrain->contentVersion(), version);
+    EXPECT_TRUE(pass.update(*terrain, light)) << "the new terrain's map was not rendered";
 }
 
 TEST_F(ShadowGLTest, ShadowMapIsRenderedOnlyWhenSomethingChanges) {

@@ -22,7 +22,6 @@ struct FrameInputs {
     const ReflectionPass* reflection = nullptr; // planar reflection in water (null: none)
     const ShadowPass* shadow = nullptr;         // shadow map (null: no shadows)
     const Terrain* terrain = nullptr;           // water depth effects (null: none)
-    bool wireframe = false;
 };
 
 } // namespace terrain

@@ -37,7 +37,8 @@ public:
     virtual Extent framebufferSize() const = 0;
     // GL name of the default framebuffer (0 for a window).
     virtual std::uint32_t defaultFramebuffer() const = 0;
-    // Presents the frame (windows); headless contexts finish rendering instead.
+    // Presents the frame (windows); headless contexts flush the commands (the frame stays in
+    // the default framebuffer; finish() waits for it).
     virtual void swapBuffers() = 0;
     // Resizes the default framebuffer (headless) or the window. Throws Error on a size < 1.
     virtual void resize(Extent size) = 0;

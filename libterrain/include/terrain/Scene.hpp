@@ -28,7 +28,9 @@ public:
 
     // Advances time-dependent state (waves, particles) by dt seconds.
     void update(const Camera& camera, float dt);
-    // Draws one frame as seen by `camera` into the context's default framebuffer. Never throws.
+    // Draws one frame as seen by `camera` into the context's default framebuffer. Throws Error
+    // only when the context cannot be made current (a lost EGL context); GL errors are counted on
+    // the context (GlContext::glErrorCount), not thrown.
     void render(const Camera& camera);
 
     // Per-pass timing of render() (glFinish between passes; off by default).
@@ -44,6 +46,7 @@ public:
     void setLightMarker(bool on);
     bool lightMarker() const;
     // Terrain drawn as lines (a debug view; see also terrain().setDebugView for LOD colours).
+    // Turning it off leaves any other debug view (LOD colours) as it is.
     void setWireframe(bool on);
     bool wireframe() const;
 

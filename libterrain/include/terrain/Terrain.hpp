@@ -42,7 +42,8 @@ public:
     std::uint64_t selectForDepth(const RenderView& view);
     void drawDepth(const RenderView& view);
     static constexpr float kShadowCasterTexels = 8.0f;
-    // A number that changes whenever the heightfield or its upload changes.
+    // A number that changes whenever the heightfield or its upload changes, unique among the
+    // process's terrains.
     std::uint64_t contentVersion() const;
 
     void setDebugView(TerrainDebugView view);

@@ -215,7 +215,12 @@ bool Scene::lightMarker() const {
     return m_impl->lightMarker;
 }
 void Scene::setWireframe(bool on) {
-    m_impl->terrain.setDebugView(on ? TerrainDebugView::Wireframe : TerrainDebugView::None);
+    Terrain& terrain = m_impl->terrain;
+    if (on) {
+        terrain.setDebugView(TerrainDebugView::Wireframe);
+    } else if (terrain.debugView() == TerrainDebugView::Wireframe) {
+        terrain.setDebugView(TerrainDebugView::None);
+    }
 }
 bool Scene::wireframe() const {
     return m_impl->terrain.debugView() == TerrainDebugView::Wireframe;

@@ -11,6 +11,7 @@
 #include "gl/VertexArray.hpp"
 #include "render/SurfaceUniforms.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -86,6 +87,11 @@ PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     return grid;
 }
 
+std::uint64_t nextContentVersion() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+
 // FNV-1a over what each patch draws: equal signatures mean the same geometry.
 std::uint64_t signatureOf(const LodSelection& selection) {
     std::uint64_t hash = 1469598103934665603ULL;
@@ -159,7 +165,9 @@ struct Terrain::Impl {
     std::vector<PatchInstance> upload;
     TerrainDebugView debugView = TerrainDebugView::None;
     glm::vec3 depthEye{0.0f};
-    std::uint64_t contentVersion = 1;
+    // Unique per terrain in the process: a new Terrain at the address of an old one must not
+    // find a shadow map cached for the old one still valid.
+    std::uint64_t contentVersion = nextContentVersion();
     std::uint64_t signature = 0;
 
     // Uploads the selection's patches, full ones first; returns how many are full-size. Without
