@@ -1,14 +1,9 @@
 // Linear distance fog (the reference's start/end) with an optional exponential height term.
 // Returns the fog amount: 0 = no fog, 1 = only fog.
-uniform int uFogEnabled;
-uniform vec3 uFogColour;
-uniform float uFogStart;
-uniform float uFogEnd;
-uniform float uFogHeightDensity; // 0 = no height fog
-uniform float uFogHeightFalloff;
+#include "frame_block.glsl"
 
 float fogAmount(float distanceToEye, float worldHeight) {
-    if (uFogEnabled == 0) {
+    if (!uFogEnabled) {
         return 0.0;
     }
     float linear = clamp((distanceToEye - uFogStart) / max(uFogEnd - uFogStart, 1e-4), 0.0, 1.0);

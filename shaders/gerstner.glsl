@@ -1,6 +1,6 @@
 // Gerstner waves: the formula of terrain::GerstnerWaves (libterrain/src/core/GerstnerWaves.cpp),
 // term for term, so the GPU surface matches the CPU one (tests/gl/GerstnerGLTest.cpp checks it).
-// The uniforms are set by terrain::setGerstnerUniforms (libterrain/src/render/GerstnerUniforms).
+// The uniforms are set by terrain::GerstnerUniforms (libterrain/src/render/GerstnerUniforms).
 // With theta_i = k_i dot(D_i, xz) + phase_i, where phase_i = phase - w t already reduced to
 // [-pi, pi] on the CPU in double precision (so long run times lose no precision here):
 //   x' = x + sum Q A Dx cos(theta),  y = sum A sin(theta),  z' = z + sum Q A Dz cos(theta).

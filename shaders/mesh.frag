@@ -14,13 +14,13 @@ uniform float uAmbient;
 uniform float uDiffuse;
 uniform float uSpecular;
 uniform float uShininess;
-uniform int uLit;        // 0: base colour only (the viewer's L key)
+uniform bool uLit;       // false: base colour only
 
 out vec4 fragColour;
 
 void main() {
     vec4 base = texture(uTexture, vUv) * uTint;
-    vec3 light = uLit != 0 ? phong(vNormal, uToLight, uEye - vWorldPosition, uLightColour, uAmbient,
+    vec3 light = uLit ? phong(vNormal, uToLight, uEye - vWorldPosition, uLightColour, uAmbient,
                                    uDiffuse, uSpecular, uShininess, 0.0)
                            : vec3(1.0);
     fragColour = vec4(base.rgb * light, base.a);

@@ -1,8 +1,8 @@
 // Shadow lookup shared by terrain and water: PCF over the light's depth map. Returns 0 (lit) to
-// uShadowStrength (in shadow). With uShadowEnabled = 0 everything is lit. The light-space
+// uShadowStrength (in shadow). With uShadowEnabled false everything is lit. The light-space
 // position comes from the vertex shader (shadow_vertex.glsl): one matrix product per vertex, not
 // per fragment.
-uniform int uShadowEnabled;
+uniform bool uShadowEnabled;
 uniform sampler2DShadow uShadowMap;
 uniform float uShadowBias;      // constant depth bias, depth units
 uniform float uShadowSlopeBias; // extra bias times tan(angle to the light)
@@ -11,7 +11,7 @@ uniform float uShadowStrength;  // 1: no diffuse light in shadow
 uniform vec2 uShadowTexel;      // 1 / shadow map size
 
 float shadowAmount(vec4 lightClip, vec3 normal, vec3 toLight) {
-    if (uShadowEnabled == 0) {
+    if (!uShadowEnabled) {
         return 0.0;
     }
     vec3 p = lightClip.xyz / lightClip.w * 0.5 + 0.5;

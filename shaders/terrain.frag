@@ -11,20 +11,17 @@ in vec3 vNormal;
 in vec2 vUv;
 flat in float vLevel;
 
-uniform int uTextured;          // 1: colour + detail textures, 0: height/slope colouring
+uniform bool uTextured;         // colour + detail textures, or height/slope colouring
 uniform sampler2D uColour;      // sampled raw (sRGB-encoded values), stretched once
 uniform sampler2D uDetail;      // linear, tiled uDetailLevel times
 uniform float uDetailLevel;
 uniform float uCoastHeight;
 uniform float uSnowHeight;
-uniform vec3 uEye;
-uniform vec3 uLightColour;
-uniform int uLit;
 uniform float uAmbient;
 uniform float uDiffuse;
 uniform float uSpecular;
 uniform float uShininess;
-uniform int uDebugLevels;       // tint by LOD level
+uniform bool uDebugLevels;      // tint by LOD level
 
 out vec4 fragColour;
 
@@ -51,7 +48,7 @@ void main() {
     }
     vec3 n = normalize(vNormal);
     vec3 base;
-    if (uTextured != 0) {
+    if (uTextured) {
         // The reference's colour + detail - 0.5, done on the encoded values as it was, then
         // decoded to linear once.
         vec3 colour = texture(uColour, vUv).rgb;
@@ -60,7 +57,7 @@ void main() {
     } else {
         base = proceduralColour(vWorld.y, 1.0 - n.y);
     }
-    if (uDebugLevels != 0) {
+    if (uDebugLevels) {
         // The level's own colour replaces the surface colour (still lit, so the shape reads):
         // a tint multiplied into green grass left the green level invisible.
         const vec3 kLevels[6] = vec3[6](vec3(0.9, 0.15, 0.15), vec3(0.95, 0.6, 0.1),
@@ -70,7 +67,7 @@ void main() {
     }
     vec3 toEye = uEye - vWorld;
     vec3 colour = base;
-    if (uLit != 0) {
+    if (uLit) {
         vec3 toLight = toLightAt(vWorld);
         float shadow = shadowAmount(vLightClip, n, toLight);
         colour = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, uSpecular, uShininess, shadow);

@@ -2,8 +2,7 @@
 #include "shadow_vertex.glsl"
 #include "terrain_patch.glsl"
 
-uniform mat4 uViewProjection;
-uniform vec4 uClipPlane;
+#include "frame_block.glsl"
 
 out vec3 vWorld;
 out vec3 vNormal;

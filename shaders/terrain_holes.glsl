@@ -1,12 +1,12 @@
 // Holes in the heightfield (nodata, NaN): a cell with a hole at any corner is not part of the
 // surface, whatever the LOD of the triangle over it, so the fragment is dropped by its cell.
-uniform int uHasHoles;             // 0: the field has no holes (no fetch)
+uniform bool uHasHoles;            // false: the field has no holes (no fetch)
 uniform usampler2D uCellHoles;     // R8UI, (width - 1) x (height - 1): 1 where a cell is a hole
 uniform vec2 uOrigin;              // world (x, z) of sample (0, 0), as in terrain_patch.glsl
 uniform vec2 uSpacing;             // world distance between samples along x and z
 
 bool inHole(vec3 world) {
-    if (uHasHoles == 0) {
+    if (!uHasHoles) {
         return false;
     }
     ivec2 size = textureSize(uCellHoles, 0);

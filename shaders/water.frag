@@ -13,21 +13,18 @@ in vec4 vClip;
 uniform sampler2D uTexture;
 uniform samplerCube uSky;
 uniform sampler2D uReflection;
-uniform int uHaveReflection;
+uniform bool uHaveReflection;
 uniform vec3 uTint;
-uniform vec3 uEye;
-uniform vec3 uLightColour;
-uniform int uLit;
 uniform float uAmbient;
 uniform float uDiffuse;
 uniform float uSpecular;
 uniform float uShininess;
 uniform float uTerrainReflection;
 uniform float uSkyReflection;
-uniform int uFresnel;
+uniform bool uFresnel;
 uniform float uFresnelF0;
 uniform float uDistortion;
-uniform int uDepthEffects;
+uniform bool uDepthEffects;
 uniform vec3 uShallowTint;
 uniform float uDepthFalloff;
 uniform float uClarity;
@@ -51,13 +48,13 @@ void main() {
     vec3 n = normalize(vNormal);
     vec3 toEye = uEye - vWorld;
     vec3 v = normalize(toEye);
-    float depth = uDepthEffects != 0 ? depthBelow(vWorld.xz) : 1e4;
+    float depth = uDepthEffects ? depthBelow(vWorld.xz) : 1e4;
     vec3 tint = mix(uShallowTint, uTint, 1.0 - exp(-depth * uDepthFalloff));
     vec3 base = texture(uTexture, vUv).rgb * tint;
     // Refraction without distortion: shallow water lets the terrain drawn before it show through.
     float opacity = 1.0 - exp(-depth * uClarity);
     vec3 lit = base;
-    if (uLit != 0) {
+    if (uLit) {
         vec3 toLight = toLightAt(vWorld);
         float shadow = shadowAmount(vLightClip, n, toLight);
         lit = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
@@ -71,7 +68,7 @@ void main() {
     // up where this fragment is on screen (mirrored vertically), nudged by the wave normal.
     vec3 sky = texture(uSky, reflect(-v, n)).rgb;
     vec3 reflected = sky;
-    if (uHaveReflection != 0) {
+    if (uHaveReflection) {
         vec2 screen = vClip.xy / vClip.w * 0.5 + 0.5;
         vec2 lookup = clamp(vec2(screen.x, 1.0 - screen.y) + n.xz * uDistortion, 0.001, 0.999);
         vec4 terrain = texture(uReflection, lookup);
@@ -81,7 +78,7 @@ void main() {
     // Fresnel term to all of it at grazing angles (or the reference's fixed half).
     float cosView = max(dot(n, v), 0.0);
     float fresnel = uFresnelF0 + (1.0 - uFresnelF0) * pow(1.0 - cosView, 5.0);
-    float amount = uFresnel != 0 ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
+    float amount = uFresnel ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
     vec3 colour = mix(lit, reflected, amount);
     // Reflected light is not see-through: the reflected share stays opaque.
     fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), mix(opacity, 1.0, amount));

@@ -1,12 +1,11 @@
 #version 330 core
 #include "shadow_vertex.glsl"
 #include "gerstner.glsl"
+#include "frame_block.glsl"
 
 layout(location = 0) in vec2 aUnit; // rest-plane position in [-1, 1]^2 (times uExtent / 2)
 
-uniform mat4 uViewProjection;
 uniform float uLevel;
-uniform vec4 uClipPlane;
 uniform float uExtent;        // grid side length, world units
 uniform float uTextureRepeat; // repeats across the grid
 uniform vec2 uScroll;         // texture offset, speed * t

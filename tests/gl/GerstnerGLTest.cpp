@@ -32,6 +32,7 @@ void main() {
 
 struct Feedback {
     gl::Program program;
+    GerstnerUniforms waves;
     gl::VertexArray vao;
     gl::Buffer rest;
     gl::Buffer captured;
@@ -42,6 +43,8 @@ Feedback makeFeedback(const std::vector<float>& restXz) {
     Feedback f;
     f.program = gl::Program::create({{"gerstner_feedback.vert", kFeedbackShader}},
                                     {"vPosition", "vNormal"});
+    f.waves = GerstnerUniforms(f.program);
+    f.program.requireEveryUniformResolved();
     f.points = GLsizei(restXz.size() / 2);
     f.vao = gl::VertexArray::create();
     f.vao.bind();
@@ -55,7 +58,8 @@ Feedback makeFeedback(const std::vector<float>& restXz) {
 
 // Interleaved (position, normal) per point, as the GPU computed them at `time`.
 std::vector<float> runFeedback(const Feedback& f, const GerstnerWaves& waves, double time) {
-    setGerstnerUniforms(f.program, waves, time);
+    f.program.use();
+    f.waves.set(waves, time);
     f.vao.bind();
     glEnable(GL_RASTERIZER_DISCARD);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, f.captured.id());

@@ -35,9 +35,10 @@ public:
         vertices.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span<const float>(v)));
         vao.floatAttribute(0, 3, 3 * sizeof(float), 0);
         program.use();
-        program.set("uViewProjection", view.viewProjection());
-        program.set("uClipPlane", view.clipEnabled ? view.clipPlane : glm::vec4(0, 0, 0, 1));
-        program.set("uColour", colour);
+        program.uniform<glm::mat4>("uViewProjection").set(view.viewProjection());
+        program.uniform<glm::vec4>("uClipPlane")
+            .set(view.clipEnabled ? view.clipPlane : glm::vec4(0, 0, 0, 1));
+        program.uniform<glm::vec4>("uColour").set(colour);
         glDisable(GL_CULL_FACE);
         glDrawArrays(GL_TRIANGLES, 0, 6);
     }

@@ -2,7 +2,8 @@
 
 #include "gl/Buffer.hpp"
 #include "gl/Framebuffer.hpp"
-#include "gl/Program.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 
@@ -49,7 +50,7 @@ Image checker() {
 Image renderFoundationScene(GlContext& context) {
     context.makeCurrent();
     const Extent size = context.framebufferSize();
-    const gl::Program program = gl::Program::fromFiles("mesh.vert", "mesh.frag");
+    const detail::MeshProgram mesh;
     const gl::Buffer vertices =
         gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const Vertex>(kQuad.data(), kQuad.size()));
     const gl::VertexArray vao = gl::VertexArray::create();
@@ -69,13 +70,13 @@ Image renderFoundationScene(GlContext& context) {
     glDisable(GL_DEPTH_TEST);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    program.use();
-    program.set("uModel", glm::mat4(1.0f));
-    program.set("uViewProjection", glm::mat4(1.0f));
-    program.set("uTint", glm::vec4(1.0f, 0.9f, 0.9f, 1.0f));
-    program.set("uLit", 0);
-    program.set("uTexture", 0);
-    checkerTexture.bind(0);
+    mesh.program.use();
+    mesh.model.set(glm::mat4(1.0f));
+    mesh.viewProjection.set(glm::mat4(1.0f));
+    mesh.tint.set(glm::vec4(1.0f, 0.9f, 0.9f, 1.0f));
+    mesh.lit.set(false);
+    mesh.texture.set(detail::units::kColour);
+    checkerTexture.bind(detail::units::kColour);
     vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 6);
 
@@ -90,16 +91,16 @@ Image renderFoundationScene(GlContext& context) {
     const glm::mat4 viewProjection =
         glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f) *
         glm::lookAt(glm::vec3(0.0f, 1.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-    program.set("uViewProjection", viewProjection);
-    program.set("uLit", 1);
-    program.set("uToLight", glm::normalize(glm::vec3(-0.4f, 0.6f, 1.0f)));
-    program.set("uLightColour", glm::vec3(1.0f));
-    program.set("uEye", glm::vec3(0.0f, 1.0f, 4.0f));
-    program.set("uAmbient", 0.2f);
-    program.set("uDiffuse", 0.8f);
-    program.set("uSpecular", 0.3f);
-    program.set("uShininess", 16.0f);
-    target.bind(0);
+    mesh.viewProjection.set(viewProjection);
+    mesh.lit.set(true);
+    mesh.toLight.set(glm::normalize(glm::vec3(-0.4f, 0.6f, 1.0f)));
+    mesh.lightColour.set(glm::vec3(1.0f));
+    mesh.eye.set(glm::vec3(0.0f, 1.0f, 4.0f));
+    mesh.ambient.set(0.2f);
+    mesh.diffuse.set(0.8f);
+    mesh.specular.set(0.3f);
+    mesh.shininess.set(16.0f);
+    target.bind(detail::units::kColour);
     const glm::mat4 models[2] = {
         glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), glm::vec3(0, 1, 0)),
         glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, -0.2f, 0.0f)),
@@ -107,8 +108,8 @@ Image renderFoundationScene(GlContext& context) {
     };
     const glm::vec4 tints[2] = {glm::vec4(1.0f), glm::vec4(0.6f, 1.0f, 0.7f, 1.0f)};
     for (int i = 0; i < 2; ++i) {
-        program.set("uModel", models[i]);
-        program.set("uTint", tints[i]);
+        mesh.model.set(models[i]);
+        mesh.tint.set(tints[i]);
         glDrawArrays(GL_TRIANGLES, 0, 6);
     }
     glFinish();

@@ -4,9 +4,8 @@
 
 #include <terrain/Error.hpp>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <regex>
 #include <sstream>
@@ -132,6 +131,7 @@ Program Program::create(std::initializer_list<ShaderStage> stages,
         log.resize(std::strlen(log.c_str()));
         throw Error("program '" + name + "' failed to link:\n" + log);
     }
+    program.readActiveUniforms();
     return program;
 }
 
@@ -139,34 +139,120 @@ Program Program::fromFiles(const std::string& vertex, const std::string& fragmen
     return create({{vertex, {}}, {fragment, {}}});
 }
 
-GLint Program::location(const char* uniform) const {
-    auto it = m_locations.find(uniform);
-    if (it == m_locations.end()) {
-        it = m_locations.emplace(uniform, glGetUniformLocation(id(), uniform)).first;
+void Program::readActiveUniforms() {
+    GLint count = 0;
+    glGetProgramiv(id(), GL_ACTIVE_UNIFORMS, &count);
+    GLint longest = 0;
+    glGetProgramiv(id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::string buffer(std::size_t(std::max(longest, 1)), '\0');
+    for (GLuint i = 0; i < GLuint(count); ++i) {
+        GLint block = -1;
+        glGetActiveUniformsiv(id(), 1, &i, GL_UNIFORM_BLOCK_INDEX, &block);
+        if (block >= 0) {
+            continue; // a block's members are checked by bindUniformBlock
+        }
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(id(), i, GLsizei(buffer.size()), &length, &size, &type, buffer.data());
+        std::string name(buffer.data(), std::size_t(length));
+        if (name.ends_with("[0]")) {
+            name.resize(name.size() - 3);
+        }
+        m_uniforms.push_back({name, type, size, glGetUniformLocation(id(), name.c_str())});
     }
-    return it->second;
 }
 
-void Program::set(const char* uniform, int value) const {
-    glUniform1i(location(uniform), value);
+namespace {
+
+bool isSampler(GLenum type) {
+    switch (type) {
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_2D_SHADOW:
+    case GL_UNSIGNED_INT_SAMPLER_2D:
+    case GL_INT_SAMPLER_2D:
+    case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_3D:
+        return true;
+    default:
+        return false;
+    }
 }
-void Program::set(const char* uniform, float value) const {
-    glUniform1f(location(uniform), value);
+
+} // namespace
+
+GLint Program::resolve(const char* name, GLenum type, int length) const {
+    for (ActiveUniform& u : m_uniforms) {
+        if (u.name != name) {
+            continue;
+        }
+        const bool typeMatches = type == 0 ? isSampler(u.type) : u.type == type;
+        if (!typeMatches) {
+            throw Error("program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" +
+                        [&] {
+                            char hex[16];
+                            std::snprintf(hex, sizeof hex, "%04X", u.type);
+                            return std::string(hex);
+                        }() +
+                        ", not the type its handle sets");
+        }
+        if (u.length < length) {
+            throw Error("program '" + m_name + "': uniform array '" + name + "' has " +
+                        std::to_string(u.length) + " elements, fewer than the " +
+                        std::to_string(length) + " its handle sets");
+        }
+        u.resolved = true;
+        return u.location;
+    }
+    throw Error("program '" + m_name + "' has no active uniform '" + name +
+                "' (misspelt, or unused by the shaders and so removed by the compiler)");
 }
-void Program::set(const char* uniform, const glm::vec2& value) const {
-    glUniform2fv(location(uniform), 1, glm::value_ptr(value));
+
+Sampler Program::sampler(const char* name) const {
+    return Sampler(resolve(name, 0, 1));
 }
-void Program::set(const char* uniform, const glm::vec3& value) const {
-    glUniform3fv(location(uniform), 1, glm::value_ptr(value));
+
+void Program::requireEveryUniformResolved() const {
+    std::string missing;
+    for (const ActiveUniform& u : m_uniforms) {
+        if (!u.resolved) {
+            missing += (missing.empty() ? "" : ", ") + u.name;
+        }
+    }
+    if (!missing.empty()) {
+        throw Error("program '" + m_name + "': no handle sets the active uniform(s) " + missing);
+    }
 }
-void Program::set(const char* uniform, const glm::vec4& value) const {
-    glUniform4fv(location(uniform), 1, glm::value_ptr(value));
-}
-void Program::set(const char* uniform, const glm::mat3& value) const {
-    glUniformMatrix3fv(location(uniform), 1, GL_FALSE, glm::value_ptr(value));
-}
-void Program::set(const char* uniform, const glm::mat4& value) const {
-    glUniformMatrix4fv(location(uniform), 1, GL_FALSE, glm::value_ptr(value));
+
+void Program::bindUniformBlock(const char* name, GLuint binding, std::size_t size,
+                               std::span<const BlockMember> members) const {
+    const std::string where = "program '" + m_name + "': uniform block '" + name + "'";
+    const GLuint index = glGetUniformBlockIndex(id(), name);
+    if (index == GL_INVALID_INDEX) {
+        throw Error(where + " is not active");
+    }
+    GLint dataSize = 0;
+    glGetActiveUniformBlockiv(id(), index, GL_UNIFORM_BLOCK_DATA_SIZE, &dataSize);
+    if (std::size_t(dataSize) != size) {
+        throw Error(where + " is " + std::to_string(dataSize) + " bytes; its C++ mirror is " +
+                    std::to_string(size));
+    }
+    for (const BlockMember& member : members) {
+        GLuint memberIndex = GL_INVALID_INDEX;
+        glGetUniformIndices(id(), 1, &member.name, &memberIndex);
+        if (memberIndex == GL_INVALID_INDEX) {
+            throw Error(where + " has no member '" + member.name + "'");
+        }
+        GLint offset = -1;
+        glGetActiveUniformsiv(id(), 1, &memberIndex, GL_UNIFORM_OFFSET, &offset);
+        if (std::size_t(offset) != member.offset) {
+            throw Error(where + ": member '" + member.name + "' is at byte " +
+                        std::to_string(offset) + "; its C++ mirror puts it at " +
+                        std::to_string(member.offset));
+        }
+    }
+    glUniformBlockBinding(id(), index, binding);
 }
 
 } // namespace terrain::gl

@@ -1,16 +1,12 @@
 #pragma once
 
 #include "gl/GlHandle.hpp"
+#include "gl/Uniform.hpp"
 
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
-#include <glm/vec4.hpp>
-
+#include <cstddef>
 #include <initializer_list>
+#include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace terrain::gl {
@@ -27,8 +23,21 @@ struct ShaderStage {
     std::string text; // empty: load `name` from the shader library
 };
 
+// A member of a std140 uniform block as the C++ mirror lays it out (offsetof), for the check
+// that the driver's layout agrees.
+struct BlockMember {
+    const char* name;
+    std::size_t offset;
+};
+
 // A linked GLSL program. Creation throws Error carrying the shader's name, the driver's log and
 // the failing source line when a stage does not compile or the program does not link.
+//
+// Uniforms are reached through typed handles that a program class resolves once, right after
+// linking (render/*Program.hpp): uniform<T>("uName") throws Error naming the program and the
+// uniform when it is not active or has another GLSL type, and requireEveryUniformResolved()
+// throws naming any active uniform no handle was made for, so a program class and its shaders
+// cannot drift apart unnoticed.
 class Program : public GlHandle<ProgramDeleter> {
 public:
     Program() = default;
@@ -38,25 +47,56 @@ public:
     static Program fromFiles(const std::string& vertex, const std::string& fragment);
 
     void use() const { glUseProgram(id()); }
-    // Uniform location (cached); -1 when the program has no active uniform of that name.
-    GLint location(const char* name) const;
 
-    void set(const char* name, int value) const;
-    void set(const char* name, float value) const;
-    void set(const char* name, const glm::vec2& value) const;
-    void set(const char* name, const glm::vec3& value) const;
-    void set(const char* name, const glm::vec4& value) const;
-    void set(const char* name, const glm::mat3& value) const;
-    void set(const char* name, const glm::mat4& value) const;
+    template <class T>
+    Uniform<T> uniform(const char* name) const {
+        return Uniform<T>(resolve(name, UniformType<T>::kGl, 1));
+    }
+    // An array uniform of at least `length` elements ("uName", not "uName[0]").
+    template <class T>
+    UniformArray<T> uniformArray(const char* name, int length) const {
+        return UniformArray<T>(resolve(name, UniformType<T>::kGl, length), length);
+    }
+    // A sampler of any sampler type (2D, cube, shadow, unsigned integer).
+    Sampler sampler(const char* name) const;
+    // program["uName"] becomes whichever handle it initialises (Uniform<T> or Sampler), so a
+    // program class states each uniform's type once, in its member's declaration.
+    class UniformRef {
+    public:
+        template <class T>
+        operator Uniform<T>() const { // NOLINT(google-explicit-constructor): the point
+            return program.uniform<T>(name);
+        }
+        operator Sampler() const { return program.sampler(name); } // NOLINT
+        const Program& program;
+        const char* name;
+    };
+    UniformRef operator[](const char* name) const { return {*this, name}; }
+    // Throws Error listing the active uniforms (outside blocks) that no handle was resolved for.
+    void requireEveryUniformResolved() const;
+    // Binds the std140 block `name` to uniform buffer binding point `binding`, after checking
+    // that its size is `size` and each member sits at the given offset. Throws Error naming the
+    // program, the block and the first disagreement.
+    void bindUniformBlock(const char* name, GLuint binding, std::size_t size,
+                          std::span<const BlockMember> members) const;
 
     const std::string& name() const { return m_name; }
 
 private:
+    struct ActiveUniform {
+        std::string name; // without "[0]" for arrays
+        GLenum type;
+        int length;
+        GLint location;
+        bool resolved = false; // a handle was made for it
+    };
     Program(GLuint id, std::string name)
         : GlHandle(id)
         , m_name(std::move(name)) {}
+    void readActiveUniforms();
+    GLint resolve(const char* name, GLenum type, int length) const;
     std::string m_name;
-    mutable std::unordered_map<std::string, GLint> m_locations;
+    mutable std::vector<ActiveUniform> m_uniforms; // outside blocks, read once after linking
 };
 
 } // namespace terrain::gl

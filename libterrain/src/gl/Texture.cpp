@@ -137,8 +137,8 @@ Texture Texture::createCubeStorage(int size, GLenum internalFormat) {
     return texture;
 }
 
-void Texture::bind(GLuint unit) const {
-    glActiveTexture(GL_TEXTURE0 + unit);
+void Texture::bind(TextureUnit unit) const {
+    glActiveTexture(GL_TEXTURE0 + unit.index);
     glBindTexture(m_target, id());
 }
 

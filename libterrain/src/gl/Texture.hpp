@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gl/GlHandle.hpp"
+#include "gl/TextureUnit.hpp"
 
 #include <terrain/Image.hpp>
 
@@ -43,7 +44,7 @@ public:
     GLenum target() const { return m_target; }
     int width() const { return m_width; }
     int height() const { return m_height; }
-    void bind(GLuint unit) const;
+    void bind(TextureUnit unit) const;
 
 private:
     Texture(GLuint id, GLenum target, int width, int height)

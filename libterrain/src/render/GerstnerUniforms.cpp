@@ -4,34 +4,39 @@
 
 namespace terrain {
 
-void setGerstnerUniforms(const gl::Program& program, const GerstnerWaves& waves, double time) {
+GerstnerUniforms::GerstnerUniforms(const gl::Program& program)
+    : m_count(program.uniform<int>("uGerstnerCount"))
+    , m_direction(program.uniformArray<glm::vec2>("uGerstnerDirection", kMaxGerstnerWaves))
+    , m_waveNumber(program.uniformArray<float>("uGerstnerWaveNumber", kMaxGerstnerWaves))
+    , m_amplitude(program.uniformArray<float>("uGerstnerAmplitude", kMaxGerstnerWaves))
+    , m_steepness(program.uniformArray<float>("uGerstnerSteepness", kMaxGerstnerWaves))
+    , m_phase(program.uniformArray<float>("uGerstnerPhase", kMaxGerstnerWaves)) {}
+
+void GerstnerUniforms::set(const GerstnerWaves& waves, double time) const {
     waves.validate(); // the arrays below hold kMaxGerstnerWaves; never upload past them
-    std::array<float, 2 * kMaxGerstnerWaves> direction{};
+    std::array<glm::vec2, kMaxGerstnerWaves> direction{};
     std::array<float, kMaxGerstnerWaves> waveNumber{};
     std::array<float, kMaxGerstnerWaves> amplitude{};
     std::array<float, kMaxGerstnerWaves> steepness{};
     std::array<float, kMaxGerstnerWaves> phase{};
-    const auto count = static_cast<GLsizei>(waves.waves.size());
-    for (GLsizei i = 0; i < count; ++i) {
-        const GerstnerWave& wave = waves.waves[std::size_t(i)];
-        direction[2 * std::size_t(i)] = wave.direction.x;
-        direction[2 * std::size_t(i) + 1] = wave.direction.y;
-        waveNumber[std::size_t(i)] = wave.waveNumber();
-        amplitude[std::size_t(i)] = wave.amplitude;
-        steepness[std::size_t(i)] = wave.steepness;
-        phase[std::size_t(i)] = wave.phaseAt(time);
+    const std::size_t count = waves.waves.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const GerstnerWave& wave = waves.waves[i];
+        direction[i] = wave.direction;
+        waveNumber[i] = wave.waveNumber();
+        amplitude[i] = wave.amplitude;
+        steepness[i] = wave.steepness;
+        phase[i] = wave.phaseAt(time);
     }
-    program.use();
-    glUniform1i(program.location("uGerstnerCount"), count);
+    m_count.set(int(count));
     if (count == 0) {
         return;
     }
-    // The location of an array's first element addresses the whole array with a count.
-    glUniform2fv(program.location("uGerstnerDirection"), count, direction.data());
-    glUniform1fv(program.location("uGerstnerWaveNumber"), count, waveNumber.data());
-    glUniform1fv(program.location("uGerstnerAmplitude"), count, amplitude.data());
-    glUniform1fv(program.location("uGerstnerSteepness"), count, steepness.data());
-    glUniform1fv(program.location("uGerstnerPhase"), count, phase.data());
+    m_direction.set(std::span(direction).first(count));
+    m_waveNumber.set(std::span(waveNumber).first(count));
+    m_amplitude.set(std::span(amplitude).first(count));
+    m_steepness.set(std::span(steepness).first(count));
+    m_phase.set(std::span(phase).first(count));
 }
 
 } // namespace terrain

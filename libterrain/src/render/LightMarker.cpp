@@ -1,6 +1,7 @@
 #include "render/LightMarker.hpp"
 
 #include "gl/Texture.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -33,7 +34,7 @@ std::vector<float> cube() {
 
 LightMarker::LightMarker(const LightDesc& light)
     : m_light(light) {
-    m_program = gl::Program::fromFiles("mesh.vert", "mesh.frag");
+    m_program.emplace();
     const std::vector<float> vertices = cube();
     m_vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(vertices));
     m_vao = gl::VertexArray::create();
@@ -48,14 +49,15 @@ LightMarker::LightMarker(const LightDesc& light)
 }
 
 void LightMarker::draw(const glm::mat4& viewProjection) const {
-    m_program.use();
-    m_program.set("uModel", glm::scale(glm::translate(glm::mat4(1.0f), m_light.position.value()),
-                                       glm::vec3(m_light.markerSize.value())));
-    m_program.set("uViewProjection", viewProjection);
-    m_program.set("uTint", glm::vec4(m_light.colour * m_light.intensity, 1.0f));
-    m_program.set("uLit", 0);
-    m_program.set("uTexture", 0);
-    m_white.bind(0);
+    const MeshProgram& p = *m_program;
+    p.program.use();
+    p.model.set(glm::scale(glm::translate(glm::mat4(1.0f), m_light.position.value()),
+                           glm::vec3(m_light.markerSize.value())));
+    p.viewProjection.set(viewProjection);
+    p.tint.set(glm::vec4(m_light.colour * m_light.intensity, 1.0f));
+    p.lit.set(false); // the marker is the light: unlit
+    p.texture.set(units::kColour);
+    m_white.bind(units::kColour);
     m_vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 36);
 }

@@ -1,13 +1,15 @@
 #pragma once
 
 #include "gl/Buffer.hpp"
-#include "gl/Program.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
+#include "render/Programs.hpp"
 
 #include <terrain/LightDesc.hpp>
 
 #include <glm/mat4x4.hpp>
+
+#include <optional>
 
 namespace terrain::detail {
 
@@ -19,7 +21,7 @@ public:
 
 private:
     LightDesc m_light;
-    gl::Program m_program;
+    std::optional<MeshProgram> m_program;
     gl::Buffer m_vertices;
     gl::VertexArray m_vao;
     gl::Texture m_white;

@@ -5,7 +5,6 @@
 #include "gl/Framebuffer.hpp"
 #include "gl/Texture.hpp"
 #include "render/GlStateGuard.hpp"
-#include "render/ShadowBinding.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

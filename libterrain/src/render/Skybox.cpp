@@ -3,10 +3,11 @@
 
 #include "gl/Buffer.hpp"
 #include "gl/Framebuffer.hpp"
-#include "gl/Program.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/GlStateGuard.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <glm/gtc/constants.hpp>
 
@@ -104,8 +105,9 @@ struct Skybox::Impl {
     bool procedural = false;
     gl::Texture cube;
     gl::Texture panorama;
-    gl::Program drawProgram;
-    gl::Program bakeProgram;
+    std::optional<detail::SkyDrawProgram> drawProgram;
+    std::optional<detail::SkyProceduralBakeProgram> proceduralBake;
+    std::optional<detail::SkyPanoramaBakeProgram> panoramaBake;
     gl::Buffer vertices;
     gl::VertexArray vao;
     gl::VertexArray emptyVao; // for the fullscreen triangle
@@ -118,26 +120,32 @@ struct Skybox::Impl {
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
         glDisable(GL_FRAMEBUFFER_SRGB);
-        bakeProgram.use();
+        const gl::Uniform<int>* faceUniform = nullptr;
         if (procedural) {
+            const detail::SkyProceduralBakeProgram& p = *proceduralBake;
+            p.program.use();
             // The cube is drawn stretched by scaleRatio but sampled by its unstretched position,
             // so the sun is baked where the stretched cube shows it along toSun.
-            bakeProgram.set("uToSun", glm::normalize(toSun / desc.scaleRatio));
-            bakeProgram.set("uZenith", desc.zenithColour);
-            bakeProgram.set("uHorizon", desc.horizonColour);
-            bakeProgram.set("uGround", desc.groundColour);
-            bakeProgram.set("uSunColour", desc.sunColour);
-            bakeProgram.set("uSunCos", std::cos(desc.sunAngularRadius));
+            p.toSun.set(glm::normalize(toSun / desc.scaleRatio));
+            p.zenith.set(desc.zenithColour);
+            p.horizon.set(desc.horizonColour);
+            p.ground.set(desc.groundColour);
+            p.sunColour.set(desc.sunColour);
+            p.sunCos.set(std::cos(desc.sunAngularRadius));
+            faceUniform = &p.face;
         } else {
-            bakeProgram.set("uPanorama", 0);
-            panorama.bind(0);
+            const detail::SkyPanoramaBakeProgram& p = *panoramaBake;
+            p.program.use();
+            p.panorama.set(detail::units::kColour);
+            panorama.bind(detail::units::kColour);
+            faceUniform = &p.face;
         }
         emptyVao.bind();
         for (int face = 0; face < 6; ++face) {
             framebuffer.bind();
             glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                    GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), cube.id(), 0);
-            bakeProgram.set("uFace", face);
+            faceUniform->set(face);
             glDrawArrays(GL_TRIANGLES, 0, 3);
         }
     }
@@ -186,12 +194,15 @@ Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
                 gl::Texture::create2D(Image::load(desc.panorama),
                                       {.srgb = true, .mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
         }
-        s.bakeProgram = gl::Program::fromFiles(
-            "fullscreen.vert", s.procedural ? "sky_procedural.frag" : "sky_panorama.frag");
+        if (s.procedural) {
+            s.proceduralBake.emplace();
+        } else {
+            s.panoramaBake.emplace();
+        }
         s.emptyVao = gl::VertexArray::create();
         s.bake(toSun);
     }
-    s.drawProgram = gl::Program::fromFiles("skybox.vert", "skybox.frag");
+    s.drawProgram.emplace();
     const auto cube = cubeVertices();
     s.vertices =
         gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(cube.data(), cube.size()));
@@ -215,15 +226,16 @@ void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogS
     glDepthFunc(GL_LEQUAL); // the sky's depth is exactly 1.0: pass where nothing was drawn
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
-    s.drawProgram.use();
-    s.drawProgram.set("uViewRotation", glm::mat4(glm::mat3(view)));
-    s.drawProgram.set("uProjection", projection);
-    s.drawProgram.set("uScaleRatio", s.desc.scaleRatio);
-    s.drawProgram.set("uSky", 0);
-    s.drawProgram.set("uFogEnabled", fog.enabled ? 1 : 0);
-    s.drawProgram.set("uFogColour", fog.colour);
-    s.drawProgram.set("uFogSkyBlend", fog.skyBlend);
-    s.cube.bind(0);
+    const detail::SkyDrawProgram& p = *s.drawProgram;
+    p.program.use();
+    p.viewRotation.set(glm::mat4(glm::mat3(view)));
+    p.projection.set(projection);
+    p.scaleRatio.set(s.desc.scaleRatio);
+    p.sky.set(detail::units::kSky);
+    p.fogEnabled.set(fog.enabled);
+    p.fogColour.set(fog.colour);
+    p.fogSkyBlend.set(fog.skyBlend);
+    s.cube.bind(detail::units::kSky);
     s.vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 36);
     glDepthMask(GL_TRUE);

@@ -6,10 +6,11 @@
 #include "core/DescCheck.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
-#include "gl/Program.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
-#include "render/SurfaceUniforms.hpp"
+#include "render/FrameBlock.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -155,8 +156,9 @@ struct Terrain::Impl {
     gl::Texture cellHoles;  // R8UI per cell, 1 where a corner is a hole; only with holes
     gl::Texture colour;
     gl::Texture detail;
-    gl::Program program;
-    gl::Program depthProgram;
+    std::optional<detail::TerrainProgram> program;
+    std::optional<detail::TerrainDepthProgram> depthProgram;
+    detail::FrameBlock frameBlock;
     gl::Buffer instances;
     PatchGrid full;
     PatchGrid quarter;
@@ -193,22 +195,12 @@ struct Terrain::Impl {
         return fullCount;
     }
 
-    void setFieldUniforms(const gl::Program& p, const glm::vec3& lodEye) const {
-        p.set("uHeights", 3);
-        p.set("uFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
-        p.set("uOrigin", field.origin());
-        p.set("uSpacing", field.spacing());
-        p.set("uLodEye", lodEye);
-        p.set("uLodHeights", 4);
-        p.set("uLodSpacing", float(tree->lodSpacing()));
-        p.set("uLodVerticalWeight", LodQuadtree::kLodVerticalWeight);
-        p.set("uLodLast", glm::vec2(float(tree->lodGridX() - 2), float(tree->lodGridZ() - 2)));
-        p.set("uHasHoles", cellHoles ? 1 : 0);
-        p.set("uCellHoles", 5);
-        heights.bind(3);
-        lodHeights.bind(4);
+    void bindField(const detail::TerrainFieldUniforms& uniforms, const glm::vec3& lodEye) const {
+        uniforms.set(field, *tree, lodEye, bool(cellHoles));
+        heights.bind(detail::units::kHeights);
+        lodHeights.bind(detail::units::kLodHeights);
         if (cellHoles) {
-            cellHoles.bind(5);
+            cellHoles.bind(detail::units::kCellHoles);
         }
     }
 
@@ -263,8 +255,8 @@ struct Terrain::Impl {
                                                ? detail::detailNoiseTexture(256, 3)
                                                : Image::load(desc.detailTexture));
         }
-        program = gl::Program::fromFiles("terrain.vert", "terrain.frag");
-        depthProgram = gl::Program::fromFiles("terrain_depth.vert", "terrain_depth.frag");
+        program.emplace();
+        depthProgram.emplace();
         instances = gl::Buffer::create();
         instances.setLabel("terrain patch instances");
         full = makeGrid(tree->patchSize(), instances);
@@ -295,25 +287,26 @@ void Terrain::draw(const FrameInputs& frame) {
                    LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
     s.signature = signatureOf(s.selection);
     const std::size_t fullCount = s.uploadPatches(s.selection);
-    const gl::Program& p = s.program;
-    p.use();
-    detail::setSurfaceUniforms(p, frame);
-    s.setFieldUniforms(p, frame.view.eye);
-    p.set("uTextured", s.colour ? 1 : 0);
-    p.set("uColour", 0);
-    p.set("uDetail", 1);
+    const detail::TerrainProgram& p = *s.program;
+    p.program.use();
+    s.frameBlock.use(frame);
+    p.shadow.set(frame.shadow);
+    s.bindField(p.field, frame.view.eye);
+    p.textured.set(bool(s.colour));
+    p.colour.set(detail::units::kColour);
+    p.detail.set(detail::units::kDetail);
     if (s.colour) {
-        s.colour.bind(0);
-        s.detail.bind(1);
+        s.colour.bind(detail::units::kColour);
+        s.detail.bind(detail::units::kDetail);
     }
-    p.set("uDetailLevel", d.detailLevel);
-    p.set("uCoastHeight", d.coastHeight);
-    p.set("uSnowHeight", d.snowHeight);
-    p.set("uAmbient", d.ambient);
-    p.set("uDiffuse", d.diffuse);
-    p.set("uSpecular", d.specular);
-    p.set("uShininess", d.shininess);
-    p.set("uDebugLevels", s.debugView == TerrainDebugView::LodLevels ? 1 : 0);
+    p.detailLevel.set(d.detailLevel);
+    p.coastHeight.set(d.coastHeight);
+    p.snowHeight.set(d.snowHeight);
+    p.ambient.set(d.ambient);
+    p.diffuse.set(d.diffuse);
+    p.specular.set(d.specular);
+    p.shininess.set(d.shininess);
+    p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
@@ -339,9 +332,10 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
 void Terrain::drawDepth(const RenderView& view) {
     Impl& s = *m_impl;
     const std::size_t fullCount = s.uploadPatches(s.depthSelection, false);
-    s.depthProgram.use();
-    s.depthProgram.set("uViewProjection", view.viewProjection());
-    s.setFieldUniforms(s.depthProgram, s.depthEye);
+    const detail::TerrainDepthProgram& p = *s.depthProgram;
+    p.program.use();
+    p.viewProjection.set(view.viewProjection());
+    s.bindField(p.field, s.depthEye);
     glDisable(GL_CULL_FACE);
     s.drawPatches(fullCount);
 }

@@ -6,13 +6,14 @@
 #include "core/DescCheck.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
-#include "gl/Program.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
-#include "render/GerstnerUniforms.hpp"
-#include "render/SurfaceUniforms.hpp"
+#include "render/FrameBlock.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace terrain {
@@ -45,7 +46,8 @@ void WaterDesc::validate() const {
 
 struct Water::Impl {
     WaterDesc desc;
-    gl::Program program;
+    std::optional<detail::WaterProgram> program;
+    detail::FrameBlock frameBlock;
     gl::Buffer vertices;
     gl::Buffer indices;
     gl::VertexArray vao;
@@ -73,7 +75,7 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     s.desc = desc;
     s.texture = waterTexture(desc);
     s.texture.setLabel("water texture");
-    s.program = gl::Program::fromFiles("water.vert", "water.frag");
+    s.program.emplace();
     s.buildGrid(desc.grid);
 }
 
@@ -124,51 +126,52 @@ void Water::setDesc(const WaterDesc& desc) {
 Water::~Water() = default;
 
 void Water::draw(const FrameInputs& frame) const {
-    const Impl& s = *m_impl;
+    Impl& s = *m_impl;
     const WaterDesc& d = s.desc;
-    const gl::Program& p = s.program;
-    p.use();
-    detail::setSurfaceUniforms(p, frame);
-    setGerstnerUniforms(p, d.waves, frame.time);
-    p.set("uLevel", d.level);
-    p.set("uExtent", 2.0f * d.horizontalScale);
-    p.set("uTextureRepeat", d.textureRepeat);
+    const detail::WaterProgram& p = *s.program;
+    p.program.use();
+    s.frameBlock.use(frame);
+    p.shadow.set(frame.shadow);
+    p.waves.set(d.waves, frame.time);
+    p.level.set(d.level);
+    p.extent.set(2.0f * d.horizontalScale);
+    p.textureRepeat.set(d.textureRepeat);
     const float scroll = float(std::fmod(double(d.speed) * frame.time, 1.0));
-    p.set("uScroll", glm::vec2(scroll, scroll));
-    p.set("uTint", d.tint);
-    p.set("uAmbient", d.ambient);
-    p.set("uDiffuse", d.diffuse);
-    p.set("uSpecular", d.specular);
-    p.set("uShininess", d.shininess);
-    p.set("uTerrainReflection", d.terrainReflectionStrength);
-    p.set("uSkyReflection", d.skyboxReflectionStrength);
-    p.set("uFresnel", d.fresnel ? 1 : 0);
-    p.set("uFresnelF0", d.fresnelF0);
-    p.set("uDistortion", d.reflectionDistortion);
-    p.set("uTexture", 0);
-    p.set("uSky", 1);
-    p.set("uReflection", 2);
-    s.texture.bind(0);
+    p.scroll.set(glm::vec2(scroll, scroll));
+    p.tint.set(d.tint);
+    p.ambient.set(d.ambient);
+    p.diffuse.set(d.diffuse);
+    p.specular.set(d.specular);
+    p.shininess.set(d.shininess);
+    p.terrainReflection.set(d.terrainReflectionStrength);
+    p.skyReflection.set(d.skyboxReflectionStrength);
+    p.fresnel.set(d.fresnel);
+    p.fresnelF0.set(d.fresnelF0);
+    p.distortion.set(d.reflectionDistortion);
+    p.texture.set(detail::units::kColour);
+    p.sky.set(detail::units::kSky);
+    p.reflection.set(detail::units::kReflection);
+    p.terrainHeights.set(detail::units::kHeights);
+    s.texture.bind(detail::units::kColour);
     if (frame.sky != nullptr) {
-        frame.sky->cubeMap().bind(1);
+        frame.sky->cubeMap().bind(detail::units::kSky);
     }
     const bool haveReflection = frame.reflection != nullptr && frame.reflection->size().width > 0;
-    p.set("uHaveReflection", haveReflection ? 1 : 0);
+    p.haveReflection.set(haveReflection);
     if (haveReflection) {
-        frame.reflection->colourTexture().bind(2);
+        frame.reflection->colourTexture().bind(detail::units::kReflection);
     }
     const bool depthEffects = d.depthEffects && frame.terrain != nullptr;
-    p.set("uDepthEffects", depthEffects ? 1 : 0);
-    p.set("uShallowTint", d.shallowTint);
-    p.set("uDepthFalloff", d.depthFalloff);
-    p.set("uClarity", d.clarity);
+    p.depthEffects.set(depthEffects);
+    p.shallowTint.set(d.shallowTint);
+    p.depthFalloff.set(d.depthFalloff);
+    p.clarity.set(d.clarity);
     if (depthEffects) {
         const Heightfield& field = frame.terrain->heightfield();
-        p.set("uTerrainHeights", 4);
-        p.set("uTerrainFieldMax", glm::vec2(float(field.width() - 1), float(field.height() - 1)));
-        p.set("uTerrainOrigin", field.origin());
-        p.set("uTerrainSpacing", field.spacing());
-        frame.terrain->heightTexture().bind(4);
+        p.terrainFieldMax.set(glm::vec2(float(field.width() - 1), float(field.height() - 1)));
+        p.terrainOrigin.set(field.origin());
+        p.terrainSpacing.set(field.spacing());
+        frame.terrain->heightTexture().bind(detail::units::kHeights);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }

@@ -3,12 +3,14 @@
 
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
-#include "gl/Program.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
-#include "render/SurfaceUniforms.hpp"
+#include "render/FrameBlock.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace terrain {
 
@@ -62,7 +64,8 @@ struct WeatherSystem::Impl {
     RainSimulation rain;
     FogSimulation fog;
     bool enabled;
-    gl::Program program;
+    std::optional<detail::ParticleProgram> program;
+    detail::FrameBlock frameBlock;
     gl::Buffer corners;
     Layer rainLayer;
     Layer fogLayer;
@@ -79,7 +82,7 @@ struct WeatherSystem::Impl {
         }
         // Streamed each frame: the simulation moved every particle.
         layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(particles), GL_STREAM_DRAW);
-        layer.sprite.bind(0);
+        layer.sprite.bind(detail::units::kColour);
         layer.vao.bind();
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(particles.size()));
         glBindVertexArray(0);
@@ -92,7 +95,7 @@ WeatherSystem::WeatherSystem(GlContext& context, const WeatherDesc& desc,
     context.makeCurrent();
     m_impl = std::make_unique<Impl>(desc, cameraPosition, std::move(ground));
     Impl& s = *m_impl;
-    s.program = gl::Program::fromFiles("particle.vert", "particle.frag");
+    s.program.emplace();
     const float corners[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
     s.corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(corners));
     s.rainLayer = makeLayer(s.corners, desc.rainTexture.empty() ? detail::rainSprite(64)
@@ -120,16 +123,14 @@ void WeatherSystem::update(float dt, const glm::vec3& cameraPosition) {
 }
 
 void WeatherSystem::draw(const FrameInputs& frame) const {
-    const Impl& s = *m_impl;
+    Impl& s = *m_impl;
     if (!s.enabled) {
         return;
     }
-    const gl::Program& p = s.program;
-    p.use();
-    detail::setSurfaceUniforms(p, frame);
-    p.set("uViewport", glm::vec2(float(std::max(1, frame.view.viewport.width)),
-                                 float(std::max(1, frame.view.viewport.height))));
-    p.set("uSprite", 0);
+    const detail::ParticleProgram& p = *s.program;
+    p.program.use();
+    s.frameBlock.use(frame);
+    p.sprite.set(detail::units::kColour);
     GLboolean depthMask = GL_TRUE;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
     glEnable(GL_DEPTH_TEST);
@@ -139,24 +140,24 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     glDisable(GL_CULL_FACE);
 
     const FogDesc& fog = s.desc.fog;
-    p.set("uWorldSized", 1);
-    p.set("uWorldSize", fog.worldSize);
+    p.worldSized.set(true);
+    p.worldSize.set(fog.worldSize);
     // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
     // height.
-    p.set("uPixelsPerUnit",
-          frame.view.projection[1][1] * 0.5f * float(std::max(1, frame.view.viewport.height)));
-    p.set("uMaxSize", fog.size);
-    p.set("uAspect", 1.0f);
-    p.set("uColour", fog.colour);
+    p.pixelsPerUnit.set(frame.view.projection[1][1] * 0.5f *
+                        float(std::max(1, frame.view.viewport.height)));
+    p.maxSize.set(fog.size);
+    p.aspect.set(1.0f);
+    p.colour.set(fog.colour);
     s.drawLayer(s.fogLayer, s.fog.instances());
 
     const RainDesc& rain = s.desc.rain;
-    p.set("uWorldSized", 0);
-    p.set("uSizeScale", rain.pointSizeScale);
-    p.set("uMinSize", rain.minPointSize);
-    p.set("uMaxSize", rain.maxPointSize);
-    p.set("uAspect", s.desc.rainAspect);
-    p.set("uColour", glm::vec4(rain.colour, 0.8f));
+    p.worldSized.set(false);
+    p.sizeScale.set(rain.pointSizeScale);
+    p.minSize.set(rain.minPointSize);
+    p.maxSize.set(rain.maxPointSize);
+    p.aspect.set(s.desc.rainAspect);
+    p.colour.set(glm::vec4(rain.colour, 0.8f));
     s.drawLayer(s.rainLayer, s.rain.instances());
 
     glDisable(GL_BLEND);

@@ -1,0 +1,145 @@
+#pragma once
+
+// Typed handles to a program's uniforms, resolved once when a program class is built (see
+// Program::uniform): setting one is a single glUniform call, with no name lookup, no string and
+// no chance of a misspelt name silently writing to location -1.
+
+#include "gl/Gl.hpp"
+#include "gl/TextureUnit.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <span>
+
+namespace terrain::gl {
+
+// The GLSL type a C++ value type sets, for the check at link time.
+template <class T>
+struct UniformType;
+template <>
+struct UniformType<float> {
+    static constexpr GLenum kGl = GL_FLOAT;
+};
+template <>
+struct UniformType<int> {
+    static constexpr GLenum kGl = GL_INT;
+};
+template <>
+struct UniformType<bool> {
+    static constexpr GLenum kGl = GL_BOOL;
+};
+template <>
+struct UniformType<glm::vec2> {
+    static constexpr GLenum kGl = GL_FLOAT_VEC2;
+};
+template <>
+struct UniformType<glm::vec3> {
+    static constexpr GLenum kGl = GL_FLOAT_VEC3;
+};
+template <>
+struct UniformType<glm::vec4> {
+    static constexpr GLenum kGl = GL_FLOAT_VEC4;
+};
+template <>
+struct UniformType<glm::mat3> {
+    static constexpr GLenum kGl = GL_FLOAT_MAT3;
+};
+template <>
+struct UniformType<glm::mat4> {
+    static constexpr GLenum kGl = GL_FLOAT_MAT4;
+};
+
+// One uniform of type T of the program current when set() is called.
+template <class T>
+class Uniform {
+public:
+    Uniform() = default;
+    explicit Uniform(GLint location)
+        : m_location(location) {}
+    void set(const T& value) const;
+    GLint location() const { return m_location; }
+
+private:
+    GLint m_location = -1;
+};
+
+template <>
+inline void Uniform<float>::set(const float& value) const {
+    glUniform1f(m_location, value);
+}
+template <>
+inline void Uniform<int>::set(const int& value) const {
+    glUniform1i(m_location, value);
+}
+template <>
+inline void Uniform<bool>::set(const bool& value) const {
+    glUniform1i(m_location, value ? 1 : 0); // GLSL bools are set through the int call
+}
+template <>
+inline void Uniform<glm::vec2>::set(const glm::vec2& value) const {
+    glUniform2fv(m_location, 1, glm::value_ptr(value));
+}
+template <>
+inline void Uniform<glm::vec3>::set(const glm::vec3& value) const {
+    glUniform3fv(m_location, 1, glm::value_ptr(value));
+}
+template <>
+inline void Uniform<glm::vec4>::set(const glm::vec4& value) const {
+    glUniform4fv(m_location, 1, glm::value_ptr(value));
+}
+template <>
+inline void Uniform<glm::mat3>::set(const glm::mat3& value) const {
+    glUniformMatrix3fv(m_location, 1, GL_FALSE, glm::value_ptr(value));
+}
+template <>
+inline void Uniform<glm::mat4>::set(const glm::mat4& value) const {
+    glUniformMatrix4fv(m_location, 1, GL_FALSE, glm::value_ptr(value));
+}
+
+// A uniform array of float or vec2 (the Gerstner waves); set() writes the first values.size()
+// elements.
+template <class T>
+class UniformArray {
+public:
+    UniformArray() = default;
+    UniformArray(GLint location, int length)
+        : m_location(location)
+        , m_length(length) {}
+    void set(std::span<const T> values) const;
+    int length() const { return m_length; }
+
+private:
+    GLint m_location = -1;
+    int m_length = 0;
+};
+
+template <>
+inline void UniformArray<float>::set(std::span<const float> values) const {
+    glUniform1fv(m_location, GLsizei(values.size()), values.data());
+}
+template <>
+inline void UniformArray<glm::vec2>::set(std::span<const glm::vec2> values) const {
+    if (values.empty()) {
+        return;
+    }
+    glUniform2fv(m_location, GLsizei(values.size()), glm::value_ptr(values.front()));
+}
+
+// A sampler uniform: which texture unit it reads.
+class Sampler {
+public:
+    Sampler() = default;
+    explicit Sampler(GLint location)
+        : m_location(location) {}
+    void set(TextureUnit unit) const { glUniform1i(m_location, GLint(unit.index)); }
+
+private:
+    GLint m_location = -1;
+};
+
+} // namespace terrain::gl

@@ -1,0 +1,78 @@
+#include "render/FrameBlock.hpp"
+
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+namespace terrain::detail {
+
+// A mirror that compiles to the GLSL layout: std140 puts a vec3 on 16 bytes and lets a float
+// follow in its last four, which these members rely on.
+static_assert(offsetof(FrameBlockData, fogStart) == 92);
+static_assert(offsetof(FrameBlockData, viewport) == 168);
+static_assert(sizeof(FrameBlockData) == 176);
+
+FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
+    FrameBlockData b;
+    b.viewProjection = frame.view.viewProjection();
+    b.clipPlane = frame.view.clipEnabled ? frame.view.clipPlane : glm::vec4(0, 0, 0, 1);
+    b.eye = frame.view.eye;
+    b.toLight = frame.light.toLight();
+    b.lightPosition =
+        glm::vec4(frame.light.position.value(), frame.light.directional ? 0.0f : 1.0f);
+    b.lightColour = frame.light.colour * frame.light.intensity;
+    b.lit = frame.lighting ? 1 : 0;
+    b.fogEnabled = frame.fog.enabled ? 1 : 0;
+    b.fogColour = frame.fog.colour;
+    b.fogStart = frame.fog.start;
+    b.fogEnd = frame.fog.end;
+    b.fogHeightDensity = frame.fog.heightDensity;
+    b.fogHeightFalloff = frame.fog.heightFalloff;
+    b.viewport = glm::vec2(float(std::max(1, frame.view.viewport.width)),
+                           float(std::max(1, frame.view.viewport.height)));
+    return b;
+}
+
+void FrameBlock::attach(const gl::Program& program) {
+#define TERRAIN_MEMBER(glsl, field) gl::BlockMember{glsl, offsetof(FrameBlockData, field)}
+    static const std::array kMembers = {
+        TERRAIN_MEMBER("uViewProjection", viewProjection),
+        TERRAIN_MEMBER("uClipPlane", clipPlane),
+        TERRAIN_MEMBER("uEye", eye),
+        TERRAIN_MEMBER("uFogStart", fogStart),
+        TERRAIN_MEMBER("uToLight", toLight),
+        TERRAIN_MEMBER("uFogEnd", fogEnd),
+        TERRAIN_MEMBER("uLightPosition", lightPosition),
+        TERRAIN_MEMBER("uLightColour", lightColour),
+        TERRAIN_MEMBER("uFogHeightDensity", fogHeightDensity),
+        TERRAIN_MEMBER("uFogColour", fogColour),
+        TERRAIN_MEMBER("uFogHeightFalloff", fogHeightFalloff),
+        TERRAIN_MEMBER("uLit", lit),
+        TERRAIN_MEMBER("uFogEnabled", fogEnabled),
+        TERRAIN_MEMBER("uViewport", viewport),
+    };
+#undef TERRAIN_MEMBER
+    program.bindUniformBlock("FrameBlock", kBinding, sizeof(FrameBlockData), kMembers);
+}
+
+void FrameBlock::use(const FrameInputs& frame) {
+    const FrameBlockData data = FrameBlockData::from(frame);
+    if (!m_valid || !(data == m_uploaded)) {
+        const bool first = !m_buffer;
+        if (first) {
+            m_buffer = gl::Buffer::create();
+        }
+        m_buffer.upload(GL_UNIFORM_BUFFER,
+                        std::as_bytes(std::span<const FrameBlockData>(&data, 1)), GL_DYNAMIC_DRAW);
+        if (first) {
+            m_buffer.setLabel("frame block"); // once it exists: bound at least once
+        }
+        m_uploaded = data;
+        m_valid = true;
+    }
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBinding, m_buffer.id());
+}
+
+} // namespace terrain::detail

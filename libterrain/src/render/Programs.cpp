@@ -1,0 +1,170 @@
+#include "render/Programs.hpp"
+
+#include "render/FrameBlock.hpp"
+#include "render/TextureUnits.hpp"
+
+#include <terrain/Heightfield.hpp>
+#include <terrain/LodQuadtree.hpp>
+
+namespace terrain::detail {
+namespace {
+
+// The checks every program class ends with, once all its handles exist.
+void checkComplete(const gl::Program& program, bool hasFrameBlock) {
+    if (hasFrameBlock) {
+        FrameBlock::attach(program);
+    }
+    program.requireEveryUniformResolved();
+}
+
+} // namespace
+
+TerrainFieldUniforms::TerrainFieldUniforms(const gl::Program& p)
+    : m_heights(p["uHeights"])
+    , m_fieldMax(p["uFieldMax"])
+    , m_origin(p["uOrigin"])
+    , m_spacing(p["uSpacing"])
+    , m_lodEye(p["uLodEye"])
+    , m_lodHeights(p["uLodHeights"])
+    , m_lodSpacing(p["uLodSpacing"])
+    , m_lodLast(p["uLodLast"])
+    , m_lodVerticalWeight(p["uLodVerticalWeight"])
+    , m_hasHoles(p["uHasHoles"])
+    , m_cellHoles(p["uCellHoles"]) {}
+
+void TerrainFieldUniforms::set(const Heightfield& field, const LodQuadtree& tree,
+                               const glm::vec3& lodEye, bool hasHoles) const {
+    m_heights.set(units::kHeights);
+    m_fieldMax.set(glm::vec2(float(field.width() - 1), float(field.height() - 1)));
+    m_origin.set(field.origin());
+    m_spacing.set(field.spacing());
+    m_lodEye.set(lodEye);
+    m_lodHeights.set(units::kLodHeights);
+    m_lodSpacing.set(float(tree.lodSpacing()));
+    m_lodVerticalWeight.set(LodQuadtree::kLodVerticalWeight);
+    m_lodLast.set(glm::vec2(float(tree.lodGridX() - 2), float(tree.lodGridZ() - 2)));
+    m_hasHoles.set(hasHoles);
+    m_cellHoles.set(units::kCellHoles);
+}
+
+TerrainProgram::TerrainProgram()
+    : program(gl::Program::fromFiles("terrain.vert", "terrain.frag"))
+    , field(program)
+    , shadow(program)
+    , textured(program["uTextured"])
+    , colour(program["uColour"])
+    , detail(program["uDetail"])
+    , detailLevel(program["uDetailLevel"])
+    , coastHeight(program["uCoastHeight"])
+    , snowHeight(program["uSnowHeight"])
+    , ambient(program["uAmbient"])
+    , diffuse(program["uDiffuse"])
+    , specular(program["uSpecular"])
+    , shininess(program["uShininess"])
+    , debugLevels(program["uDebugLevels"]) {
+    checkComplete(program, true);
+}
+
+TerrainDepthProgram::TerrainDepthProgram()
+    : program(gl::Program::fromFiles("terrain_depth.vert", "terrain_depth.frag"))
+    , field(program)
+    , viewProjection(program["uDepthViewProjection"]) {
+    checkComplete(program, false);
+}
+
+WaterProgram::WaterProgram()
+    : program(gl::Program::fromFiles("water.vert", "water.frag"))
+    , shadow(program)
+    , waves(program)
+    , level(program["uLevel"])
+    , extent(program["uExtent"])
+    , textureRepeat(program["uTextureRepeat"])
+    , scroll(program["uScroll"])
+    , tint(program["uTint"])
+    , ambient(program["uAmbient"])
+    , diffuse(program["uDiffuse"])
+    , specular(program["uSpecular"])
+    , shininess(program["uShininess"])
+    , terrainReflection(program["uTerrainReflection"])
+    , skyReflection(program["uSkyReflection"])
+    , fresnel(program["uFresnel"])
+    , fresnelF0(program["uFresnelF0"])
+    , distortion(program["uDistortion"])
+    , texture(program["uTexture"])
+    , sky(program["uSky"])
+    , reflection(program["uReflection"])
+    , haveReflection(program["uHaveReflection"])
+    , depthEffects(program["uDepthEffects"])
+    , shallowTint(program["uShallowTint"])
+    , depthFalloff(program["uDepthFalloff"])
+    , clarity(program["uClarity"])
+    , terrainHeights(program["uTerrainHeights"])
+    , terrainFieldMax(program["uTerrainFieldMax"])
+    , terrainOrigin(program["uTerrainOrigin"])
+    , terrainSpacing(program["uTerrainSpacing"]) {
+    checkComplete(program, true);
+}
+
+ParticleProgram::ParticleProgram()
+    : program(gl::Program::fromFiles("particle.vert", "particle.frag"))
+    , sprite(program["uSprite"])
+    , colour(program["uColour"])
+    , sizeScale(program["uSizeScale"])
+    , minSize(program["uMinSize"])
+    , maxSize(program["uMaxSize"])
+    , aspect(program["uAspect"])
+    , worldSized(program["uWorldSized"])
+    , worldSize(program["uWorldSize"])
+    , pixelsPerUnit(program["uPixelsPerUnit"]) {
+    checkComplete(program, true);
+}
+
+SkyDrawProgram::SkyDrawProgram()
+    : program(gl::Program::fromFiles("skybox.vert", "skybox.frag"))
+    , viewRotation(program["uViewRotation"])
+    , projection(program["uProjection"])
+    , scaleRatio(program["uScaleRatio"])
+    , sky(program["uSky"])
+    , fogEnabled(program["uSkyFogEnabled"])
+    , fogColour(program["uSkyFogColour"])
+    , fogSkyBlend(program["uFogSkyBlend"]) {
+    checkComplete(program, false);
+}
+
+SkyProceduralBakeProgram::SkyProceduralBakeProgram()
+    : program(gl::Program::fromFiles("fullscreen.vert", "sky_procedural.frag"))
+    , face(program["uFace"])
+    , toSun(program["uToSun"])
+    , zenith(program["uZenith"])
+    , horizon(program["uHorizon"])
+    , ground(program["uGround"])
+    , sunColour(program["uSunColour"])
+    , sunCos(program["uSunCos"]) {
+    checkComplete(program, false);
+}
+
+SkyPanoramaBakeProgram::SkyPanoramaBakeProgram()
+    : program(gl::Program::fromFiles("fullscreen.vert", "sky_panorama.frag"))
+    , face(program["uFace"])
+    , panorama(program["uPanorama"]) {
+    checkComplete(program, false);
+}
+
+MeshProgram::MeshProgram()
+    : program(gl::Program::fromFiles("mesh.vert", "mesh.frag"))
+    , model(program["uModel"])
+    , viewProjection(program["uViewProjection"])
+    , texture(program["uTexture"])
+    , tint(program["uTint"])
+    , lit(program["uLit"])
+    , toLight(program["uToLight"])
+    , lightColour(program["uLightColour"])
+    , eye(program["uEye"])
+    , ambient(program["uAmbient"])
+    , diffuse(program["uDiffuse"])
+    , specular(program["uSpecular"])
+    , shininess(program["uShininess"]) {
+    checkComplete(program, false);
+}
+
+} // namespace terrain::detail

@@ -1,0 +1,171 @@
+#pragma once
+
+// The library's GLSL programs, one typed class each: every uniform a handle resolved once when
+// the program links, the whole list checked against the shaders then (a missing, misspelt or
+// mistyped uniform, or one no handle sets, is an Error naming the program), texture units by
+// name (render/TextureUnits.hpp), and the per-view data in the shared FrameBlock.
+
+#include "gl/Program.hpp"
+#include "render/GerstnerUniforms.hpp"
+#include "render/ShadowUniforms.hpp"
+
+namespace terrain {
+class Heightfield;
+class LodQuadtree;
+} // namespace terrain
+
+namespace terrain::detail {
+
+// terrain_patch.glsl and terrain_holes.glsl: what both terrain programs read of the field.
+class TerrainFieldUniforms {
+public:
+    TerrainFieldUniforms() = default;
+    explicit TerrainFieldUniforms(const gl::Program& program);
+    // The field's size and placement, the LOD grid's, and the samplers' units (the textures
+    // themselves are bound by the terrain). The program must be current.
+    void set(const Heightfield& field, const LodQuadtree& tree, const glm::vec3& lodEye,
+             bool hasHoles) const;
+
+private:
+    gl::Sampler m_heights;
+    gl::Uniform<glm::vec2> m_fieldMax;
+    gl::Uniform<glm::vec2> m_origin;
+    gl::Uniform<glm::vec2> m_spacing;
+    gl::Uniform<glm::vec3> m_lodEye;
+    gl::Sampler m_lodHeights;
+    gl::Uniform<float> m_lodSpacing;
+    gl::Uniform<glm::vec2> m_lodLast;
+    gl::Uniform<float> m_lodVerticalWeight;
+    gl::Uniform<bool> m_hasHoles;
+    gl::Sampler m_cellHoles;
+};
+
+// terrain.vert + terrain.frag: the lit terrain.
+struct TerrainProgram {
+    TerrainProgram();
+    gl::Program program;
+    TerrainFieldUniforms field;
+    ShadowUniforms shadow;
+    gl::Uniform<bool> textured;
+    gl::Sampler colour;
+    gl::Sampler detail;
+    gl::Uniform<float> detailLevel;
+    gl::Uniform<float> coastHeight;
+    gl::Uniform<float> snowHeight;
+    gl::Uniform<float> ambient;
+    gl::Uniform<float> diffuse;
+    gl::Uniform<float> specular;
+    gl::Uniform<float> shininess;
+    gl::Uniform<bool> debugLevels;
+};
+
+// terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.
+struct TerrainDepthProgram {
+    TerrainDepthProgram();
+    gl::Program program;
+    TerrainFieldUniforms field;
+    gl::Uniform<glm::mat4> viewProjection;
+};
+
+// water.vert + water.frag.
+struct WaterProgram {
+    WaterProgram();
+    gl::Program program;
+    ShadowUniforms shadow;
+    GerstnerUniforms waves;
+    gl::Uniform<float> level;
+    gl::Uniform<float> extent;
+    gl::Uniform<float> textureRepeat;
+    gl::Uniform<glm::vec2> scroll;
+    gl::Uniform<glm::vec3> tint;
+    gl::Uniform<float> ambient;
+    gl::Uniform<float> diffuse;
+    gl::Uniform<float> specular;
+    gl::Uniform<float> shininess;
+    gl::Uniform<float> terrainReflection;
+    gl::Uniform<float> skyReflection;
+    gl::Uniform<bool> fresnel;
+    gl::Uniform<float> fresnelF0;
+    gl::Uniform<float> distortion;
+    gl::Sampler texture;
+    gl::Sampler sky;
+    gl::Sampler reflection;
+    gl::Uniform<bool> haveReflection;
+    gl::Uniform<bool> depthEffects;
+    gl::Uniform<glm::vec3> shallowTint;
+    gl::Uniform<float> depthFalloff;
+    gl::Uniform<float> clarity;
+    gl::Sampler terrainHeights;
+    gl::Uniform<glm::vec2> terrainFieldMax;
+    gl::Uniform<glm::vec2> terrainOrigin;
+    gl::Uniform<glm::vec2> terrainSpacing;
+};
+
+// particle.vert + particle.frag: rain drops and fog puffs as billboards.
+struct ParticleProgram {
+    ParticleProgram();
+    gl::Program program;
+    gl::Sampler sprite;
+    gl::Uniform<glm::vec4> colour;
+    gl::Uniform<float> sizeScale;
+    gl::Uniform<float> minSize;
+    gl::Uniform<float> maxSize;
+    gl::Uniform<float> aspect;
+    gl::Uniform<bool> worldSized;
+    gl::Uniform<float> worldSize;
+    gl::Uniform<float> pixelsPerUnit;
+};
+
+// skybox.vert + skybox.frag: the sky cube around the eye.
+struct SkyDrawProgram {
+    SkyDrawProgram();
+    gl::Program program;
+    gl::Uniform<glm::mat4> viewRotation;
+    gl::Uniform<glm::mat4> projection;
+    gl::Uniform<glm::vec3> scaleRatio;
+    gl::Sampler sky;
+    gl::Uniform<bool> fogEnabled;
+    gl::Uniform<glm::vec3> fogColour;
+    gl::Uniform<float> fogSkyBlend;
+};
+
+// fullscreen.vert + sky_procedural.frag: bakes the gradient sky and sun into the cube's faces.
+struct SkyProceduralBakeProgram {
+    SkyProceduralBakeProgram();
+    gl::Program program;
+    gl::Uniform<int> face;
+    gl::Uniform<glm::vec3> toSun;
+    gl::Uniform<glm::vec3> zenith;
+    gl::Uniform<glm::vec3> horizon;
+    gl::Uniform<glm::vec3> ground;
+    gl::Uniform<glm::vec3> sunColour;
+    gl::Uniform<float> sunCos;
+};
+
+// fullscreen.vert + sky_panorama.frag: bakes an equirectangular panorama into the cube's faces.
+struct SkyPanoramaBakeProgram {
+    SkyPanoramaBakeProgram();
+    gl::Program program;
+    gl::Uniform<int> face;
+    gl::Sampler panorama;
+};
+
+// mesh.vert + mesh.frag: a textured, optionally Phong-lit mesh (the light marker, tests).
+struct MeshProgram {
+    MeshProgram();
+    gl::Program program;
+    gl::Uniform<glm::mat4> model;
+    gl::Uniform<glm::mat4> viewProjection;
+    gl::Sampler texture;
+    gl::Uniform<glm::vec4> tint;
+    gl::Uniform<bool> lit;
+    gl::Uniform<glm::vec3> toLight;
+    gl::Uniform<glm::vec3> lightColour;
+    gl::Uniform<glm::vec3> eye;
+    gl::Uniform<float> ambient;
+    gl::Uniform<float> diffuse;
+    gl::Uniform<float> specular;
+    gl::Uniform<float> shininess;
+};
+
+} // namespace terrain::detail
