@@ -14,7 +14,9 @@ void ViewerControls::onKey(terrain::Key key, terrain::KeyAction action) {
     }
     // Held - and + repeat at the key rate, one 0.1 step each.
     if (key == Key::Minus || key == Key::Plus) {
-        m_scene->water().stepWaveAmplitude(key == Key::Plus ? 1 : -1);
+        terrain::GerstnerWaves waves = m_scene->water().waves();
+        waves.stepAmplitude(key == Key::Plus ? 1 : -1);
+        m_scene->water().setWaves(waves);
         return;
     }
     if (action != terrain::KeyAction::Press) {

@@ -15,7 +15,7 @@
 int main() {
     // [camera]
     terrain::Camera camera({.position = {0.0f, 2.0f, 0.0f}, .yaw = 90.0f, .pitch = 0.0f});
-    camera.processKey(terrain::Key::W, terrain::KeyAction::Press); // or setMoveInput(1, 0)
+    camera.setMoveInput(1.0f, 0.0f); // held W: forward (a viewer maps its keys onto this)
     for (int frame = 0; frame < 60; ++frame) {
         camera.update(1.0f / 60.0f); // 1 s of acceleration 3: speed 3 units/s along +z
     }

@@ -63,11 +63,13 @@ int main() {
                        "the terrain drew triangles");
 
         // [scene-toggles]
-        scene.setLighting(false);            // the demo's L: unlit base colour
-        scene.setLightMarker(true);          // M: the light cube
-        scene.weather().setEnabled(true);    // N: rain, fog particles, distance fog
-        scene.water().stepWaveAmplitude(+2); // + twice: wave amplitude + 0.2
-        scene.setWireframe(true);            // the terrain as lines
+        scene.setLighting(false);         // the demo's L: unlit base colour
+        scene.setLightMarker(true);       // M: the light cube
+        scene.weather().setEnabled(true); // N: rain, fog particles, distance fog
+        terrain::GerstnerWaves waves = scene.water().waves();
+        waves.stepAmplitude(+2); // + twice: wave amplitude + 0.2
+        scene.water().setWaves(waves);
+        scene.setWireframe(true); // the terrain as lines
         scene.update(camera, 1.0f / 60.0f);
         scene.render(camera);
         const std::uint64_t shadowMaps = scene.shadow().renderCount(); // re-rendered on change

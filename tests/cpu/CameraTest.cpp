@@ -142,28 +142,6 @@ TEST(CameraTest, DiagonalInputIsAsFastAsStraight) {
     EXPECT_NEAR(glm::dot(dir, diagonal.right()), std::sqrt(0.5f), 1e-4f);
 }
 
-TEST(CameraTest, WasdKeysHoldInputUntilReleased) {
-    Camera keys;
-    Camera input;
-    keys.processKey(Key::W, KeyAction::Press);
-    keys.processKey(Key::A, KeyAction::Press);
-    keys.processKey(Key::A, KeyAction::Repeat);
-    keys.processKey(Key::N, KeyAction::Press); // not a movement key
-    input.setMoveInput(1.0f, -1.0f);
-    run(keys, 1.0f);
-    run(input, 1.0f);
-    EXPECT_EQ(keys.position(), input.position());
-    keys.processKey(Key::W, KeyAction::Release);
-    keys.processKey(Key::A, KeyAction::Release);
-    run(keys, 5.0f);
-    EXPECT_EQ(keys.speed(), 0.0f);
-    // W and S cancel out: no input, so no acceleration.
-    keys.processKey(Key::W, KeyAction::Press);
-    keys.processKey(Key::S, KeyAction::Press);
-    run(keys, 1.0f);
-    EXPECT_EQ(keys.speed(), 0.0f);
-}
-
 TEST(CameraTest, MouseLookUsesSensitivityAndClampsPitch) {
     Camera camera;
     camera.processMouseMove(100.0f, 50.0f); // right and down

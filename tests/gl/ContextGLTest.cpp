@@ -53,7 +53,8 @@ TEST_F(ContextGLTest, ADriverLackingARequiredEntryPointIsRefusedByName) {
     HidingContext unused(*context, "glScissor");
     EXPECT_NO_THROW(unused.create());
     context->makeCurrent();
-    EXPECT_GE(context->functions().majorVersion * 10 + context->functions().minorVersion, 33);
+    EXPECT_GE(gl::functionsOf(*context).majorVersion * 10 + gl::functionsOf(*context).minorVersion,
+              33);
     EXPECT_FALSE(context->rendererName().empty());
 }
 

@@ -42,7 +42,7 @@ TEST_F(ObjectGLTest, EachObjectIsDeletedExactlyOnce) {
 // Labels name objects in the driver's messages and in GL debuggers; a program is labelled with
 // its shader files by itself.
 TEST_F(ObjectGLTest, ObjectsCarryTheirLabels) {
-    if (!gl::isLoaded(context->functions(), "glGetObjectLabel")) {
+    if (!gl::isLoaded(gl::functionsOf(*context), "glGetObjectLabel")) {
         GTEST_SKIP() << "no KHR_debug on " << tag();
     }
     auto labelOf = [](GLenum type, GLuint id) {

@@ -20,11 +20,12 @@ const char* const kVertex = "#version 330 core\n"
                             "uniform mat4 uMatrix;\n"
                             "uniform bool uFlag;\n"
                             "void main() { gl_Position = uFlag ? uMatrix[0] : vec4(0.0); }\n";
-const char* const kFragment = "#version 330 core\n"
-                              "uniform vec3 uColour;\n"
-                              "uniform sampler2D uImage;\n"
-                              "out vec4 c;\n"
-                              "void main() { c = vec4(uColour, 1.0) * texture(uImage, vec2(0.5)); }\n";
+const char* const kFragment =
+    "#version 330 core\n"
+    "uniform vec3 uColour;\n"
+    "uniform sampler2D uImage;\n"
+    "out vec4 c;\n"
+    "void main() { c = vec4(uColour, 1.0) * texture(uImage, vec2(0.5)); }\n";
 
 gl::Program probe() {
     return gl::Program::create({{"probe.vert", kVertex}, {"probe.frag", kFragment}});
@@ -102,8 +103,8 @@ TEST_F(ProgramGLTest, AFrameBlockThatDiffersFromItsMirrorIsAnError) {
                          "  bool uLit; bool uFogEnabled; vec2 uViewport;\n"
                          "};\n"
                          "void main() { gl_Position = uViewProjection * uClipPlane; }\n";
-    const gl::Program program =
-        gl::Program::create({{"block.vert", vertex}, {"probe.frag", "#version 330 core\nout vec4 "
+    const gl::Program program = gl::Program::create({{"block.vert", vertex},
+                                                     {"probe.frag", "#version 330 core\nout vec4 "
                                                                     "c;\nvoid main() { c = "
                                                                     "vec4(1.0); }\n"}});
     const std::string message = errorOf([&] { detail::FrameBlock::attach(program); });

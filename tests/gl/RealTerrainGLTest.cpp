@@ -169,7 +169,8 @@ TEST_F(RealTerrainGLTest, HolesCastNothingIntoTheShadowMap) {
     // Read the depth map back.
     gl::Framebuffer fbo = gl::Framebuffer::create();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-    fbo.attach(GL_DEPTH_ATTACHMENT, pass.depthTexture());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                           pass.depthTextureName(), 0);
     glReadBuffer(GL_NONE);
     std::vector<float> depth(512 * 512);
     glReadPixels(0, 0, 512, 512, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());

@@ -2,7 +2,6 @@
 
 #include <terrain/CameraDesc.hpp>
 #include <terrain/GroundHeightQuery.hpp>
-#include <terrain/Key.hpp>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -32,9 +31,6 @@ public:
     // Held movement input, each axis in [-1, 1] (forward = W - S, right = D - A). Kept until the
     // next call; only its direction matters. Values outside [-1, 1] are clamped.
     void setMoveInput(float forward, float right);
-    // Keyboard convenience: W/A/S/D press and release update the held input; other keys and
-    // Repeat are ignored. Overrides the last setMoveInput.
-    void processKey(Key key, KeyAction action);
     // Mouse look from a cursor move in pixels, window convention (dx > 0: right, dy > 0: down).
     // Yaw += dx * sensitivity, pitch -= dy * sensitivity, pitch clamped to +-maxPitch.
     void processMouseMove(float dx, float dy);
@@ -94,8 +90,6 @@ private:
     float m_fov = 45.0f;
     float m_inputForward = 0.0f;
     float m_inputRight = 0.0f;
-    // Held W/A/S/D keys, as bits, for processKey.
-    unsigned m_keys = 0;
 };
 
 } // namespace terrain

@@ -25,9 +25,10 @@ struct GerstnerWaves {
     // k = 2 pi / 20, w = 1 (waveFreq, waveSpeed), Q = 1. amplitude: waveAmp, default 0.
     static GerstnerWaves referencePreset(float amplitude = 0.0f);
 
-    // The demo's - and + keys: adds steps * kWaveAmplitudeStep to every wave's amplitude and
-    // stops at 0, as the reference's keys do. This is that key's behaviour, not validation:
-    // a negative amplitude set directly is still an error in validate().
+    // Adds steps * kWaveAmplitudeStep to every wave's amplitude, stopping at 0: the reference's
+    // wave step (its - and + keys; a viewer maps its keys onto it and Water::setWaves). Stopping
+    // at 0 is this step's behaviour, not validation: a negative amplitude set directly is still
+    // an error in validate().
     void stepAmplitude(int steps);
 
     // Throws Error naming waves[i].field (or the wave count) when anything is invalid.

@@ -10,9 +10,13 @@
 
 namespace terrain {
 
+class GlContext;
 namespace gl {
 struct Functions;
-}
+// The context's GL function table (libterrain/src/gl/GlFunctions.hpp): for the library's own
+// GL layer and its tests; applications use GL through their own loader.
+const Functions& functionsOf(const GlContext& context);
+} // namespace gl
 
 // An OpenGL 3.3 core context on some back-end. libterrain loads every GL entry point through the
 // context's getProcAddress into a table of its own, which makeCurrent() binds to the calling
@@ -61,9 +65,9 @@ public:
     // With debug on and no KHR_debug: drains glGetError, counting and logging each error with
     // `where` (the pass) in its message. Otherwise nothing (the callback has counted already).
     void checkGlErrors(const char* where);
-    const gl::Functions& functions() const { return *m_functions; }
 
 protected:
+    friend const gl::Functions& gl::functionsOf(const GlContext& context);
     GlContext();
     // Called by back-ends once their context is current: loads the function table, checks for
     // GL >= 3.3 and installs debug output. Throws Error naming what is missing.

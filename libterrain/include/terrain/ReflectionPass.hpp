@@ -7,14 +7,11 @@
 #include <terrain/ReflectionDesc.hpp>
 #include <terrain/RenderView.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 
 namespace terrain {
-
-namespace gl {
-class Texture;
-}
 
 // Renders the scene from the camera mirrored in the water plane into its own colour + depth
 // target, with a clip plane so nothing below the water is reflected. Its size is its own setting
@@ -39,7 +36,8 @@ public:
     const ReflectionDesc& desc() const;
     // The target's colour, top row first (tests, debugging).
     Image readColour() const;
-    const gl::Texture& colourTexture() const;
+    // GL name of the mirrored view's colour (GL_TEXTURE_2D), for interop.
+    std::uint32_t colourTextureName() const;
 
 private:
     struct Impl;

@@ -14,10 +14,6 @@ namespace terrain {
 
 class Terrain;
 
-namespace gl {
-class Texture;
-}
-
 // Depth-only pass of the terrain from the sun into its own depth texture, with an orthographic
 // frustum fitted to the terrain's bounds. The casters are chosen by the map's texel size, not by
 // the camera (Terrain::selectForDepth), so the map is re-rendered only when the light or the
@@ -40,7 +36,8 @@ public:
     glm::mat4 lightViewProjection() const;
     std::uint64_t renderCount() const; // how often the map was rendered (for tests and stats)
     const ShadowDesc& desc() const;
-    const gl::Texture& depthTexture() const;
+    // GL name of the depth map (GL_TEXTURE_2D with depth comparison on), for interop.
+    std::uint32_t depthTextureName() const;
 
 private:
     struct Impl;

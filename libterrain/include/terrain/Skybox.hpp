@@ -7,13 +7,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <memory>
 
 namespace terrain {
-
-namespace gl {
-class Texture;
-}
 
 // The sky as a cube map, drawn last with its depth forced to the far plane (z = w, GL_LEQUAL)
 // and the view's translation removed, so it always sits behind everything.
@@ -33,8 +30,8 @@ public:
 
     bool isProcedural() const;
     const SkyboxDesc& desc() const;
-    // The cube map (for reflections in water).
-    const gl::Texture& cubeMap() const;
+    // GL name of the sky's cube map (GL_TEXTURE_CUBE_MAP; reflections in water, interop).
+    std::uint32_t cubeMapName() const;
 
 private:
     struct Impl;

@@ -6,13 +6,10 @@
 #include <terrain/LodSelection.hpp>
 #include <terrain/TerrainDesc.hpp>
 
+#include <cstdint>
 #include <memory>
 
 namespace terrain {
-
-namespace gl {
-class Texture;
-}
 
 // The heightfield terrain, drawn with chunked level of detail (CDLOD, see LodQuadtree.hpp): the
 // heights live in a float texture and every patch is one instance of a fixed grid whose vertices
@@ -50,9 +47,9 @@ public:
     TerrainDebugView debugView() const;
 
     const Heightfield& heightfield() const;
-    // The heights as an R32F texture (row 0 first), for effects that need the ground, such as
-    // water depth.
-    const gl::Texture& heightTexture() const;
+    // GL name of the heights' R32F texture (row 0 first, GL_TEXTURE_2D), for effects that need
+    // the ground, such as water depth, and for interop with an application's own GL code.
+    std::uint32_t heightTextureName() const;
     const TerrainDesc& desc() const;
     // The selection of the last draw (patches, culled nodes, triangle count).
     const LodSelection& lastSelection() const;

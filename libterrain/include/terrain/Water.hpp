@@ -21,8 +21,6 @@ public:
     // Draws into the bound framebuffer. Never throws.
     void draw(const FrameInputs& frame) const;
 
-    // The demo's - and + keys: changes every wave's amplitude by steps * 0.1, never below 0.
-    void stepWaveAmplitude(int steps);
     void setWaves(const GerstnerWaves& waves); // throws Error when waves.validate() does
     // Replaces every setting (level, extent, colours, waves, ...): a new grid size or texture is
     // rebuilt, the rest are uniforms. The context must be current; throws Error naming the field.

@@ -12,6 +12,7 @@
 #include <terrain/FogDesc.hpp>
 #include <terrain/FogSimulation.hpp>
 #include <terrain/FogState.hpp>
+#include <terrain/Forward.hpp>
 #include <terrain/FrameInputs.hpp>
 #include <terrain/FrameTimings.hpp>
 #include <terrain/Frustum.hpp>

@@ -13,8 +13,6 @@ namespace {
 
 constexpr glm::vec3 kWorldUp{0.0f, 1.0f, 0.0f};
 
-enum KeyBit : unsigned { kKeyW = 1u, kKeyA = 2u, kKeyS = 4u, kKeyD = 8u };
-
 float wrapDegrees(float degrees) {
     float wrapped = std::fmod(degrees, 360.0f);
     if (wrapped < 0.0f) {
@@ -45,35 +43,6 @@ void Camera::setMoveInput(float forward, float right) {
     // NaN from a broken input device would poison the position for good; treat it as no input.
     m_inputForward = std::isfinite(forward) ? std::clamp(forward, -1.0f, 1.0f) : 0.0f;
     m_inputRight = std::isfinite(right) ? std::clamp(right, -1.0f, 1.0f) : 0.0f;
-}
-
-void Camera::processKey(Key key, KeyAction action) {
-    unsigned bit = 0;
-    switch (key) {
-    case Key::W:
-        bit = kKeyW;
-        break;
-    case Key::A:
-        bit = kKeyA;
-        break;
-    case Key::S:
-        bit = kKeyS;
-        break;
-    case Key::D:
-        bit = kKeyD;
-        break;
-    default:
-        return;
-    }
-    if (action == KeyAction::Press) {
-        m_keys |= bit;
-    } else if (action == KeyAction::Release) {
-        m_keys &= ~bit;
-    } else {
-        return;
-    }
-    const auto held = [this](unsigned b) { return (m_keys & b) != 0u ? 1.0f : 0.0f; };
-    setMoveInput(held(kKeyW) - held(kKeyS), held(kKeyD) - held(kKeyA));
 }
 
 void Camera::processMouseMove(float dx, float dy) {

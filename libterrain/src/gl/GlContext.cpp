@@ -185,3 +185,11 @@ std::string GlContext::versionString() const {
 }
 
 } // namespace terrain
+
+namespace terrain::gl {
+
+const Functions& functionsOf(const GlContext& context) {
+    return *context.m_functions;
+}
+
+} // namespace terrain::gl

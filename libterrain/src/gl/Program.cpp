@@ -189,13 +189,11 @@ GLint Program::resolve(const char* name, GLenum type, int length) const {
         }
         const bool typeMatches = type == 0 ? isSampler(u.type) : u.type == type;
         if (!typeMatches) {
-            throw Error("program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" +
-                        [&] {
-                            char hex[16];
-                            std::snprintf(hex, sizeof hex, "%04X", u.type);
-                            return std::string(hex);
-                        }() +
-                        ", not the type its handle sets");
+            throw Error("program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" + [&] {
+                char hex[16];
+                std::snprintf(hex, sizeof hex, "%04X", u.type);
+                return std::string(hex);
+            }() + ", not the type its handle sets");
         }
         if (u.length < length) {
             throw Error("program '" + m_name + "': uniform array '" + name + "' has " +

@@ -137,6 +137,11 @@ Texture Texture::createCubeStorage(int size, GLenum internalFormat) {
     return texture;
 }
 
+void bindTexture(GLenum target, GLuint name, TextureUnit unit) {
+    glActiveTexture(GL_TEXTURE0 + unit.index);
+    glBindTexture(target, name);
+}
+
 void Texture::bind(TextureUnit unit) const {
     glActiveTexture(GL_TEXTURE0 + unit.index);
     glBindTexture(m_target, id());

@@ -57,6 +57,10 @@ private:
     int m_height = 0;
 };
 
+// Binds a texture known only by its GL name (another component's, through its public accessor)
+// to `unit`.
+void bindTexture(GLenum target, GLuint name, TextureUnit unit);
+
 // GL internal format, format and type for an image's channel count and pixel type.
 struct TextureFormat {
     GLenum internalFormat;

@@ -36,7 +36,10 @@ FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
 }
 
 void FrameBlock::attach(const gl::Program& program) {
-#define TERRAIN_MEMBER(glsl, field) gl::BlockMember{glsl, offsetof(FrameBlockData, field)}
+#define TERRAIN_MEMBER(glsl, field)                                                                \
+    gl::BlockMember {                                                                              \
+        glsl, offsetof(FrameBlockData, field)                                                      \
+    }
     static const std::array kMembers = {
         TERRAIN_MEMBER("uViewProjection", viewProjection),
         TERRAIN_MEMBER("uClipPlane", clipPlane),
@@ -64,8 +67,8 @@ void FrameBlock::use(const FrameInputs& frame) {
         if (first) {
             m_buffer = gl::Buffer::create();
         }
-        m_buffer.upload(GL_UNIFORM_BUFFER,
-                        std::as_bytes(std::span<const FrameBlockData>(&data, 1)), GL_DYNAMIC_DRAW);
+        m_buffer.upload(GL_UNIFORM_BUFFER, std::as_bytes(std::span<const FrameBlockData>(&data, 1)),
+                        GL_DYNAMIC_DRAW);
         if (first) {
             m_buffer.setLabel("frame block"); // once it exists: bound at least once
         }

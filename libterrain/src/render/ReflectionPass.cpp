@@ -134,8 +134,8 @@ Image ReflectionPass::readColour() const {
     return image.flippedVertically();
 }
 
-const gl::Texture& ReflectionPass::colourTexture() const {
-    return m_impl->colour;
+std::uint32_t ReflectionPass::colourTextureName() const {
+    return m_impl->colour.id();
 }
 
 } // namespace terrain

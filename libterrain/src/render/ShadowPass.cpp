@@ -149,8 +149,8 @@ const ShadowDesc& ShadowPass::desc() const {
     return m_impl->desc;
 }
 
-const gl::Texture& ShadowPass::depthTexture() const {
-    return m_impl->depth;
+std::uint32_t ShadowPass::depthTextureName() const {
+    return m_impl->depth.id();
 }
 
 } // namespace terrain

@@ -30,7 +30,7 @@ void ShadowUniforms::set(const ShadowPass* shadow) const {
     m_pcfRadius.set(d.pcfRadius);
     m_strength.set(d.strength);
     m_texel.set(glm::vec2(1.0f / float(d.resolution)));
-    shadow->depthTexture().bind(units::kShadowMap);
+    gl::bindTexture(GL_TEXTURE_2D, shadow->depthTextureName(), units::kShadowMap);
 }
 
 } // namespace terrain::detail

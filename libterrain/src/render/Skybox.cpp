@@ -250,8 +250,8 @@ const SkyboxDesc& Skybox::desc() const {
     return m_impl->desc;
 }
 
-const gl::Texture& Skybox::cubeMap() const {
-    return m_impl->cube;
+std::uint32_t Skybox::cubeMapName() const {
+    return m_impl->cube.id();
 }
 
 } // namespace terrain

@@ -353,8 +353,8 @@ TerrainDebugView Terrain::debugView() const {
 const Heightfield& Terrain::heightfield() const {
     return m_impl->field;
 }
-const gl::Texture& Terrain::heightTexture() const {
-    return m_impl->heights;
+std::uint32_t Terrain::heightTextureName() const {
+    return m_impl->heights.id();
 }
 const TerrainDesc& Terrain::desc() const {
     return m_impl->desc;

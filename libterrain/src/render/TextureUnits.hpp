@@ -7,14 +7,14 @@ namespace terrain::detail {
 // Every texture unit the passes use, each with one meaning across all programs, so a sampler and
 // the texture bound for it name the same unit and no pass overwrites another's binding.
 namespace units {
-inline constexpr gl::TextureUnit kColour{0};      // terrain colour, water, sprite, marker, panorama
-inline constexpr gl::TextureUnit kDetail{1};      // terrain detail
-inline constexpr gl::TextureUnit kSky{2};         // the sky cube map
-inline constexpr gl::TextureUnit kReflection{3};  // the planar reflection's colour
-inline constexpr gl::TextureUnit kHeights{4};     // the terrain's R32F heights
-inline constexpr gl::TextureUnit kLodHeights{5};  // the LOD quadtree's grid
-inline constexpr gl::TextureUnit kCellHoles{6};   // the terrain's R8UI hole cells
-inline constexpr gl::TextureUnit kShadowMap{7};   // the shadow pass's depth map
+inline constexpr gl::TextureUnit kColour{0};     // terrain colour, water, sprite, marker, panorama
+inline constexpr gl::TextureUnit kDetail{1};     // terrain detail
+inline constexpr gl::TextureUnit kSky{2};        // the sky cube map
+inline constexpr gl::TextureUnit kReflection{3}; // the planar reflection's colour
+inline constexpr gl::TextureUnit kHeights{4};    // the terrain's R32F heights
+inline constexpr gl::TextureUnit kLodHeights{5}; // the LOD quadtree's grid
+inline constexpr gl::TextureUnit kCellHoles{6};  // the terrain's R8UI hole cells
+inline constexpr gl::TextureUnit kShadowMap{7};  // the shadow pass's depth map
 } // namespace units
 
 } // namespace terrain::detail

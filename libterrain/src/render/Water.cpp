@@ -154,12 +154,13 @@ void Water::draw(const FrameInputs& frame) const {
     p.terrainHeights.set(detail::units::kHeights);
     s.texture.bind(detail::units::kColour);
     if (frame.sky != nullptr) {
-        frame.sky->cubeMap().bind(detail::units::kSky);
+        gl::bindTexture(GL_TEXTURE_CUBE_MAP, frame.sky->cubeMapName(), detail::units::kSky);
     }
     const bool haveReflection = frame.reflection != nullptr && frame.reflection->size().width > 0;
     p.haveReflection.set(haveReflection);
     if (haveReflection) {
-        frame.reflection->colourTexture().bind(detail::units::kReflection);
+        gl::bindTexture(GL_TEXTURE_2D, frame.reflection->colourTextureName(),
+                        detail::units::kReflection);
     }
     const bool depthEffects = d.depthEffects && frame.terrain != nullptr;
     p.depthEffects.set(depthEffects);
@@ -171,7 +172,7 @@ void Water::draw(const FrameInputs& frame) const {
         p.terrainFieldMax.set(glm::vec2(float(field.width() - 1), float(field.height() - 1)));
         p.terrainOrigin.set(field.origin());
         p.terrainSpacing.set(field.spacing());
-        frame.terrain->heightTexture().bind(detail::units::kHeights);
+        gl::bindTexture(GL_TEXTURE_2D, frame.terrain->heightTextureName(), detail::units::kHeights);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
@@ -180,10 +181,6 @@ void Water::draw(const FrameInputs& frame) const {
     glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     glDisable(GL_BLEND);
-}
-
-void Water::stepWaveAmplitude(int steps) {
-    m_impl->desc.waves.stepAmplitude(steps);
 }
 
 void Water::setWaves(const GerstnerWaves& waves) {
