@@ -168,6 +168,8 @@ def images():
         "pfm-grey-3x2-big-endian.pfm": pfm(3, 2, [0.0, 0.5, 1.0, 1.5, 2.0, 2.5], big_endian=True),
         "pfm-rgb-2x2.pfm": pfm(2, 2, [0.1 * i for i in range(12)], colour=True),
         "pfm-inf-2x2.pfm": pfm(2, 2, [0.0, float("inf"), 1.0, 2.0]),
+        # A hole filled from neighbours near FLT_MAX: the float mean overflowed (a finding).
+        "pfm-nan-hole-huge-3x3.pfm": pfm(3, 3, [3.0e38] * 4 + [float("nan")] + [3.0e38] * 4),
         "pgm-u8-4x4.pgm": pgm(4, 4, 255, g8),
         "pgm-u16-4x4.pgm": pgm(4, 4, 65535, g16),
         "exr-f32-4x4.exr": exr(4, 4, heights),
