@@ -35,11 +35,17 @@ long long parseWhole(const std::string& flag, const std::string& text, long long
     return value;
 }
 
-const std::string& flagValue(const std::vector<std::string>& args, std::size_t& i) {
-    if (i + 1 >= args.size()) {
-        throw Error(args[i] + " needs a value (see --help)");
+std::vector<double> parseNumbers(const std::string& flag, const std::string& text,
+                                 std::size_t count, const std::string& shape) {
+    const std::vector<std::string> parts = split(text, ',');
+    if (parts.size() != count) {
+        throw Error(flag + ": '" + text + "' is not " + shape);
     }
-    return args[++i];
+    std::vector<double> numbers;
+    for (const std::string& part : parts) {
+        numbers.push_back(parseNumber(flag, part));
+    }
+    return numbers;
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {

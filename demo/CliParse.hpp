@@ -1,11 +1,12 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace demo {
 
-// Command-line value parsing shared by terrain-demo and terrain-export. Each throws
+// The tools' option values, for the converters their CLI11 options run (CliApp.hpp). Each throws
 // terrain::Error naming the flag and the text.
 
 // A finite number, the whole text (no trailing characters).
@@ -13,8 +14,10 @@ double parseNumber(const std::string& flag, const std::string& text);
 // A whole number in [low, high], the whole text.
 long long parseWhole(const std::string& flag, const std::string& text, long long low,
                      long long high);
-// The argument after the flag args[i], moving i onto it; "FLAG needs a value" when there is none.
-const std::string& flagValue(const std::vector<std::string>& args, std::size_t& i);
+// A comma-separated list of `count` numbers; "FLAG: 'TEXT' is not SHAPE" when the count differs,
+// e.g. parseNumbers("--camera", text, 5, "X,Y,Z,YAW,PITCH").
+std::vector<double> parseNumbers(const std::string& flag, const std::string& text,
+                                 std::size_t count, const std::string& shape);
 // The text split at every separator (a trailing separator yields an empty last part).
 std::vector<std::string> split(const std::string& text, char separator);
 

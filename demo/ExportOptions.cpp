@@ -1,18 +1,24 @@
 #include "ExportOptions.hpp"
 
+#include "CliApp.hpp"
 #include "CliParse.hpp"
 
 #include <terrain/Error.hpp>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <sstream>
 
 namespace demo {
 namespace {
 
 using terrain::Error;
+
+const char* const kDescription =
+    "terrain-export: write libterrain's terrain (and water) as a glTF 2.0 asset.\n"
+    "Input: the procedural island of the default scene, --config or --heightmap.\n";
+
+const char* const kFooter =
+    R"(Prints one line: vertices, triangles, bytes, seconds (and a progress bar on a terminal).
+Exit status: 0 on success, 2 on bad arguments or input (no output file is touched then).)";
 
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(),
@@ -20,87 +26,110 @@ std::string lower(std::string s) {
     return s;
 }
 
+// What the options say before the checks that look at several of them.
+struct Parsed {
+    ExportOptions options;
+    int detailFlags = 0; // how many of --lod, --max-error, --max-triangles were given
+    bool noTextures = false;
+};
+
+// Every option, in the order --help lists them. Each value goes through its converter, which
+// throws terrain::Error naming the option and the text.
+void declareOptions(CLI::App& app, Parsed& p) {
+    ExportOptions& o = p.options;
+    useToolConventions(app, o.help);
+    app.footer(kFooter);
+    addSceneOptions(app, o.scene);
+    CLI::Option* heightmap = app.get_option("--heightmap");
+    heightmap->description(heightmap->get_description() +
+                           "\n(not with --config: give --set terrain.heightmap=FILE there)");
+    app.add_option("--out", o.out,
+                   "FILE.glb: one binary file with everything embedded;\n"
+                   "FILE.gltf: JSON plus FILE.bin and PNG images beside it")
+        ->type_name("FILE.glb|FILE.gltf")
+        ->required();
+    app.add_flag("--water", o.water, "also export the water surface (node \"water\")");
+    app.add_option_function<std::string>(
+           "--time", [&o](const std::string& text) { o.time = parseNumber("--time", text); },
+           "seconds at which the waves and the water texture are evaluated (0)")
+        ->type_name("T");
+    app.add_option_function<std::string>(
+           "--region",
+           [&o](const std::string& text) {
+               const auto v = parseNumbers("--region", text, 4, "X0,Z0,X1,Z1");
+               const std::array<float, 4> r{float(v[0]), float(v[1]), float(v[2]), float(v[3])};
+               if (!(r[0] < r[2]) || !(r[1] < r[3])) {
+                   throw Error("--region: '" + text + "' needs X0 < X1 and Z0 < Z1");
+               }
+               o.region = r;
+           },
+           "only this world rectangle of the terrain (snapped to samples)")
+        ->type_name("X0,Z0,X1,Z1");
+    app.add_option_function<std::string>(
+           "--lod",
+           [&p](const std::string& text) {
+               p.options.lod = int(parseWhole("--lod", text, 0, 16));
+               ++p.detailFlags;
+           },
+           "keep every 2^N-th sample row and column (0 = full resolution);\n"
+           "--lod, --max-error and --max-triangles exclude each other")
+        ->type_name("N");
+    app.add_option_function<std::string>(
+           "--max-error",
+           [&p](const std::string& text) {
+               const double e = parseNumber("--max-error", text);
+               if (!(e > 0.0)) {
+                   throw Error("--max-error: must be > 0 world units, got " + text);
+               }
+               p.options.maxError = float(e);
+               ++p.detailFlags;
+           },
+           "simplify until the geometric error E, world units (meshoptimizer)")
+        ->type_name("E");
+    app.add_option_function<std::string>(
+           "--max-triangles",
+           [&p](const std::string& text) {
+               p.options.maxTriangles =
+                   std::size_t(parseWhole("--max-triangles", text, 1, 1LL << 40));
+               ++p.detailFlags;
+           },
+           "simplify to about N terrain triangles")
+        ->type_name("N");
+    app.add_flag("--quantize", o.quantize,
+                 "KHR_mesh_quantization: int16 positions, int8 normals, uint16 uvs");
+    app.add_flag("--compress", o.compress,
+                 "--quantize plus EXT_meshopt_compression (smallest; needs a viewer\n"
+                 "that decodes it, e.g. three.js with MeshoptDecoder)");
+    app.add_flag("--no-textures", p.noTextures, "no images; materials get a flat average colour");
+    app.add_flag("--sync", o.sync,
+                 "fsync the files before renaming them into place, so that even a\n"
+                 "power loss right after leaves the old or the new file (slower: the\n"
+                 "disk's write speed; without it only a crash can, docs/export.md)");
+}
+
 } // namespace
 
 ExportOptions parseExportOptions(const std::vector<std::string>& args) {
-    ExportOptions o;
-    int detailFlags = 0;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& flag = args[i];
-        auto value = [&]() -> const std::string& { return flagValue(args, i); };
-        if (flag == "--help" || flag == "-h") {
-            o.help = true;
-        } else if (flag == "--config") {
-            o.config = value();
-        } else if (flag == "--heightmap") {
-            o.heightmap = value();
-        } else if (flag == "--out") {
-            o.out = value();
-        } else if (flag == "--water") {
-            o.water = true;
-        } else if (flag == "--time") {
-            o.time = parseNumber(flag, value());
-        } else if (flag == "--lod") {
-            o.lod = int(parseWhole(flag, value(), 0, 16));
-            ++detailFlags;
-        } else if (flag == "--max-error") {
-            const double e = parseNumber(flag, value());
-            if (!(e > 0.0)) {
-                throw Error("--max-error: must be > 0 world units, got " + args[i]);
-            }
-            o.maxError = float(e);
-            ++detailFlags;
-        } else if (flag == "--max-triangles") {
-            o.maxTriangles = std::size_t(parseWhole(flag, value(), 1, 1LL << 40));
-            ++detailFlags;
-        } else if (flag == "--quantize") {
-            o.quantize = true;
-        } else if (flag == "--compress") {
-            // Compressing float attributes saves little; the codecs are meant for quantized
-            // data, so --compress always writes both extensions.
-            o.compress = true;
-            o.quantize = true;
-        } else if (flag == "--no-textures") {
-            o.textures = false;
-        } else if (flag == "--sync") {
-            o.sync = true;
-        } else if (flag == "--region") {
-            const std::string& text = value();
-            const auto parts = split(text, ',');
-            if (parts.size() != 4) {
-                throw Error("--region: '" + text + "' is not X0,Z0,X1,Z1");
-            }
-            std::array<float, 4> r{};
-            for (std::size_t k = 0; k < 4; ++k) {
-                r[k] = float(parseNumber("--region", parts[k]));
-            }
-            if (!(r[0] < r[2]) || !(r[1] < r[3])) {
-                throw Error("--region: '" + text + "' needs X0 < X1 and Z0 < Z1");
-            }
-            o.region = r;
-        } else if (flag == "--set") {
-            const std::string& text = value();
-            const auto eq = text.find('=');
-            if (eq == std::string::npos || eq == 0) {
-                throw Error("--set: '" + text + "' is not key.path=value");
-            }
-            o.sets.emplace_back(text.substr(0, eq), text.substr(eq + 1));
-        } else {
-            throw Error("unknown option '" + flag + "' (see --help)");
-        }
+    Parsed p;
+    {
+        CLI::App app(kDescription, "terrain-export");
+        declareOptions(app, p);
+        parseArguments(app, args);
     }
+    ExportOptions& o = p.options;
     if (o.help) {
         return o;
     }
-    if (!o.config.empty() && !o.heightmap.empty()) {
+    // Compressing float attributes saves little; the codecs are meant for quantized data, so
+    // --compress always writes both extensions.
+    o.quantize = o.quantize || o.compress;
+    o.textures = !p.noTextures;
+    if (!o.scene.config.empty() && !o.scene.heightmap.empty()) {
         throw Error("--config and --heightmap exclude each other (use --config with "
                     "--set terrain.heightmap=FILE)");
     }
-    if (detailFlags > 1) {
+    if (p.detailFlags > 1) {
         throw Error("--lod, --max-error and --max-triangles exclude each other; give one");
-    }
-    if (o.out.empty()) {
-        throw Error("--out FILE.glb|FILE.gltf is required (see --help)");
     }
     const std::string ext = lower(o.out.extension().string());
     if (ext != ".glb" && ext != ".gltf") {
@@ -110,36 +139,10 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
 }
 
 std::string exportUsage() {
-    return R"(terrain-export: write libterrain's terrain (and water) as a glTF 2.0 asset.
-
-Usage: terrain-export [--config FILE | --heightmap FILE] --out FILE.glb|FILE.gltf [options]
-
-Input (default: the procedural island of the default scene):
-  --config FILE           scene JSON (docs/configuration.md)
-  --heightmap FILE        a DEM (GeoTIFF, .hgt, .asc, VRT, ...: metres, with its CRS) or a
-                          height image (8/16-bit, float); the rest of the scene is the default
-  --set key.path=value    override one configuration key (repeatable), e.g. --set water.grid=200
-Output:
-  --out FILE.glb          one binary file with everything embedded
-  --out FILE.gltf         JSON plus FILE.bin and PNG images beside it
-  --water                 also export the water surface (node "water")
-  --time T                seconds at which the waves and the water texture are evaluated (0)
-  --region X0,Z0,X1,Z1    only this world rectangle of the terrain (snapped to samples)
-  --lod N                 keep every 2^N-th sample row and column (0 = full resolution)
-  --max-error E           simplify until the geometric error E, world units (meshoptimizer)
-  --max-triangles N       simplify to about N terrain triangles
-  --quantize              KHR_mesh_quantization: int16 positions, int8 normals, uint16 uvs
-  --compress              --quantize plus EXT_meshopt_compression (smallest; needs a viewer
-                          that decodes it, e.g. three.js with MeshoptDecoder)
-  --no-textures           no images; materials get a flat average colour
-  --sync                  fsync the files before renaming them into place, so that even a
-                          power loss right after leaves the old or the new file (slower: the
-                          disk's write speed; without it only a crash can, docs/export.md)
-  --help                  this text
-
-Prints one line: vertices, triangles, bytes, seconds (and a progress bar on a terminal).
-Exit status: 0 on success, 2 on bad arguments or input (no output file is touched then).
-)";
+    Parsed unused;
+    CLI::App app(kDescription, "terrain-export");
+    declareOptions(app, unused);
+    return app.help();
 }
 
 } // namespace demo

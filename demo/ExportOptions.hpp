@@ -1,11 +1,12 @@
 #pragma once
 
+#include "SceneArguments.hpp"
+
 #include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace demo {
@@ -13,31 +14,28 @@ namespace demo {
 // Everything terrain-export's command line can say.
 struct ExportOptions {
     bool help = false;
-    std::filesystem::path config;    // --config FILE: a SceneDesc JSON (default: the defaults)
-    std::filesystem::path heightmap; // --heightmap FILE: overrides terrain.heightmap
-    std::filesystem::path out;       // --out FILE.glb|FILE.gltf (required)
-    bool water = false;              // --water
-    double time = 0.0;               // --time T, seconds
-    int lod = 0;                     // --lod N
-    float maxError = 0.0f;           // --max-error E, world units (0: off)
-    std::size_t maxTriangles = 0;    // --max-triangles N (0: off)
-    bool quantize = false;           // --quantize (also set by --compress)
-    bool compress = false;           // --compress: EXT_meshopt_compression of quantized data
-    bool textures = true;            // --no-textures turns off
-    bool sync = false;               // --sync: fsync the files before the renames
+    SceneArguments scene;         // --config, --heightmap (not both), --set
+    std::filesystem::path out;    // --out FILE.glb|FILE.gltf (required)
+    bool water = false;           // --water
+    double time = 0.0;            // --time T, seconds
+    int lod = 0;                  // --lod N
+    float maxError = 0.0f;        // --max-error E, world units (0: off)
+    std::size_t maxTriangles = 0; // --max-triangles N (0: off)
+    bool quantize = false;        // --quantize (also set by --compress)
+    bool compress = false;        // --compress: EXT_meshopt_compression of quantized data
+    bool textures = true;         // --no-textures turns off
+    bool sync = false;            // --sync: fsync the files before the renames
     // --region X0,Z0,X1,Z1: world rectangle (x0 < x1, z0 < z1), snapped to samples.
     std::optional<std::array<float, 4>> region;
-    // --set key.path=value, in the order given.
-    std::vector<std::pair<std::string, std::string>> sets;
 };
 
 // Parses argv (without the program name). Throws terrain::Error with a one-line message naming
 // the flag on bad input: unknown flags, missing values, malformed numbers, conflicting flags
 // (--config with --heightmap, more than one of --lod/--max-error/--max-triangles), a missing
-// --out or one that does not end in .glb or .gltf.
+// --out or one that does not end in .glb or .gltf. Never exits.
 ExportOptions parseExportOptions(const std::vector<std::string>& args);
 
-// The --help text.
+// The --help text, generated from the option declarations.
 std::string exportUsage();
 
 } // namespace demo

@@ -1,4 +1,5 @@
 #include "CameraPath.hpp"
+#include "FrameStats.hpp"
 #include "Runs.hpp"
 #include "ViewerControls.hpp"
 
@@ -18,7 +19,8 @@
 namespace demo {
 
 int runWindow(const DemoOptions& options) {
-    terrain::SceneDesc desc = sceneDescFor(options); // bad config: fail before opening a window
+    // A bad config fails before a window opens.
+    terrain::SceneDesc desc = sceneDescFor(options.scene);
     terrain::ContextDesc contextDesc;
     contextDesc.width = options.width;
     contextDesc.height = options.height;
@@ -55,7 +57,7 @@ int runWindow(const DemoOptions& options) {
     actions.reload = [&] {
         // A broken edit of the config keeps the running scene and says why.
         try {
-            terrain::SceneDesc next = sceneDescFor(options);
+            terrain::SceneDesc next = sceneDescFor(options.scene);
             auto replacement = std::make_unique<terrain::Scene>(window, next);
             replacement->setTime(scene->time());
             scene = std::move(replacement);
@@ -81,9 +83,13 @@ int runWindow(const DemoOptions& options) {
         controls->onKey(key, action);
     };
 
-    auto last = std::chrono::steady_clock::now();
-    while (!window.shouldClose()) {
-        const auto now = std::chrono::steady_clock::now();
+    // --frames N closes the window after N frames, so that --stats times the window path. Frame
+    // times are kept only for --stats: an interactive session may run for hours.
+    FrameStats stats;
+    int frames = 0;
+    auto last = FrameStats::Clock::now();
+    while (!window.shouldClose() && !(options.frames && frames >= *options.frames)) {
+        const auto now = FrameStats::Clock::now();
         const float dt = std::chrono::duration<float>(now - last).count();
         last = now;
         controls->applyHeldKeys([&](terrain::Key key) { return window.isKeyDown(key); });
@@ -99,11 +105,18 @@ int runWindow(const DemoOptions& options) {
             const glm::vec3 p = camera.position();
             recorded.add({scene->time(), p.x, p.y, p.z, camera.yaw(), camera.pitch()});
         }
+        ++frames;
+        if (options.stats) {
+            stats.frameDone(now);
+        }
     }
     if (!options.record.empty()) {
         recorded.save(options.record);
         std::fprintf(stderr, "terrain-demo: recorded %zu camera keys to %s\n",
                      recorded.keys().size(), options.record.string().c_str());
+    }
+    if (options.stats) {
+        std::printf("%s\n", stats.json(window, *scene).c_str());
     }
     return 0;
 }

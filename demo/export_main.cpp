@@ -101,15 +101,7 @@ int main(int argc, char** argv) {
     ProgressBar bar;
     try {
         terrain::GltfExportDesc desc;
-        if (!options.config.empty()) {
-            desc.scene = terrain::SceneDesc::load(options.config);
-        }
-        if (!options.heightmap.empty()) {
-            desc.scene.terrain.heightmap = options.heightmap;
-        }
-        for (const auto& [key, value] : options.sets) {
-            desc.scene.set(key, value);
-        }
+        desc.scene = demo::sceneDescFor(options.scene);
         desc.scene.validate();
         const terrain::TerrainDesc& t = desc.scene.terrain;
         const terrain::Heightfield field =

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     if (options.printConfig) {
         try {
             // What a run would use: the desc fitted to its terrain (loaded, no GL).
-            const terrain::SceneDesc desc = demo::sceneDescFor(options);
+            const terrain::SceneDesc desc = demo::sceneDescFor(options.scene);
             const terrain::Heightfield field = terrain::Terrain::loadHeightfield(desc.terrain);
             std::fputs(desc.fittedTo(field).toJson().c_str(), stdout);
             return 0;

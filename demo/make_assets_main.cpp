@@ -2,6 +2,8 @@
 // repository): the procedural island as a 16-bit PNG heightmap, and the water ripple and detail
 // noise textures. The library needs none of them at run time (it generates the same data); they
 // are for users who want files to edit, and for the file-loading path of the demo and exporter.
+#include "CliApp.hpp"
+
 #include <terrain/Error.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/IslandGenerator.hpp>
@@ -12,14 +14,24 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
-    if (argc != 2 || std::string(argv[1]) == "--help") {
-        std::fprintf(stderr, "usage: terrain-make-assets FOLDER\n");
-        return argc == 2 ? 0 : 2;
-    }
-    const std::filesystem::path folder = argv[1];
+    std::filesystem::path folder;
+    bool help = false;
+    CLI::App app(
+        "terrain-make-assets: write the island heightmap and the water and detail textures.\n",
+        "terrain-make-assets");
+    demo::useToolConventions(app, help);
+    app.add_option("FOLDER", folder, "an existing folder (assets/ in the repository)")
+        ->type_name("")
+        ->required();
     try {
+        demo::parseArguments(app, std::vector<std::string>(argv + 1, argv + argc));
+        if (help) {
+            std::fputs(app.help().c_str(), stdout);
+            return 0;
+        }
         std::error_code ec;
         if (!std::filesystem::is_directory(folder, ec)) {
             throw terrain::Error("folder '" + folder.string() + "' does not exist");

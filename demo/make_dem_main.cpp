@@ -1,6 +1,7 @@
 // terrain-make-dem: writes a procedural DEM as a georeferenced GeoTIFF, so users and tests have
 // real-shaped elevation data in metres (a CRS, a geotransform, nodata) without third-party files.
 // The island generator makes the shape; its water line becomes sea level 0.
+#include "CliApp.hpp"
 #include "CliParse.hpp"
 
 #include <terrain/Error.hpp>
@@ -23,75 +24,100 @@ namespace {
 
 struct Options {
     std::filesystem::path out;
-    int size = 1025;            // samples per side
-    double pixel = 30.0;        // metres
-    double relief = 1200.0;     // metres of the highest peak above sea level
-    int epsg = 32632;           // a projected CRS in metres
-    double easting = 500000.0;  // of the north-west corner
+    int size = 1025;           // samples per side
+    double pixel = 30.0;       // metres
+    double relief = 1200.0;    // metres of the highest peak above sea level
+    int epsg = 32632;          // a projected CRS in metres
+    double easting = 500000.0; // of the north-west corner
     double northing = 5000000.0;
     std::optional<double> nodataBelow; // heights below this become nodata (the sea, say)
     std::uint32_t seed = 1;
     bool help = false;
 };
 
-const char* kUsage =
-    "usage: terrain-make-dem OUT.tif [--size N] [--pixel METRES] [--relief METRES]\n"
-    "                        [--epsg CODE] [--corner EASTING,NORTHING] [--nodata-below METRES]\n"
-    "                        [--seed S]\n"
-    "Writes a procedural DEM (the island generator's shape, sea level 0) as a tiled, deflated\n"
-    "Float32 GeoTIFF with overviews.\n"
-    "  --size N              samples per side (default 1025)\n"
-    "  --pixel METRES        pixel size (default 30)\n"
-    "  --relief METRES       height of the highest peak above sea level (default 1200)\n"
-    "  --epsg CODE           projected CRS of the grid (default 32632, UTM zone 32N)\n"
-    "  --corner E,N          easting and northing of the north-west corner\n"
-    "                        (default 500000,5000000)\n"
-    "  --nodata-below M      samples below M metres become nodata (-9999)\n"
-    "  --seed S              noise seed (default 1)\n";
+const char* const kDescription =
+    "terrain-make-dem: write a procedural DEM (the island generator's shape, sea level 0) as a\n"
+    "tiled, deflated Float32 GeoTIFF with overviews.\n";
 
+// Every option, in the order --help lists them; the checks throw terrain::Error naming the option.
+void declareOptions(CLI::App& app, Options& o) {
+    demo::useToolConventions(app, o.help);
+    app.add_option("OUT.tif", o.out, "the GeoTIFF to write")->type_name("")->required();
+    app.add_option_function<std::string>(
+           "--size",
+           [&o](const std::string& text) {
+               o.size = int(demo::parseWhole("--size", text, 2, 32769));
+           },
+           "samples per side (default 1025)")
+        ->type_name("N");
+    app.add_option_function<std::string>(
+           "--pixel",
+           [&o](const std::string& text) {
+               o.pixel = demo::parseNumber("--pixel", text);
+               if (!(o.pixel > 0.0)) {
+                   throw terrain::Error("--pixel: must be a positive number of metres, got " +
+                                        text);
+               }
+           },
+           "pixel size (default 30)")
+        ->type_name("METRES");
+    app.add_option_function<std::string>(
+           "--relief",
+           [&o](const std::string& text) {
+               o.relief = demo::parseNumber("--relief", text);
+               if (!(o.relief > 0.0)) {
+                   throw terrain::Error("--relief: must be a positive number of metres, got " +
+                                        text);
+               }
+           },
+           "height of the highest peak above sea level (default 1200)")
+        ->type_name("METRES");
+    app.add_option_function<std::string>(
+           "--epsg",
+           [&o](const std::string& text) {
+               o.epsg = int(demo::parseWhole("--epsg", text, 1, 999999));
+           },
+           "projected CRS of the grid (default 32632, UTM zone 32N)")
+        ->type_name("CODE");
+    app.add_option_function<std::string>(
+           "--corner",
+           [&o](const std::string& text) {
+               const auto v = demo::parseNumbers("--corner", text, 2, "EASTING,NORTHING");
+               o.easting = v[0];
+               o.northing = v[1];
+           },
+           "easting and northing of the north-west corner\n(default 500000,5000000)")
+        ->type_name("E,N");
+    app.add_option_function<std::string>(
+           "--nodata-below",
+           [&o](const std::string& text) {
+               o.nodataBelow = demo::parseNumber("--nodata-below", text);
+           },
+           "samples below M metres become nodata (-9999)")
+        ->type_name("M");
+    app.add_option_function<std::string>(
+           "--seed",
+           [&o](const std::string& text) {
+               o.seed = std::uint32_t(demo::parseWhole("--seed", text, 0, 0xffffffffLL));
+           },
+           "noise seed (default 1)")
+        ->type_name("S");
+}
+
+// Throws terrain::Error on a bad argument or a missing output file (not with --help).
 Options parse(const std::vector<std::string>& args) {
     Options o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--help" || a == "-h") {
-            o.help = true;
-        } else if (a == "--size") {
-            o.size = int(demo::parseWhole(a, demo::flagValue(args, i), 2, 32769));
-        } else if (a == "--pixel") {
-            o.pixel = demo::parseNumber(a, demo::flagValue(args, i));
-            if (!(o.pixel > 0.0)) {
-                throw terrain::Error("--pixel: must be a positive number of metres");
-            }
-        } else if (a == "--relief") {
-            o.relief = demo::parseNumber(a, demo::flagValue(args, i));
-            if (!(o.relief > 0.0)) {
-                throw terrain::Error("--relief: must be a positive number of metres");
-            }
-        } else if (a == "--epsg") {
-            o.epsg = int(demo::parseWhole(a, demo::flagValue(args, i), 1, 999999));
-        } else if (a == "--corner") {
-            const std::vector<std::string> parts = demo::split(demo::flagValue(args, i), ',');
-            if (parts.size() != 2) {
-                throw terrain::Error("--corner: give EASTING,NORTHING");
-            }
-            o.easting = demo::parseNumber(a, parts[0]);
-            o.northing = demo::parseNumber(a, parts[1]);
-        } else if (a == "--nodata-below") {
-            o.nodataBelow = demo::parseNumber(a, demo::flagValue(args, i));
-        } else if (a == "--seed") {
-            o.seed = std::uint32_t(demo::parseWhole(a, demo::flagValue(args, i), 0, 0xffffffffLL));
-        } else if (!a.empty() && a[0] == '-') {
-            throw terrain::Error(a + ": unknown option (see --help)");
-        } else if (o.out.empty()) {
-            o.out = a;
-        } else {
-            throw terrain::Error("'" + a + "': only one output file");
-        }
-    }
-    if (!o.help && o.out.empty()) {
-        throw terrain::Error("no output file given (see --help)");
-    }
+    CLI::App app(kDescription, "terrain-make-dem");
+    declareOptions(app, o);
+    demo::parseArguments(app, args);
     return o;
+}
+
+std::string usage() {
+    Options unused;
+    CLI::App app(kDescription, "terrain-make-dem");
+    declareOptions(app, unused);
+    return app.help();
 }
 
 void write(const Options& o) {
@@ -121,7 +147,8 @@ void write(const Options& o) {
     GDALDataset* ds = gtiff->Create(file.temporaryPath().c_str(), o.size, o.size, 1, GDT_Float32,
                                     const_cast<char**>(options));
     if (ds == nullptr) {
-        throw terrain::Error("'" + o.out.string() + "': cannot be created: " + CPLGetLastErrorMsg());
+        throw terrain::Error("'" + o.out.string() +
+                             "': cannot be created: " + CPLGetLastErrorMsg());
     }
     double gt[6] = {o.easting, o.pixel, 0.0, o.northing, 0.0, -o.pixel};
     ds->SetGeoTransform(gt);
@@ -157,7 +184,7 @@ int main(int argc, char** argv) {
     try {
         const Options o = parse(std::vector<std::string>(argv + 1, argv + argc));
         if (o.help) {
-            std::fputs(kUsage, stdout);
+            std::fputs(usage().c_str(), stdout);
             return 0;
         }
         CPLPushErrorHandler(CPLQuietErrorHandler);

@@ -9,7 +9,7 @@ PACKAGES=(
     g++ cmake ninja-build pkg-config ccache
     libopenimageio-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libmeshoptimizer-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev
-    libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev
+    libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev libcli11-dev
     xvfb xauth python3 imagemagick libmagickcore-6.q16-6-extra # EXR for the bad-input tests
     libgdal-dev gdal-bin
     nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm

@@ -97,10 +97,15 @@ if(TARGET terrain-export AND NODE_EXECUTABLE AND NPM_EXECUTABLE)
     set_tests_properties(gltf-validator PROPERTIES LABELS "gltf" TIMEOUT 300)
 endif()
 
-# terrain-export's argument parser, tested through the library the program links.
+# terrain-export's and terrain-demo's argument parsers, tested through the libraries the programs
+# link.
 if(TARGET terrain_export_options)
     target_link_libraries(terrain_cpu_tests PRIVATE terrain_export_options)
     target_compile_definitions(terrain_cpu_tests PRIVATE TERRAIN_HAVE_EXPORT_OPTIONS=1)
+endif()
+if(TARGET terrain_demo_options)
+    target_link_libraries(terrain_cpu_tests PRIVATE terrain_demo_options)
+    target_compile_definitions(terrain_cpu_tests PRIVATE TERRAIN_HAVE_DEMO_OPTIONS=1)
 endif()
 
 # terrain-demo end to end, once per headless back-end.

@@ -124,6 +124,38 @@ assert c['water']['level'] == 0 and c['camera']['farPlane'] > 1000, c['camera']
     check "no partial dem" test ! -e "$work/bad.tif"
 fi
 
+# A window under a virtual X server, as the gl-glfw tests run: --frames N --stats renders N
+# frames, prints the same JSON as headless and exits, so the window path can be timed. Skipped
+# (not failed) where xvfb-run is missing or the library has no GLFW, like the window tests.
+if ! command -v xvfb-run >/dev/null; then
+    echo "SKIP: window --frames --stats (xvfb-run is missing)"
+else
+    # -noreset: Xvfb would otherwise reset when the last client disconnects.
+    timeout 120 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$demo" --frames 3 --stats \
+        --size 160x120 >"$work/out.txt" 2>"$work/err.txt"
+    window_rc=$?
+    if [[ $window_rc -eq 2 ]] && grep -q "built without GLFW" "$work/err.txt"; then
+        echo "SKIP: window --frames --stats (libterrain was built without GLFW)"
+    else
+        [[ $window_rc -eq 0 ]] || echo "  window: exit $window_rc; stderr: $(cat "$work/err.txt")"
+        check "window frames and stats" test "$window_rc" -eq 0
+        check "window stats are JSON" python3 -c "
+import json
+s = json.loads(open('$work/out.txt').read())
+assert s['frames'] == 3 and s['backend'] == 'glfw' and s['median_ms'] > 0 and s['triangles'] > 0, s
+assert 'renderer' in s and s['terrain']['width'] > 0, s
+"
+    fi
+fi
+
+# Both spellings of a value: --opt=value and --opt value.
+check "option=value" expect_exit 0 --headless --backend="$backend" --size=64x48 --frames=2 \
+    --camera=-3,3,-3,45,-10 --set=water.grid=64 --screenshot="$work/eq.png"
+check "option value" expect_exit 0 --headless --backend "$backend" --size 64x48 --frames 2 \
+    --camera -3,3,-3,45,-10 --set water.grid=64 --screenshot "$work/sp.png"
+check "same image either way" cmp -s "$work/eq.png" "$work/sp.png"
+check "unknown option named" grep -q "unknown option '--bogus'" <("$demo" --bogus 2>&1)
+
 check "help" expect_exit 0 --help
 check "help lists flags" grep -q -- "--print-config" "$work/out.txt"
 

@@ -1,12 +1,15 @@
-// terrain-export's command line: every flag, and the bad inputs that must be exit-2 errors.
+// terrain-export's command line (CLI11): every flag in both spellings, the bad inputs that must
+// be exit-2 errors, and the generated --help.
 #if defined(TERRAIN_HAVE_EXPORT_OPTIONS)
 
 #include "ExportOptions.hpp"
+#include "CliHelpSupport.hpp"
 
 #include <terrain/Error.hpp>
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,7 +31,7 @@ TEST(ExportOptionsTest, ParsesEveryFlag) {
         {"--heightmap", "h.png", "--out", "x.GLB", "--water", "--time", "2.5", "--max-triangles",
          "1000", "--quantize", "--no-textures", "--region", "0,1.5,6,7", "--set", "water.grid=200",
          "--set", "terrain.island.seed=3"});
-    EXPECT_EQ(o.heightmap, "h.png");
+    EXPECT_EQ(o.scene.heightmap, "h.png");
     EXPECT_EQ(o.out, "x.GLB");
     EXPECT_TRUE(o.water);
     EXPECT_EQ(o.time, 2.5);
@@ -39,13 +42,13 @@ TEST(ExportOptionsTest, ParsesEveryFlag) {
     ASSERT_TRUE(o.region.has_value());
     EXPECT_EQ((*o.region)[1], 1.5f);
     EXPECT_EQ((*o.region)[3], 7.0f);
-    ASSERT_EQ(o.sets.size(), 2u);
-    EXPECT_EQ(o.sets[0].first, "water.grid");
-    EXPECT_EQ(o.sets[0].second, "200");
+    ASSERT_EQ(o.scene.sets.size(), 2u);
+    EXPECT_EQ(o.scene.sets[0].first, "water.grid");
+    EXPECT_EQ(o.scene.sets[0].second, "200");
     const demo::ExportOptions lod =
         parseExportOptions({"--config", "s.json", "--out", "a.gltf", "--lod", "3"});
     EXPECT_EQ(lod.lod, 3);
-    EXPECT_EQ(lod.config, "s.json");
+    EXPECT_EQ(lod.scene.config, "s.json");
     EXPECT_TRUE(lod.textures);
     EXPECT_EQ(parseExportOptions({"--out", "a.glb", "--max-error", "0.01"}).maxError, 0.01f);
     EXPECT_TRUE(parseExportOptions({"--help"}).help);
@@ -63,9 +66,10 @@ TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {
         const std::string message = errorOf(args);
         EXPECT_NE(message.find(part), std::string::npos) << message;
     };
-    has({}, "--out");
+    has({}, "--out is required");
     has({"--out", "x.obj"}, ".glb or .gltf");
-    has({"--out"}, "needs a value");
+    has({"--out"}, "--out needs a value");
+    has({"--out="}, "--out needs a value");
     has({"--out", "x.glb", "--lod", "17"}, "--lod");
     has({"--out", "x.glb", "--lod", "two"}, "whole number");
     has({"--out", "x.glb", "--time", "soon"}, "--time");
@@ -77,7 +81,54 @@ TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {
     has({"--out", "x.glb", "--region", "1,2,3"}, "X0,Z0,X1,Z1");
     has({"--out", "x.glb", "--region", "3,2,1,4"}, "X0 < X1");
     has({"--out", "x.glb", "--set", "water.grid"}, "key.path=value");
-    has({"--out", "x.glb", "--frobnicate"}, "unknown option");
+    has({"--out", "x.glb", "--frobnicate"}, "unknown option '--frobnicate'");
+    // A misspelt --out is named, not the missing --out.
+    has({"--ouy", "x.glb"}, "unknown option '--ouy'");
+    has({"--out", "x.glb", "y.glb"}, "unexpected argument 'y.glb'");
+    has({"--out=x.glb", "--lod=two"}, "--lod: 'two' is not a whole number");
+    has({"--out=x.glb", "--region=1,2,x,4"}, "--region: 'x' is not a number");
+}
+
+TEST(ExportOptionsTest, ValueAfterEqualsSignOrAsTheNextArgument) {
+    const demo::ExportOptions o =
+        parseExportOptions({"--out=a.gltf", "--heightmap=h.tif", "--time=1.25", "--lod=2",
+                            "--region=-1,-2,3,4", "--set=water.grid=64"});
+    EXPECT_EQ(o.out, "a.gltf");
+    EXPECT_EQ(o.scene.heightmap, "h.tif");
+    EXPECT_EQ(o.time, 1.25);
+    EXPECT_EQ(o.lod, 2);
+    ASSERT_TRUE(o.region.has_value());
+    EXPECT_EQ((*o.region)[0], -1.0f);
+    EXPECT_EQ((*o.region)[3], 4.0f);
+    ASSERT_EQ(o.scene.sets.size(), 1u);
+    EXPECT_EQ(o.scene.sets[0].first, "water.grid");
+    EXPECT_EQ(o.scene.sets[0].second, "64");
+    const demo::ExportOptions spaced =
+        parseExportOptions({"--out", "a.gltf", "--region", "-1,-2,3,4", "--max-triangles", "500"});
+    EXPECT_EQ(spaced.region, o.region);
+    EXPECT_EQ(parseExportOptions({"--out=a.glb", "--max-triangles=500"}).maxTriangles,
+              spaced.maxTriangles);
+    EXPECT_EQ(parseExportOptions({"--out=a.glb", "--max-error=0.5"}).maxError, 0.5f);
+    // --help needs no --out, but a bad value beside it is still an error.
+    EXPECT_TRUE(parseExportOptions({"--help"}).help);
+    EXPECT_NE(errorOf({"--help", "--lod", "x"}).find("--lod"), std::string::npos);
+}
+
+TEST(ExportOptionsTest, HelpListsEveryOptionAndTheDocsDescribeThem) {
+    const std::string help = demo::exportUsage();
+    const std::set<std::string> expected = {
+        "-h",         "--help",     "--config",      "--heightmap",
+        "--set",      "--out",      "--water",       "--time",
+        "--region",   "--lod",      "--max-error",   "--max-triangles",
+        "--quantize", "--compress", "--no-textures", "--sync"};
+    EXPECT_EQ(terrain::test::optionsInHelp(help), expected) << help;
+    EXPECT_NE(help.find("Usage: terrain-export [OPTIONS]"), std::string::npos) << help;
+    EXPECT_NE(help.find("REQUIRED"), std::string::npos) << help; // --out
+    const std::string page = terrain::test::docsPage("export.md");
+    ASSERT_FALSE(page.empty());
+    for (const std::string& name : terrain::test::optionsInHelp(help)) {
+        EXPECT_TRUE(terrain::test::documents(page, name)) << name << " is not in docs/export.md";
+    }
 }
 
 } // namespace

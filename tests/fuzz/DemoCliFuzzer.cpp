@@ -18,9 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // --config names a file: reading whatever path the fuzzer wrote (a FIFO, /dev/zero) would
     // test the machine, not the parser; fuzz_scene_json covers the file's contents.
-    options.config.clear();
+    options.scene.config.clear();
     try {
-        const terrain::SceneDesc desc = demo::sceneDescFor(options);
+        const terrain::SceneDesc desc = demo::sceneDescFor(options.scene);
         // --print-config writes exactly this.
         (void)desc.toJson();
     } catch (const terrain::Error&) {

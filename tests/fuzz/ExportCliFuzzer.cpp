@@ -1,11 +1,10 @@
-// bytes -> argv (one argument per line) -> terrain-export's parser, then every --set applied to
-// the default SceneDesc as terrain-export does. Expected failures are terrain::Error (the program
-// prints it and exits 2); anything else is a finding.
+// bytes -> argv (one argument per line) -> terrain-export's parser, then the effective SceneDesc
+// (--heightmap, every --set) as terrain-export makes it. Expected failures are terrain::Error (the
+// program prints it and exits 2); anything else is a finding.
 #include "ExportOptions.hpp"
 #include "FuzzSupport.hpp"
 
 #include <terrain/Error.hpp>
-#include <terrain/SceneDesc.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -23,14 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (options.out.empty()) {
         terrain::fuzz::finding("parseExportOptions accepted a command line without --out");
     }
+    // As in fuzz_demo_cli, --config is left out: fuzz_scene_json covers the file's contents.
+    options.scene.config.clear();
     try {
-        terrain::SceneDesc desc;
-        if (!options.heightmap.empty()) {
-            desc.terrain.heightmap = options.heightmap;
-        }
-        for (const auto& [key, value] : options.sets) {
-            desc.set(key, value);
-        }
+        (void)demo::sceneDescFor(options.scene);
     } catch (const terrain::Error&) {
     }
     return 0;

@@ -1,0 +1,75 @@
+#include "FrameStats.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace demo {
+namespace {
+
+std::string jsonEscaped(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+        }
+        out += c;
+    }
+    return out;
+}
+
+// What --stats says about the terrain: its size, spacing and extent in world units (metres for
+// a georeferenced source), height range, hole samples and CRS.
+std::string terrainStatsJson(const terrain::Heightfield& f) {
+    std::ostringstream out;
+    const glm::vec3 lo = f.worldMin();
+    const glm::vec3 hi = f.worldMax();
+    out << "{\"width\": " << f.width() << ", \"height\": " << f.height() << ", \"spacing\": ["
+        << f.spacing().x << ", " << f.spacing().y << "], \"extent\": [" << hi.x - lo.x << ", "
+        << hi.z - lo.z << "], \"height_range\": [" << lo.y << ", " << hi.y
+        << "], \"hole_samples\": " << f.holeCount()
+        << ", \"georeferenced\": " << (f.georeference() ? "true" : "false");
+    if (f.georeference() && f.georeference()->gridEpsg != 0) {
+        out << ", \"epsg\": " << f.georeference()->gridEpsg;
+    }
+    out << "}";
+    return out.str();
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    std::sort(values.begin(), values.end());
+    const std::size_t index =
+        std::min(values.size() - 1, std::size_t(p * double(values.size() - 1) + 0.5));
+    return values[index];
+}
+
+} // namespace
+
+void FrameStats::frameDone(Clock::time_point start) {
+    m_frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+}
+
+std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& scene) const {
+    const std::size_t triangles =
+        scene.terrain().lastSelection().triangleCount() + scene.water().triangleCount();
+    const terrain::Extent size = context.framebufferSize();
+    const std::string renderer = jsonEscaped(context.rendererName());
+    const std::string terrainJson = terrainStatsJson(scene.terrain().heightfield());
+    auto print = [&](char* buffer, std::size_t capacity) {
+        return std::snprintf(buffer, capacity,
+                             "{\"frames\": %d, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
+                             "\"backend\": \"%s\", \"renderer\": \"%s\", \"width\": %d, "
+                             "\"height\": %d, \"triangles\": %zu, \"terrain\": %s}",
+                             frames(), percentile(m_frameMs, 0.5), percentile(m_frameMs, 0.95),
+                             terrain::toString(context.backend()), renderer.c_str(), size.width,
+                             size.height, triangles, terrainJson.c_str());
+    };
+    std::string out(std::size_t(print(nullptr, 0)), '\0');
+    print(out.data(), out.size() + 1);
+    return out;
+}
+
+} // namespace demo
