@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 namespace terrain::test {
 namespace {
 
@@ -48,6 +51,22 @@ TEST(MemoryGrowth, ALeakHiddenUnderStepsIsStillCaught) {
     std::vector<long long> s = series(kSmallLeakBytesPerFrame);
     s[5] += 3'000'000; // a step up and back down does not mask the steady slope
     EXPECT_GE(medianGrowthBytesPerFrame(s, kEvery), 10.0 * kSoakGrowthBoundBytesPerFrame);
+}
+
+// The soak's measure sees a leak of small objects byte for byte (within malloc's headers), which
+// the resident set (page-sized, moved by trimming) cannot.
+TEST(MemoryGrowth, TheHeapMeasureSeesSmallObjects) {
+    std::vector<std::unique_ptr<char[]>> kept;
+    kept.reserve(1000);
+    const long long before = heapBytesInUse();
+    for (int k = 0; k < 1000; ++k) {
+        kept.push_back(std::make_unique<char[]>(48));
+    }
+    const long long grown = heapBytesInUse() - before;
+    EXPECT_GE(grown, 48 * 1000);
+    EXPECT_LE(grown, 80 * 1000); // 48 bytes and malloc's 16-byte header, rounded to 16
+    kept.clear();
+    EXPECT_LE(heapBytesInUse() - before, 4096);
 }
 
 } // namespace

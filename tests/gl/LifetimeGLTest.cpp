@@ -8,11 +8,8 @@
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/Scene.hpp>
 
-#include <malloc.h>
-
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -109,22 +106,12 @@ TEST_F(LifetimeGLTest, TwoScenesOnTwoContextsRenderAsIfAlone) {
     EXPECT_GT(compareImages(stormySmall, calmAlone, 0).meanDifference, 1.0);
 }
 
-// Resident set size of this process in bytes, from /proc/self/statm (pages), after handing free
-// heap pages back to the system: what is counted is memory still allocated, not how the
-// allocator's free lists happen to be fragmented by the driver's per-frame buffers.
-long long residentBytes() {
-    malloc_trim(0);
-    std::ifstream statm("/proc/self/statm");
-    long long size = 0;
-    long long resident = 0;
-    statm >> size >> resident;
-    return resident * 4096;
-}
-
 // Not part of the quick gl-* runs: ctest's soak-<backend> entries select it by name. Memory is
 // judged by its growth rate (support/MemoryGrowth.hpp), sampled every 1000 frames, not by a
-// first-to-last difference that one driver step can fail. TERRAIN_SOAK_LEAK_BYTES=N leaks N
-// bytes a frame on purpose, to see the test catch it.
+// first-to-last difference that one driver step can fail: the floor of the heap's bytes in use
+// (the lowest of 40 samples an interval) held to a tenth of a small object a frame, the resident
+// set to a coarse bound. TERRAIN_SOAK_LEAK_BYTES=N leaks N bytes a frame on purpose, to see the
+// test catch it.
 TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
     Scene scene(*context, everyFeature());
     Camera camera(scene.desc().cameraDesc());
@@ -136,29 +123,46 @@ TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
     const std::int64_t objectsAfterWarmUp = liveGlObjectCount();
     constexpr int kFrames = 10000;
     constexpr int kEvery = 1000;
-    std::vector<long long> resident = {residentBytes()};
-    for (int frame = 0; frame < kFrames; ++frame) {
+    constexpr int kHeapSampleEvery = 25;
+    HeapFloor floor;
+    std::vector<long long> heap;
+    std::vector<long long> resident;
+    // Interval 0 gives the baseline; intervals 1..10 are the 10000 frames judged.
+    for (int frame = -kEvery; frame < kFrames; ++frame) {
         // A slow turn keeps the LOD selection, shadow cache and reflection changing.
         camera.setPose(camera.position(), camera.yaw() + 0.05f, camera.pitch());
         scene.update(camera, 1.0f / 60.0f);
         scene.render(camera);
-        if (leak > 0) {
+        if (leak > 0 && frame >= 0) {
             leaked.push_back(std::make_unique<char[]>(leak));
         }
-        if (frame % kEvery == kEvery - 1) {
+        if (frame % kHeapSampleEvery == 0) {
+            context->finish(); // nothing in flight: the driver's queued frames hold memory too
+            floor.sample();
+        }
+        if ((frame + kEvery) % kEvery == kEvery - 1) {
             context->finish();
             ASSERT_EQ(liveGlObjectCount(), objectsAfterWarmUp) << "at frame " << frame;
+            heap.push_back(floor.take());
             resident.push_back(residentBytes());
         }
     }
-    const double rate = medianGrowthBytesPerFrame(resident, kEvery);
-    RecordProperty("rss_growth_bytes_per_frame", std::to_string(rate));
-    std::printf("resident memory: %lld bytes after warm-up, %+lld after %d frames; median growth "
+    const double heapRate = medianGrowthBytesPerFrame(heap, kEvery);
+    const double residentRate = medianGrowthBytesPerFrame(resident, kEvery);
+    RecordProperty("heap_growth_bytes_per_frame", std::to_string(heapRate));
+    RecordProperty("rss_growth_bytes_per_frame", std::to_string(residentRate));
+    std::printf("heap floor: %lld bytes after warm-up, %+lld after %d frames; median growth "
                 "%.2f bytes/frame (bound %.1f)\n",
-                resident.front(), resident.back() - resident.front(), kFrames, rate,
+                heap.front(), heap.back() - heap.front(), kFrames, heapRate,
                 kSoakGrowthBoundBytesPerFrame);
-    EXPECT_LE(rate, kSoakGrowthBoundBytesPerFrame)
-        << "resident memory grows by " << rate << " bytes a frame";
+    std::printf("resident: %lld bytes after warm-up, %+lld after %d frames; median growth "
+                "%.2f bytes/frame (bound %.0f)\n",
+                resident.front(), resident.back() - resident.front(), kFrames, residentRate,
+                kSoakResidentBoundBytesPerFrame);
+    EXPECT_LE(heapRate, kSoakGrowthBoundBytesPerFrame)
+        << "the heap grows by " << heapRate << " bytes a frame";
+    EXPECT_LE(residentRate, kSoakResidentBoundBytesPerFrame)
+        << "resident memory grows by " << residentRate << " bytes a frame";
     EXPECT_EQ(liveGlObjectCount(), objectsAfterWarmUp);
 }
 
