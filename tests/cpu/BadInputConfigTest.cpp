@@ -68,7 +68,7 @@ TEST(BadInput, NegativeOrZeroScales) {
     expectConfigError(dir, R"({"water": {"horizontalScale": 0}})",
                       {"water.horizontalScale must be > 0, got 0"});
     expectConfigError(dir, R"({"skybox": {"scaleRatio": [1, 0, 1]}})",
-                      {"skybox.scaleRatio components must be > 0"});
+                      {"skybox.scaleRatio must be > 0 in every component, got (1, 0, 1)"});
     expectSetError("water.horizontalScale", "-5", {"water.horizontalScale must be > 0, got -5"});
     expectSetError("water.textureRepeat", "0", {"water.textureRepeat must be > 0"});
     expectSetError("terrain.heightfield.horizontalScale", "-0.5", {"horizontalScale"});

@@ -215,9 +215,7 @@ TEST(GerstnerWavesTest, ValidationNamesTheField) {
     EXPECT_EQ(errorOf(makeWaves(3)), "(no error)");
     EXPECT_EQ(errorOf(makeWaves(kMaxGerstnerWaves)), "(no error)");
     EXPECT_EQ(errorOf(GerstnerWaves{}), "(no error)");
-    EXPECT_NE(withWave([](GerstnerWave& w) {
-                  w.steepness = 1.5f;
-              }).find("GerstnerWaves.waves[1].steepness"),
+    EXPECT_NE(withWave([](GerstnerWave& w) { w.steepness = 1.5f; }).find("waves[1].steepness"),
               std::string::npos);
     EXPECT_NE(withWave([](GerstnerWave& w) { w.steepness = -0.1f; }).find("waves[1].steepness"),
               std::string::npos);
@@ -242,8 +240,7 @@ TEST(GerstnerWavesTest, ValidationNamesTheField) {
               std::string::npos);
     EXPECT_NE(withWave([](GerstnerWave& w) { w.phase = INFINITY; }).find("waves[1].phase"),
               std::string::npos);
-    EXPECT_NE(errorOf(makeWaves(kMaxGerstnerWaves + 1)).find("GerstnerWaves.waves holds 17"),
-              std::string::npos);
+    EXPECT_NE(errorOf(makeWaves(kMaxGerstnerWaves + 1)).find("waves holds 17"), std::string::npos);
     // A single wave names itself, and deep water ignores angularFrequency.
     try {
         GerstnerWave{.wavelength = -3.0f}.validate();

@@ -405,7 +405,7 @@ TEST_F(HeightfieldTest, GeneratedIslandIsSeededAndThreadIndependent) {
     EXPECT_EQ(a.width(), 97);
     EXPECT_EQ(a.height(), 61);
     EXPECT_THROW(generateIsland({.width = 1}), Error);
-    expectError([] { generateIsland({.ridgeWeight = 2.0f}); }, {"IslandDesc.ridgeWeight"});
+    expectError([] { generateIsland({.ridgeWeight = 2.0f}); }, {"terrain.island.ridgeWeight"});
 }
 
 } // namespace

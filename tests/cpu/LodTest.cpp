@@ -545,13 +545,13 @@ TEST(LodTest, InvalidDescAndSettingsAreErrors) {
         tree.select(glm::mat4(1.0f), glm::vec3(0.0f), {.finestRange = -1.0f}, sel);
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("LodSettings.finestRange"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("terrain.lod.finestRange"), std::string::npos);
     }
     try {
         tree.select(glm::mat4(1.0f), glm::vec3(0.0f), {.vertexSpacingPixels = 0.0f}, sel);
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("LodSettings.vertexSpacingPixels"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("terrain.lod.vertexSpacingPixels"), std::string::npos);
     }
     // A field smaller than one patch is a single leaf that is always drawn.
     const LodQuadtree tiny(generateIsland({.width = 9, .height = 5}));

@@ -278,8 +278,8 @@ TEST(RainSimulationTest, ValidateNamesTheField) {
         }
         return std::string();
     };
-    EXPECT_EQ(message(RainDesc{.count = 0}), "rain.count must be > 0, got 0");
-    EXPECT_EQ(message(RainDesc{.speed = -4.0f}), "rain.speed must be > 0, got -4");
+    EXPECT_EQ(message(RainDesc{.count = 0}), "weather.rain.count must be > 0, got 0");
+    EXPECT_EQ(message(RainDesc{.speed = -4.0f}), "weather.rain.speed must be > 0, got -4");
     EXPECT_NE(message(RainDesc{.direction = {1.0f, 0.0f, 0.0f}}).find("rain.direction"),
               std::string::npos);
     EXPECT_EQ(message(RainDesc{}), "");
@@ -462,9 +462,9 @@ TEST(FogSimulationTest, ValidateNamesTheField) {
         }
         return std::string();
     };
-    EXPECT_EQ(message(FogDesc{.spawnRate = -1.0f}), "fog.spawnRate must be >= 0, got -1");
-    EXPECT_EQ(message(FogDesc{.maxAlive = 0}), "fog.maxAlive must be > 0, got 0");
-    EXPECT_EQ(message(FogDesc{.lifespan = 0.0f}), "fog.lifespan must be > 0, got 0");
+    EXPECT_EQ(message(FogDesc{.spawnRate = -1.0f}), "weather.fog.spawnRate must be >= 0, got -1");
+    EXPECT_EQ(message(FogDesc{.maxAlive = 0}), "weather.fog.maxAlive must be > 0, got 0");
+    EXPECT_EQ(message(FogDesc{.lifespan = 0.0f}), "weather.fog.lifespan must be > 0, got 0");
     EXPECT_EQ(message(FogDesc{}), "");
 }
 

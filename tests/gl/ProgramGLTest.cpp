@@ -54,11 +54,27 @@ TEST_F(ProgramGLTest, EveryLibraryProgramResolvesAllItsUniforms) {
     EXPECT_NO_THROW(detail::MeshProgram());
 }
 
+TEST_F(ProgramGLTest, AShaderThatDoesNotCompileIsAGlError) {
+    try {
+        (void)gl::Program::create({{"broken.vert", "#version 330 core\nvoid main() { oops; }\n"},
+                                   {"probe.frag", kFragment}});
+        ADD_FAILURE() << "no Error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::Gl);
+        EXPECT_NE(std::string(e.what()).find("broken.vert"), std::string::npos);
+    }
+}
+
 TEST_F(ProgramGLTest, AMisspeltUniformIsAnErrorNamingIt) {
     const gl::Program program = probe();
     const std::string message = errorOf([&] { (void)program.uniform<glm::vec3>("uColor"); });
     EXPECT_NE(message.find("probe.vert+probe.frag"), std::string::npos) << message;
     EXPECT_NE(message.find("no active uniform 'uColor'"), std::string::npos) << message;
+    try {
+        (void)program.uniform<glm::vec3>("uColor");
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::Gl);
+    }
 }
 
 TEST_F(ProgramGLTest, AUniformOfAnotherTypeIsAnError) {

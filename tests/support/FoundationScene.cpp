@@ -2,10 +2,10 @@
 
 #include "gl/Buffer.hpp"
 #include "gl/Framebuffer.hpp"
-#include "render/Programs.hpp"
-#include "render/TextureUnits.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
+#include "render/Programs.hpp"
+#include "render/TextureUnits.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

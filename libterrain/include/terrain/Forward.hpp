@@ -73,6 +73,7 @@ class Fitted;
 
 enum class Backend;
 enum class EglPlatform;
+enum class ErrorCode;
 enum class Key;
 enum class KeyAction;
 enum class LogLevel;

@@ -7,6 +7,7 @@
 #include <terrain/ContextDesc.hpp>
 #include <terrain/EglContext.hpp>
 #include <terrain/Error.hpp>
+#include <terrain/ErrorCode.hpp>
 #include <terrain/Extent.hpp>
 #include <terrain/Fitted.hpp>
 #include <terrain/FogDesc.hpp>

@@ -15,19 +15,20 @@ AtomicFile::AtomicFile(const std::filesystem::path& destination)
     std::error_code ec;
     const std::string name = destination.string();
     if (destination.empty() || destination.filename().empty()) {
-        throw Error("output '" + name + "': not a file name");
+        throw Error(ErrorCode::Io, "output '" + name + "': not a file name");
     }
     if (std::filesystem::is_directory(destination, ec)) {
-        throw Error("output '" + name + "': is a directory; give a file name");
+        throw Error(ErrorCode::Io, "output '" + name + "': is a directory; give a file name");
     }
     const std::filesystem::path folder =
         destination.has_parent_path() ? destination.parent_path() : std::filesystem::path(".");
     if (!std::filesystem::is_directory(folder, ec)) {
-        throw Error("output '" + name + "': folder '" + folder.string() + "' does not exist");
+        throw Error(ErrorCode::Io,
+                    "output '" + name + "': folder '" + folder.string() + "' does not exist");
     }
     if (::access(folder.c_str(), W_OK) != 0) {
-        throw Error("output '" + name + "': folder '" + folder.string() +
-                    "' is not writable: " + std::strerror(errno));
+        throw Error(ErrorCode::Io, "output '" + name + "': folder '" + folder.string() +
+                                       "' is not writable: " + std::strerror(errno));
     }
     // The extension stays last so writers that choose a format by extension still do. Built
     // by appending: GCC 12 at -O3 gives a false -Wrestrict for chains of operator+.
@@ -54,20 +55,22 @@ void AtomicFile::commit(bool syncToDisk) {
     if (syncToDisk) {
         const int fd = ::open(m_temporary.c_str(), O_RDONLY);
         if (fd < 0) {
-            throw Error("output '" + name + "': temporary file vanished: " + std::strerror(errno));
+            throw Error(ErrorCode::Io,
+                        "output '" + name + "': temporary file vanished: " + std::strerror(errno));
         }
         const bool synced = ::fsync(fd) == 0;
         const int syncErrno = errno;
         ::close(fd);
         if (!synced) {
-            throw Error("output '" + name +
-                        "': flushing to disk failed: " + std::strerror(syncErrno));
+            throw Error(ErrorCode::Io, "output '" + name + "': flushing to disk failed: " +
+                                           std::strerror(syncErrno));
         }
     }
     std::error_code ec;
     std::filesystem::rename(m_temporary, m_destination, ec);
     if (ec) {
-        throw Error("output '" + name + "': cannot replace the file: " + ec.message());
+        throw Error(ErrorCode::Io,
+                    "output '" + name + "': cannot replace the file: " + ec.message());
     }
     m_committed = true;
 }

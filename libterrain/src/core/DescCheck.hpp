@@ -28,8 +28,8 @@ inline std::string formatValue(const glm::vec3& v) {
 
 template <typename T>
 [[noreturn]] void failField(std::string_view field, std::string_view rule, const T& value) {
-    throw Error(std::string(field) + " must be " + std::string(rule) + ", got " +
-                formatValue(value));
+    throw Error(ErrorCode::InvalidValue, std::string(field) + " must be " + std::string(rule) +
+                                             ", got " + formatValue(value));
 }
 
 inline void checkFinite(std::string_view field, float value) {

@@ -6,24 +6,24 @@ namespace terrain {
 
 void FogDesc::validate() const {
     using namespace detail;
-    checkPositive("fog.maxAlive", maxAlive);
-    checkNonNegative("fog.spawnRate", spawnRate);
-    checkPositive("fog.lifespan", lifespan);
-    checkNonNegative("fog.radius", radius);
+    checkPositive("weather.fog.maxAlive", maxAlive);
+    checkNonNegative("weather.fog.spawnRate", spawnRate);
+    checkPositive("weather.fog.lifespan", lifespan);
+    checkNonNegative("weather.fog.radius", radius);
     if (distribution != SpawnDistribution::UniformDisc &&
         distribution != SpawnDistribution::CentreBiased) {
-        failField("fog.distribution", "UniformDisc or CentreBiased",
+        failField("weather.fog.distribution", "UniformDisc or CentreBiased",
                   static_cast<int>(distribution));
     }
-    checkFinite("fog.waterLevel", waterLevel);
-    checkFinite("fog.heightAboveWater", heightAboveWater);
-    checkNonNegative("fog.maxDriftSpeed", maxDriftSpeed);
-    checkNonNegative("fog.fadeIn", fadeIn);
-    checkNonNegative("fog.fadeOut", fadeOut);
-    checkNonNegative("fog.size", size);
-    checkPositive("fog.worldSize", worldSize);
-    checkFinite("fog.colour", glm::vec3(colour));
-    checkFinite("fog.colour.a", colour.a);
+    checkFinite("weather.fog.waterLevel", waterLevel);
+    checkFinite("weather.fog.heightAboveWater", heightAboveWater);
+    checkNonNegative("weather.fog.maxDriftSpeed", maxDriftSpeed);
+    checkNonNegative("weather.fog.fadeIn", fadeIn);
+    checkNonNegative("weather.fog.fadeOut", fadeOut);
+    checkNonNegative("weather.fog.size", size);
+    checkPositive("weather.fog.worldSize", worldSize);
+    checkFinite("weather.fog.colour", glm::vec3(colour));
+    checkFinite("weather.fog.colour.a", colour.a);
 }
 
 } // namespace terrain

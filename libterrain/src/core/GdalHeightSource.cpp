@@ -31,7 +31,7 @@ DatasetPtr adopt(GDALDataset* dataset) {
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& what) {
-    throw Error("heightfield '" + name + "': " + what);
+    throw Error(ErrorCode::BadData, "heightfield '" + name + "': " + what);
 }
 
 std::string wktOf(const OGRSpatialReference& srs) {
@@ -324,8 +324,9 @@ private:
             fail(name, "it has no raster band; a DEM needs one band of heights");
         }
         if (desc.band > bands) {
-            throw Error("terrain.heightfield.band: '" + name + "' has " + std::to_string(bands) +
-                        " band(s); band " + std::to_string(desc.band) + " is not one of them");
+            throw Error(ErrorCode::BadData, "terrain.heightfield.band: '" + name + "' has " +
+                                                std::to_string(bands) + " band(s); band " +
+                                                std::to_string(desc.band) + " is not one of them");
         }
         if (desc.band == 0 && bands > 1) {
             // Colour bands are a picture given as a DEM by mistake; other bands (several

@@ -20,18 +20,19 @@ std::size_t GerstnerGrid::vertexCount() const {
 
 void GerstnerGrid::validate() const {
     if (gridSize < 1 || gridSize > kMaxGridSize) {
-        throw Error("GerstnerGrid.gridSize = " + std::to_string(gridSize) + ": must be in [1, " +
-                    std::to_string(kMaxGridSize) + "] quads per side");
+        throw Error(ErrorCode::InvalidValue, "GerstnerGrid.gridSize = " + std::to_string(gridSize) +
+                                                 ": must be in [1, " +
+                                                 std::to_string(kMaxGridSize) + "] quads per side");
     }
     if (!std::isfinite(extent) || extent <= 0.0f) {
-        throw Error("GerstnerGrid.extent = " + std::to_string(extent) +
-                    ": must be > 0 world units");
+        throw Error(ErrorCode::InvalidValue, "GerstnerGrid.extent = " + std::to_string(extent) +
+                                                 ": must be > 0 world units");
     }
     if (!std::isfinite(centre.x) || !std::isfinite(centre.y)) {
-        throw Error("GerstnerGrid.centre is not finite");
+        throw Error(ErrorCode::InvalidValue, "GerstnerGrid.centre is not finite");
     }
     if (!std::isfinite(level)) {
-        throw Error("GerstnerGrid.level is not finite");
+        throw Error(ErrorCode::InvalidValue, "GerstnerGrid.level is not finite");
     }
 }
 

@@ -18,7 +18,7 @@ constexpr float kDirectionTolerance = 1e-3f;
                        std::string_view rule) {
     std::ostringstream message;
     message << name << "." << field << " = " << value << ": " << rule;
-    throw Error(message.str());
+    throw Error(ErrorCode::InvalidValue, message.str());
 }
 
 } // namespace
@@ -43,11 +43,14 @@ float GerstnerWave::phaseAt(double time) const {
 void GerstnerWave::validate(std::string_view name) const {
     const float length = std::sqrt(direction.x * direction.x + direction.y * direction.y);
     if (!std::isfinite(direction.x) || !std::isfinite(direction.y)) {
-        throw Error(std::string(name) + ".direction is not finite: give a unit vector (x, z)");
+        throw Error(ErrorCode::InvalidValue,
+                    std::string(name) + ".direction is not finite: give a unit vector (x, z)");
     }
     if (length == 0.0f) {
-        throw Error(std::string(name) +
-                    ".direction is zero: give the unit direction of travel (x, z), e.g. (1, 0)");
+        throw Error(
+            ErrorCode::InvalidValue,
+            std::string(name) +
+                ".direction is zero: give the unit direction of travel (x, z), e.g. (1, 0)");
     }
     if (std::abs(length - 1.0f) > kDirectionTolerance) {
         fail(name, "direction length", length, "must be 1 (normalise the direction)");

@@ -115,11 +115,12 @@ void GerstnerWaves::stepAmplitude(int steps) {
 
 void GerstnerWaves::validate() const {
     if (waves.size() > std::size_t(kMaxGerstnerWaves)) {
-        throw Error("GerstnerWaves.waves holds " + std::to_string(waves.size()) +
-                    " waves: at most kMaxGerstnerWaves = " + std::to_string(kMaxGerstnerWaves));
+        throw Error(ErrorCode::InvalidValue,
+                    "waves holds " + std::to_string(waves.size()) +
+                        " waves: at most kMaxGerstnerWaves = " + std::to_string(kMaxGerstnerWaves));
     }
     for (std::size_t i = 0; i < waves.size(); ++i) {
-        waves[i].validate("GerstnerWaves.waves[" + std::to_string(i) + "]");
+        waves[i].validate("waves[" + std::to_string(i) + "]");
     }
 }
 

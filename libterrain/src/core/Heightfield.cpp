@@ -30,29 +30,33 @@ std::string sizeText(long long w, long long h) {
 // Refuses sizes before anything of that size is allocated.
 void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view name) {
     if (w <= 0 || h <= 0) {
-        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
-                    " is empty; a heightfield needs at least 2x2 samples");
+        throw Error(ErrorCode::BadData, "heightfield " + inQuotes(name) + ": size " +
+                                            sizeText(w, h) +
+                                            " is empty; a heightfield needs at least 2x2 samples");
     }
     if (w < 2 || h < 2) {
-        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
-                    " is too small; a heightfield needs at least 2 samples along each side");
+        throw Error(ErrorCode::BadData,
+                    "heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
+                        " is too small; a heightfield needs at least 2 samples along each side");
     }
     const std::size_t limit = maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : maxBytes;
     const auto samples = static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h);
     if (samples > limit / sizeof(float)) {
-        throw Error("heightfield " + inQuotes(name) + ": size " + sizeText(w, h) + " needs " +
-                    std::to_string(samples * sizeof(float)) + " bytes, more than the limit of " +
-                    std::to_string(limit) + " bytes (raise " + HeightfieldDesc::kMaxBytesSetting +
-                    ")");
+        throw Error(ErrorCode::LimitExceeded,
+                    "heightfield " + inQuotes(name) + ": size " + sizeText(w, h) + " needs " +
+                        std::to_string(samples * sizeof(float)) +
+                        " bytes, more than the limit of " + std::to_string(limit) +
+                        " bytes (raise " + HeightfieldDesc::kMaxBytesSetting + ")");
     }
 }
 
 [[noreturn]] void throwNonFinite(std::string_view name, std::size_t index, int w, float value) {
     const std::size_t row = index / std::size_t(w);
     const std::size_t col = index % std::size_t(w);
-    throw Error("heightfield " + inQuotes(name) + ": sample at row " + std::to_string(row) +
-                ", column " + std::to_string(col) + " is " +
-                (std::isnan(value) ? "NaN" : "infinite") + "; heights must be finite numbers");
+    throw Error(ErrorCode::BadData, "heightfield " + inQuotes(name) + ": sample at row " +
+                                        std::to_string(row) + ", column " + std::to_string(col) +
+                                        " is " + (std::isnan(value) ? "NaN" : "infinite") +
+                                        "; heights must be finite numbers");
 }
 
 struct Mapping {
@@ -78,9 +82,10 @@ Mapping checkedMapping(Mapping m, const HeightfieldDesc& desc, float rawMin, flo
             desc.verticalExaggeration == 1.0f
                 ? std::string()
                 : " with verticalExaggeration " + formatValue(desc.verticalExaggeration);
-        throw Error("heightfield " + inQuotes(name) + ": " + setting + exaggeration +
-                    " map the samples " + formatValue(rawMin) + ".." + formatValue(rawMax) +
-                    " beyond the float range; use a smaller scale");
+        throw Error(ErrorCode::InvalidValue, "heightfield " + inQuotes(name) + ": " + setting +
+                                                 exaggeration + " map the samples " +
+                                                 formatValue(rawMin) + ".." + formatValue(rawMax) +
+                                                 " beyond the float range; use a smaller scale");
     }
     return m;
 }
@@ -142,9 +147,10 @@ void scanInto(RawScan& scan, std::span<const float> raw, std::size_t first, std:
 
 void checkSomeValid(const RawScan& scan, std::size_t count, std::string_view name) {
     if (scan.holes == count) {
-        throw Error("heightfield " + inQuotes(name) + ": every one of its " +
-                    std::to_string(count) +
-                    " samples is nodata or NaN; there is no terrain to draw");
+        throw Error(ErrorCode::BadData,
+                    "heightfield " + inQuotes(name) + ": every one of its " +
+                        std::to_string(count) +
+                        " samples is nodata or NaN; there is no terrain to draw");
     }
 }
 
@@ -160,10 +166,12 @@ void placement(const HeightfieldSourceInfo& info, const HeightfieldDesc& desc, g
         return;
     }
     if (desc.horizontalScale != 0.0f) {
-        throw Error("terrain.heightfield.horizontalScale: " + inQuotes(info.name) +
-                    " is georeferenced, so its spacing comes from its geotransform (" +
-                    detail::formatValue(info.spacing.x) + " x " +
-                    detail::formatValue(info.spacing.y) + " m); leave horizontalScale at 0 for it");
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.heightfield.horizontalScale: " + inQuotes(info.name) +
+                        " is georeferenced, so its spacing comes from its geotransform (" +
+                        detail::formatValue(info.spacing.x) + " x " +
+                        detail::formatValue(info.spacing.y) +
+                        " m); leave horizontalScale at 0 for it");
     }
     spacing = glm::vec2(info.spacing);
     origin = -0.5f * glm::vec2(float(double(info.width - 1) * info.spacing.x),
@@ -176,7 +184,8 @@ void HeightfieldDesc::validate() const {
     auto check = [](bool ok, const char* field, const std::string& what) {
         if (!ok) {
             // The configuration key, as a config file or --set spells it.
-            throw Error(std::string("terrain.heightfield.") + field + ": " + what);
+            throw Error(ErrorCode::InvalidValue,
+                        std::string("terrain.heightfield.") + field + ": " + what);
         }
     };
     using detail::formatValue;
@@ -283,9 +292,10 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
     checkSize(width, height, desc.maxBytes, sourceName);
     const std::size_t count = std::size_t(width) * std::size_t(height);
     if (samples.size() != count) {
-        throw Error("heightfield " + inQuotes(sourceName) + ": " + std::to_string(samples.size()) +
-                    " samples given for size " + sizeText(width, height) + ", which needs " +
-                    std::to_string(count));
+        throw Error(ErrorCode::BadData, "heightfield " + inQuotes(sourceName) + ": " +
+                                            std::to_string(samples.size()) +
+                                            " samples given for size " + sizeText(width, height) +
+                                            ", which needs " + std::to_string(count));
     }
     HeightfieldSourceInfo info;
     info.name = std::string(sourceName);

@@ -92,12 +92,12 @@ Image::Image(int width, int height, int channels, PixelType type)
     , m_channels(channels)
     , m_type(type) {
     if (width < 0 || height < 0) {
-        throw Error("Image: size " + std::to_string(width) + "x" + std::to_string(height) +
-                    " is negative");
+        throw Error(ErrorCode::BadData, "Image: size " + std::to_string(width) + "x" +
+                                            std::to_string(height) + " is negative");
     }
     if (channels < 1 || channels > 4) {
-        throw Error("Image: " + std::to_string(channels) +
-                    " channels requested; 1 to 4 are supported");
+        throw Error(ErrorCode::BadData, "Image: " + std::to_string(channels) +
+                                            " channels requested; 1 to 4 are supported");
     }
     m_data.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels) *
                   bytesPerChannel(type));
@@ -107,25 +107,26 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     const std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
-        throw Error("image '" + name + "': file does not exist");
+        throw Error(ErrorCode::Io, "image '" + name + "': file does not exist");
     }
     if (std::filesystem::is_directory(path, ec)) {
-        throw Error("image '" + name + "': is a directory, not an image file");
+        throw Error(ErrorCode::Io, "image '" + name + "': is a directory, not an image file");
     }
     if (std::filesystem::file_size(path, ec) == 0 && !ec) {
-        throw Error("image '" + name + "': file is empty (0 bytes)");
+        throw Error(ErrorCode::BadData, "image '" + name + "': file is empty (0 bytes)");
     }
     if (const std::string problem = detail::pngStructureProblem(path); !problem.empty()) {
-        throw Error("image '" + name +
-                    "': pixel data cannot be read (truncated or corrupt?): " + problem);
+        throw Error(ErrorCode::BadData,
+                    "image '" + name +
+                        "': pixel data cannot be read (truncated or corrupt?): " + problem);
     }
     // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change colours.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto input = OIIO::ImageInput::open(name, &config);
     if (!input) {
-        throw Error("image '" + name +
-                    "': cannot be read as an image: " + describeOiioError(OIIO::geterror()));
+        throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
+                                       describeOiioError(OIIO::geterror()));
     }
     return readOpenImage(input.get(), name, options);
 }
@@ -134,11 +135,12 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
                             const ImageLoadOptions& options) {
     const std::string name = std::string(format) + " data in memory";
     if (bytes.empty()) {
-        throw Error("image '" + name + "': no bytes (0 bytes)");
+        throw Error(ErrorCode::BadData, "image '" + name + "': no bytes (0 bytes)");
     }
     if (const std::string problem = detail::pngStructureProblem(bytes); !problem.empty()) {
-        throw Error("image '" + name +
-                    "': pixel data cannot be read (truncated or corrupt?): " + problem);
+        throw Error(ErrorCode::BadData,
+                    "image '" + name +
+                        "': pixel data cannot be read (truncated or corrupt?): " + problem);
     }
     // OpenImageIO picks a reader by extension and cannot sniff bytes in memory, so the format is
     // named. The extension alone is passed: given a file name, create() would look for the file.
@@ -149,20 +151,22 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
     }
     auto input = extension.empty() ? nullptr : OIIO::ImageInput::create(extension);
     if (!input) {
-        throw Error("image '" + name + "': no reader for this format (name an extension such " +
-                    "as png, tif, exr): " + describeOiioError(OIIO::geterror()));
+        throw Error(ErrorCode::BadData,
+                    "image '" + name + "': no reader for this format (name an extension such " +
+                        "as png, tif, exr): " + describeOiioError(OIIO::geterror()));
     }
     if (!input->supports("ioproxy")) {
-        throw Error("image '" + name + "': the " + input->format_name() +
-                    " reader reads files only, not memory; use Image::load");
+        throw Error(ErrorCode::BadData,
+                    "image '" + name + "': the " + input->format_name() +
+                        " reader reads files only, not memory; use Image::load");
     }
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // as in load()
     OIIO::ImageSpec opened;
     if (!input->set_ioproxy(&memory) || !input->open(extension, opened, config)) {
-        throw Error("image '" + name +
-                    "': cannot be read as an image: " + describeOiioError(input->geterror()));
+        throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
+                                       describeOiioError(input->geterror()));
     }
     return readOpenImage(input.get(), name, options);
 }
@@ -180,27 +184,30 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
                     const ImageLoadOptions& options) {
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-        throw Error("image '" + name + "': header gives an empty image (" +
-                    std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
-                    std::to_string(spec.nchannels) + " channels)");
+        throw Error(ErrorCode::BadData, "image '" + name + "': header gives an empty image (" +
+                                            std::to_string(spec.width) + "x" +
+                                            std::to_string(spec.height) + ", " +
+                                            std::to_string(spec.nchannels) + " channels)");
     }
     const auto pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
     if (options.maxPixels != 0 && pixels > options.maxPixels) {
-        throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
-                    std::to_string(spec.height) + " is " + std::to_string(pixels) +
-                    " pixels, over the limit of " + std::to_string(options.maxPixels) + " (" +
-                    limitText(options, "ImageLoadOptions::maxPixels") + ")");
+        throw Error(ErrorCode::LimitExceeded,
+                    "image '" + name + "': " + std::to_string(spec.width) + "x" +
+                        std::to_string(spec.height) + " is " + std::to_string(pixels) +
+                        " pixels, over the limit of " + std::to_string(options.maxPixels) + " (" +
+                        limitText(options, "ImageLoadOptions::maxPixels") + ")");
     }
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = fromOiio(spec.format);
     const double bytes =
         double(spec.width) * double(spec.height) * double(channels) * double(bytesPerChannel(type));
     if (bytes > double(options.maxBytes)) {
-        throw Error("image '" + name + "': " + std::to_string(spec.width) + "x" +
-                    std::to_string(spec.height) + " would need " +
-                    std::to_string(std::uint64_t(bytes / (1 << 20))) + " MiB, over the limit of " +
-                    std::to_string(options.maxBytes >> 20) + " MiB (" +
-                    limitText(options, "ImageLoadOptions::maxBytes") + ")");
+        throw Error(ErrorCode::LimitExceeded,
+                    "image '" + name + "': " + std::to_string(spec.width) + "x" +
+                        std::to_string(spec.height) + " would need " +
+                        std::to_string(std::uint64_t(bytes / (1 << 20))) +
+                        " MiB, over the limit of " + std::to_string(options.maxBytes >> 20) +
+                        " MiB (" + limitText(options, "ImageLoadOptions::maxBytes") + ")");
     }
     Image image(spec.width, spec.height, channels, type);
     // A truncated TIFF reads "successfully": the missing strips come back as zeros and the
@@ -212,8 +219,9 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
         0, 0, 0, channels, native ? OIIO::TypeDesc::UNKNOWN : toOiio(type), image.bytes().data());
     const std::string readError = input->geterror();
     if (!read || !readError.empty()) {
-        throw Error("image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
-                    describeOiioError(readError));
+        throw Error(ErrorCode::BadData, "image '" + name +
+                                       "': pixel data cannot be read (truncated or corrupt?): " +
+                                       describeOiioError(readError));
     }
     input->close();
     return image;
@@ -248,7 +256,8 @@ void writeAll(const std::filesystem::path& path, std::span<const unsigned char> 
               const std::string& name) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0) {
-        throw Error("image '" + name + "': cannot be written: " + std::strerror(errno));
+        throw Error(ErrorCode::BadData,
+                    "image '" + name + "': cannot be written: " + std::strerror(errno));
     }
     std::size_t done = 0;
     while (done < bytes.size()) {
@@ -259,12 +268,13 @@ void writeAll(const std::filesystem::path& path, std::span<const unsigned char> 
         if (n <= 0) {
             const int writeErrno = n < 0 ? errno : EIO;
             ::close(fd);
-            throw Error("image '" + name + "': writing failed: " + std::strerror(writeErrno));
+            throw Error(ErrorCode::Io,
+                        "image '" + name + "': writing failed: " + std::strerror(writeErrno));
         }
         done += std::size_t(n);
     }
     if (::close(fd) != 0) {
-        throw Error("image '" + name + "': writing failed: " + std::strerror(errno));
+        throw Error(ErrorCode::Io, "image '" + name + "': writing failed: " + std::strerror(errno));
     }
 }
 
@@ -273,12 +283,13 @@ void writeAll(const std::filesystem::path& path, std::span<const unsigned char> 
 void Image::save(const std::filesystem::path& path) const {
     const std::string name = path.string();
     if (empty()) {
-        throw Error("image '" + name + "': cannot save an empty image");
+        throw Error(ErrorCode::BadData, "image '" + name + "': cannot save an empty image");
     }
     auto output = OIIO::ImageOutput::create(name);
     if (!output) {
-        throw Error("image '" + name +
-                    "': no writer for this file extension: " + describeOiioError(OIIO::geterror()));
+        throw Error(ErrorCode::BadData, "image '" + name +
+                                            "': no writer for this file extension: " +
+                                            describeOiioError(OIIO::geterror()));
     }
     AtomicFile file(path);
     // OpenImageIO's PNG writer does not notice failed writes (a full disk leaves a cut file and
@@ -289,7 +300,7 @@ void Image::save(const std::filesystem::path& path) const {
     const bool inMemory = output->supports("ioproxy") != 0 && output->set_ioproxy(&memory);
     if (const std::string why = writePixels(*output, file.temporaryPath().string(), *this);
         !why.empty()) {
-        throw Error("image '" + name + "': " + why);
+        throw Error(ErrorCode::BadData, "image '" + name + "': " + why);
     }
     if (inMemory) {
         writeAll(file.temporaryPath(), encoded, name);
@@ -303,21 +314,23 @@ std::vector<std::byte> Image::encode(std::string_view format) const {
                                       : std::filesystem::path(format).extension().string();
     const std::string name = std::string(format) + " encoding in memory";
     if (empty()) {
-        throw Error("image (" + name + "): cannot encode an empty image");
+        throw Error(ErrorCode::BadData, "image (" + name + "): cannot encode an empty image");
     }
     auto output = OIIO::ImageOutput::create("memory" + extension);
     if (!output) {
-        throw Error("image (" + name + "): no writer for '" + std::string(format) +
-                    "': " + describeOiioError(OIIO::geterror()));
+        throw Error(ErrorCode::BadData, "image (" + name + "): no writer for '" +
+                                            std::string(format) +
+                                            "': " + describeOiioError(OIIO::geterror()));
     }
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput memory(encoded);
     if (output->supports("ioproxy") == 0 || !output->set_ioproxy(&memory)) {
-        throw Error("image (" + name + "): the " + std::string(format) +
-                    " writer writes files only, not memory; use Image::save");
+        throw Error(ErrorCode::BadData,
+                    "image (" + name + "): the " + std::string(format) +
+                        " writer writes files only, not memory; use Image::save");
     }
     if (const std::string why = writePixels(*output, "memory" + extension, *this); !why.empty()) {
-        throw Error("image (" + name + "): " + why);
+        throw Error(ErrorCode::BadData, "image (" + name + "): " + why);
     }
     std::vector<std::byte> out(encoded.size());
     std::memcpy(out.data(), encoded.data(), encoded.size());
@@ -326,7 +339,8 @@ std::vector<std::byte> Image::encode(std::string_view format) const {
 
 std::span<std::uint8_t> Image::u8() {
     if (m_type != PixelType::U8) {
-        throw Error("Image::u8: image holds " + std::string(toString(m_type)) + " pixels");
+        throw Error(ErrorCode::BadData,
+                    "Image::u8: image holds " + std::string(toString(m_type)) + " pixels");
     }
     return typedView<std::uint8_t>(bytes());
 }
@@ -335,7 +349,8 @@ std::span<const std::uint8_t> Image::u8() const {
 }
 std::span<std::uint16_t> Image::u16() {
     if (m_type != PixelType::U16) {
-        throw Error("Image::u16: image holds " + std::string(toString(m_type)) + " pixels");
+        throw Error(ErrorCode::BadData,
+                    "Image::u16: image holds " + std::string(toString(m_type)) + " pixels");
     }
     return typedView<std::uint16_t>(bytes());
 }
@@ -344,7 +359,8 @@ std::span<const std::uint16_t> Image::u16() const {
 }
 std::span<float> Image::f32() {
     if (m_type != PixelType::F32) {
-        throw Error("Image::f32: image holds " + std::string(toString(m_type)) + " pixels");
+        throw Error(ErrorCode::BadData,
+                    "Image::f32: image holds " + std::string(toString(m_type)) + " pixels");
     }
     return typedView<float>(bytes());
 }

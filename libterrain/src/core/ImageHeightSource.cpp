@@ -16,9 +16,10 @@ public:
         , m_channel(channel) {
         // An empty image is refused by its size, where the caller checks it.
         if (!m_image->empty() && (channel < 0 || channel >= m_image->channels())) {
-            throw Error("terrain.heightfield.band: '" + name + "' has " +
-                        std::to_string(m_image->channels()) + " channel(s); band " +
-                        std::to_string(channel + 1) + " is not one of them");
+            throw Error(ErrorCode::BadData, "terrain.heightfield.band: '" + name + "' has " +
+                                                std::to_string(m_image->channels()) +
+                                                " channel(s); band " + std::to_string(channel + 1) +
+                                                " is not one of them");
         }
         m_info.name = std::move(name);
         m_info.width = m_image->width();

@@ -97,7 +97,8 @@ float islandValue(const Params& p, float x, float z) {
 void IslandDesc::validate() const {
     auto check = [](bool ok, const char* field, const std::string& what) {
         if (!ok) {
-            throw Error(std::string("IslandDesc.") + field + ": " + what);
+            throw Error(ErrorCode::InvalidValue,
+                        std::string("terrain.island.") + field + ": " + what);
         }
     };
     check(width == 0 || width >= 2, "width",

@@ -2,6 +2,8 @@
 #include <terrain/Heightfield.hpp>
 #include <terrain/LodQuadtree.hpp>
 
+#include "core/DescCheck.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,23 +15,27 @@ namespace terrain {
 void LodQuadtreeDesc::validate() const {
     const bool power = patchSize > 0 && (patchSize & (patchSize - 1)) == 0;
     if (patchSize != 0 && (!power || patchSize < 4 || patchSize > 256)) {
-        throw Error("LodQuadtreeDesc.patchSize: " + std::to_string(patchSize) +
-                    " is invalid; use a power of two in 4..256, or 0 for 32");
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.lodTree.patchSize: " + std::to_string(patchSize) +
+                        " is invalid; use a power of two in 4..256, or 0 for 32");
     }
 }
 
 void LodSettings::validate() const {
     if (!std::isfinite(finestRange) || finestRange < 0.0f) {
-        throw Error("LodSettings.finestRange: " + std::to_string(finestRange) +
-                    " is invalid; use a positive world distance, or 0 for 4 leaf-node widths");
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.lod.finestRange: " + detail::formatValue(finestRange) +
+                        " is invalid; use a positive world distance, or 0 for 4 leaf-node widths");
     }
     if (!(std::isfinite(vertexSpacingPixels) && vertexSpacingPixels > 0.0f)) {
-        throw Error("LodSettings.vertexSpacingPixels: " + std::to_string(vertexSpacingPixels) +
-                    " is invalid; use a positive number of pixels, e.g. 6");
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.lod.vertexSpacingPixels: " + detail::formatValue(vertexSpacingPixels) +
+                        " is invalid; use a positive number of pixels, e.g. 6");
     }
     if (!(morphFraction > 0.0f && morphFraction < 1.0f)) {
-        throw Error("LodSettings.morphFraction: " + std::to_string(morphFraction) +
-                    " is invalid; use a share of the distance band in (0, 1), e.g. 0.3");
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.lod.morphFraction: " + detail::formatValue(morphFraction) +
+                        " is invalid; use a share of the distance band in (0, 1), e.g. 0.3");
     }
 }
 

@@ -6,29 +6,29 @@ namespace terrain {
 
 void RainDesc::validate() const {
     using namespace detail;
-    checkPositive("rain.count", count);
-    checkFinite("rain.spawnHeight", spawnHeight);
-    checkNonNegative("rain.spawnHeightJitter", spawnHeightJitter);
-    checkNonNegative("rain.radius", radius);
+    checkPositive("weather.rain.count", count);
+    checkFinite("weather.rain.spawnHeight", spawnHeight);
+    checkNonNegative("weather.rain.spawnHeightJitter", spawnHeightJitter);
+    checkNonNegative("weather.rain.radius", radius);
     if (distribution != SpawnDistribution::UniformDisc &&
         distribution != SpawnDistribution::CentreBiased) {
-        failField("rain.distribution", "UniformDisc or CentreBiased",
+        failField("weather.rain.distribution", "UniformDisc or CentreBiased",
                   static_cast<int>(distribution));
     }
-    checkPositive("rain.speed", speed);
-    checkFinite("rain.direction", direction);
+    checkPositive("weather.rain.speed", speed);
+    checkFinite("weather.rain.direction", direction);
     // A drop that does not descend never dies, so its lifetime would be infinite.
     if (!(direction.y < 0.0f)) {
-        failField("rain.direction", "pointing down (y < 0)", direction);
+        failField("weather.rain.direction", "pointing down (y < 0)", direction);
     }
-    checkFinite("rain.colour", colour);
-    checkFinite("rain.waterLevel", waterLevel);
-    checkFinite("rain.surfaceOffset", surfaceOffset);
-    checkPositive("rain.groundQueryStep", groundQueryStep);
-    checkNonNegative("rain.pointSizeScale", pointSizeScale);
-    checkNonNegative("rain.minPointSize", minPointSize);
+    checkFinite("weather.rain.colour", colour);
+    checkFinite("weather.rain.waterLevel", waterLevel);
+    checkFinite("weather.rain.surfaceOffset", surfaceOffset);
+    checkPositive("weather.rain.groundQueryStep", groundQueryStep);
+    checkNonNegative("weather.rain.pointSizeScale", pointSizeScale);
+    checkNonNegative("weather.rain.minPointSize", minPointSize);
     if (!(maxPointSize >= minPointSize) || !std::isfinite(maxPointSize)) {
-        failField("rain.maxPointSize", ">= minPointSize = " + formatValue(minPointSize),
+        failField("weather.rain.maxPointSize", ">= minPointSize = " + formatValue(minPointSize),
                   maxPointSize);
     }
 }

@@ -33,7 +33,7 @@ std::string typeName(const json& j) {
 
 [[noreturn]] void fail(const std::string& source, const std::string& path,
                        const std::string& what) {
-    throw Error(source + ": " + path + ": " + what);
+    throw Error(ErrorCode::InvalidValue, source + ": " + path + ": " + what);
 }
 
 // Reads values from a JSON object into a desc; every key it does not know is an error.
@@ -361,10 +361,10 @@ json parse(std::string_view text, const std::string& source) {
         return json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
         // nlohmann's message ends in the byte offset; that names the place well enough.
-        throw Error(source + ": invalid JSON: " + e.what());
+        throw Error(ErrorCode::BadData, source + ": invalid JSON: " + e.what());
     } catch (const json::out_of_range& e) {
         // A number beyond a double (1e999) is out_of_range, not a parse_error.
-        throw Error(source + ": invalid JSON: " + e.what());
+        throw Error(ErrorCode::BadData, source + ": invalid JSON: " + e.what());
     }
 }
 
@@ -402,7 +402,7 @@ SceneDesc read(const json& j, const std::string& source, const fs::path& baseDir
     try {
         desc.validate();
     } catch (const Error& e) {
-        throw Error(source + ": " + e.what());
+        throw Error(source + ": " + e.what(), e.code());
     }
     return desc;
 }
@@ -418,14 +418,14 @@ SceneDesc SceneDesc::load(const fs::path& path) {
     const std::string name = path.string();
     std::error_code ec;
     if (!fs::exists(path, ec)) {
-        throw Error("config '" + name + "': file does not exist");
+        throw Error(ErrorCode::Io, "config '" + name + "': file does not exist");
     }
     if (fs::is_directory(path, ec)) {
-        throw Error("config '" + name + "': is a directory, not a JSON file");
+        throw Error(ErrorCode::Io, "config '" + name + "': is a directory, not a JSON file");
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw Error("config '" + name + "': cannot be read");
+        throw Error(ErrorCode::Io, "config '" + name + "': cannot be read");
     }
     std::ostringstream text;
     text << in.rdbuf();
@@ -437,8 +437,9 @@ std::string SceneDesc::toJson(PathForm paths) const {
     JsonWriter writer(j, paths == PathForm::FileNameOnly);
     detail::describe(writer, const_cast<SceneDesc&>(*this)); // the writer only reads
     if (const auto key = firstNonUtf8(j, "")) {
-        throw Error("SceneDesc: " + *key +
-                    ": the path is not UTF-8 text, which a JSON configuration cannot hold");
+        throw Error(ErrorCode::InvalidValue,
+                    "SceneDesc: " + *key +
+                        ": the path is not UTF-8 text, which a JSON configuration cannot hold");
     }
     return j.dump(2) + "\n";
 }
@@ -451,7 +452,8 @@ void SceneDesc::save(const fs::path& path) const {
         out << text;
         out.flush();
         if (!out) {
-            throw Error("config '" + path.string() + "': writing failed (disk full?)");
+            throw Error(ErrorCode::Io,
+                        "config '" + path.string() + "': writing failed (disk full?)");
         }
     }
     file.commit();
@@ -459,7 +461,7 @@ void SceneDesc::save(const fs::path& path) const {
 
 void SceneDesc::set(std::string_view keyPath, std::string_view value) {
     if (keyPath.empty()) {
-        throw Error("--set: empty key (write key.path=value)");
+        throw Error(ErrorCode::InvalidValue, "--set: empty key (write key.path=value)");
     }
     json parsed;
     try {
@@ -470,7 +472,8 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
         parsed = std::string(value); // 1e999: too big for a number, so the key's check refuses it
     }
     if (firstNonUtf8(parsed, "")) {
-        throw Error("--set " + std::string(keyPath) + ": the value is not UTF-8 text");
+        throw Error(ErrorCode::InvalidValue,
+                    "--set " + std::string(keyPath) + ": the value is not UTF-8 text");
     }
     json whole = json::parse(toJson());
     json* node = &whole;
@@ -482,8 +485,9 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
             start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
         walked += (walked.empty() ? "" : ".") + key;
         if (!node->is_object() || !node->contains(key)) {
-            throw Error("--set " + std::string(keyPath) + ": unknown key '" + walked +
-                        "' (see docs/configuration.md)");
+            throw Error(ErrorCode::InvalidValue, "--set " + std::string(keyPath) +
+                                                     ": unknown key '" + walked +
+                                                     "' (see docs/configuration.md)");
         }
         node = &(*node)[key];
         if (dot == std::string_view::npos) {

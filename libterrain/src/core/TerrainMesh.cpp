@@ -15,7 +15,8 @@ namespace terrain {
 void TerrainMeshDesc::validate() const {
     auto check = [](bool ok, const char* field, const std::string& what) {
         if (!ok) {
-            throw Error(std::string("TerrainMeshDesc.") + field + ": " + what);
+            throw Error(ErrorCode::InvalidValue,
+                        std::string("TerrainMeshDesc.") + field + ": " + what);
         }
     };
     check(firstRow >= 0, "firstRow", std::to_string(firstRow) + " must not be negative");

@@ -27,7 +27,7 @@ namespace terrain {
 void GltfExportDesc::validate() const {
     scene.validate();
     auto fail = [](const char* field, const std::string& what) {
-        throw Error(std::string("GltfExportDesc.") + field + ": " + what);
+        throw Error(ErrorCode::InvalidValue, std::string("GltfExportDesc.") + field + ": " + what);
     };
     if (lodLevel < 0 || lodLevel > kMaxLodLevel) {
         fail("lodLevel",
@@ -73,7 +73,8 @@ bool isGlb(const std::filesystem::path& path) {
     if (ext == ".gltf") {
         return false;
     }
-    throw Error("output '" + path.string() + "': the name must end in .glb or .gltf");
+    throw Error(ErrorCode::InvalidValue,
+                "output '" + path.string() + "': the name must end in .glb or .gltf");
 }
 
 json vec3(const glm::vec3& v) {
@@ -396,9 +397,9 @@ GltfExportStats exportGltf(const std::filesystem::path& path, const TerrainMesh&
     // made, which writes every chunk it is given).
     std::erase_if(chunks, [](const detail::GltfChunk& c) { return c.indexCount == 0; });
     if (chunks.empty()) {
-        throw Error("glTF export '" + path.string() +
-                    "': every cell of the terrain touches a hole " +
-                    "(nodata), so there is no triangle to export");
+        throw Error(ErrorCode::BadData, "glTF export '" + path.string() +
+                                            "': every cell of the terrain touches a hole " +
+                                            "(nodata), so there is no triangle to export");
     }
 
     // Document: buffer views in chunk order, so the file is written front to back.

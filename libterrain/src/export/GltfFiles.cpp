@@ -33,7 +33,8 @@ public:
         , m_startWriteback(startWriteback) {
         m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         if (m_fd < 0) {
-            throw Error("output '" + m_name + "': cannot create: " + std::strerror(errno));
+            throw Error(ErrorCode::Io,
+                        "output '" + m_name + "': cannot create: " + std::strerror(errno));
         }
     }
     ~OutputFile() {
@@ -52,8 +53,8 @@ public:
             if (budget != 0) {
                 if (n >= budget) {
                     g_failAfter.store(0);
-                    throw Error("output '" + m_name + "': write failed: " + std::strerror(ENOSPC) +
-                                " (injected)");
+                    throw Error(ErrorCode::BadData, "output '" + m_name + "': write failed: " +
+                                                        std::strerror(ENOSPC) + " (injected)");
                 }
                 g_failAfter.store(budget - n);
             }
@@ -62,7 +63,8 @@ public:
                 if (errno == EINTR) {
                     continue;
                 }
-                throw Error("output '" + m_name + "': write failed: " + std::strerror(errno));
+                throw Error(ErrorCode::BadData,
+                            "output '" + m_name + "': write failed: " + std::strerror(errno));
             }
             p += written;
             size -= std::size_t(written);
@@ -79,7 +81,8 @@ public:
         const int fd = m_fd;
         m_fd = -1;
         if (::close(fd) != 0) {
-            throw Error("output '" + m_name + "': close failed: " + std::strerror(errno));
+            throw Error(ErrorCode::BadData,
+                        "output '" + m_name + "': close failed: " + std::strerror(errno));
         }
     }
     std::size_t bytes() const { return m_bytes; }
@@ -108,10 +111,10 @@ void writePieces(OutputFile& file, const GltfBinary& binary, GltfPieceSource* so
             if (bytes.size() != piece.size) {
                 // The JSON already promised this length: writing other bytes would corrupt
                 // every offset after it.
-                throw Error("glTF export: internal error: buffer piece " +
-                            std::to_string(piece.deferredId) + " has " +
-                            std::to_string(bytes.size()) + " bytes, " + std::to_string(piece.size) +
-                            " expected");
+                throw Error(ErrorCode::BadData, "glTF export: internal error: buffer piece " +
+                                                    std::to_string(piece.deferredId) + " has " +
+                                                    std::to_string(bytes.size()) + " bytes, " +
+                                                    std::to_string(piece.size) + " expected");
             }
             file.write(bytes.data(), bytes.size());
             source->release(piece.deferredId);
@@ -178,9 +181,10 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
         json.resize(jsonLength, ' ');
         const std::size_t total = 12 + 8 + jsonLength + (binary.size() > 0 ? 8 + binary.size() : 0);
         if (total > 0xffffffffULL) {
-            throw Error("output '" + path.string() + "': " + std::to_string(total) +
-                        " bytes exceed the 4 GiB limit of .glb; write .gltf instead, or use "
-                        "--quantize, --lod or simplification");
+            throw Error(ErrorCode::LimitExceeded,
+                        "output '" + path.string() + "': " + std::to_string(total) +
+                            " bytes exceed the 4 GiB limit of .glb; write .gltf instead, or use "
+                            "--quantize, --lod or simplification");
         }
         pending.push_back(std::make_unique<AtomicFile>(path));
         OutputFile file(pending.back()->temporaryPath(), path.string(), syncToDisk);

@@ -14,7 +14,7 @@ namespace {
 std::vector<std::uint8_t> readFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw Error("image '" + path.string() + "': cannot be read");
+        throw Error(ErrorCode::Io, "image '" + path.string() + "': cannot be read");
     }
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }

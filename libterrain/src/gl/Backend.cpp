@@ -27,7 +27,8 @@ Backend parseBackend(std::string_view text) {
     if (text == "glfw") {
         return Backend::Glfw;
     }
-    throw Error("GL back-end '" + std::string(text) + "' is unknown; use egl, osmesa or glfw");
+    throw Error(ErrorCode::Gl,
+                "GL back-end '" + std::string(text) + "' is unknown; use egl, osmesa or glfw");
 }
 
 std::vector<Backend> compiledBackends() {

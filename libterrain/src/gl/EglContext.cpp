@@ -162,7 +162,8 @@ EglPlatform platformFromEnvironment(EglPlatform requested) {
     if (text == "surfaceless") {
         return EglPlatform::Surfaceless;
     }
-    throw Error("TERRAIN_EGL_PLATFORM='" + text + "' is unknown; use device or surfaceless");
+    throw Error(ErrorCode::Gl,
+                "TERRAIN_EGL_PLATFORM='" + text + "' is unknown; use device or surfaceless");
 }
 
 OpenedDisplay openDisplay(EglPlatform requested) {
@@ -174,21 +175,21 @@ OpenedDisplay openDisplay(EglPlatform requested) {
         if (openDevice(false, opened, deviceWhy)) {
             return opened;
         }
-        throw Error("EGL: " + deviceWhy);
+        throw Error(ErrorCode::Gl, "EGL: " + deviceWhy);
     case EglPlatform::Surfaceless:
         if (openSurfaceless(opened, surfacelessWhy)) {
             return opened;
         }
-        throw Error("EGL: " + surfacelessWhy);
+        throw Error(ErrorCode::Gl, "EGL: " + surfacelessWhy);
     case EglPlatform::Auto:
         // A GPU device first (the NVIDIA path), then Mesa's surfaceless platform, then any device.
         if (openDevice(true, opened, deviceWhy) || openSurfaceless(opened, surfacelessWhy) ||
             openDevice(false, opened, deviceWhy)) {
             return opened;
         }
-        throw Error("EGL: " + deviceWhy + "; " + surfacelessWhy);
+        throw Error(ErrorCode::Gl, "EGL: " + deviceWhy + "; " + surfacelessWhy);
     }
-    throw Error("EGL: unknown platform");
+    throw Error(ErrorCode::Gl, "EGL: unknown platform");
 }
 
 } // namespace
@@ -210,12 +211,13 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
     try {
         const char* extensions = eglQueryString(m_impl->display, EGL_EXTENSIONS);
         if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) {
-            throw Error("EGL: the display cannot make a context current without a surface "
+            throw Error(ErrorCode::Gl,
+                        "EGL: the display cannot make a context current without a surface "
                         "(EGL_KHR_surfaceless_context missing)");
         }
         if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-            throw Error("EGL: desktop OpenGL is not available (eglBindAPI: " +
-                        eglErrorName(eglGetError()) + ")");
+            throw Error(ErrorCode::Gl, "EGL: desktop OpenGL is not available (eglBindAPI: " +
+                                           eglErrorName(eglGetError()) + ")");
         }
         const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
                                            EGL_PBUFFER_BIT,
@@ -238,8 +240,8 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
                 EGL_TRUE ||
             configCount == 0) {
             if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
-                throw Error("EGL: no RGBA8 + depth 24 OpenGL config (" +
-                            eglErrorName(eglGetError()) + ")");
+                throw Error(ErrorCode::Gl, "EGL: no RGBA8 + depth 24 OpenGL config (" +
+                                               eglErrorName(eglGetError()) + ")");
             }
             config = EGL_NO_CONFIG_KHR;
         }
@@ -255,8 +257,8 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
         m_impl->context =
             eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
         if (m_impl->context == EGL_NO_CONTEXT) {
-            throw Error("EGL: cannot create an OpenGL 3.3 core context (" +
-                        eglErrorName(eglGetError()) + ")");
+            throw Error(ErrorCode::Gl, "EGL: cannot create an OpenGL 3.3 core context (" +
+                                           eglErrorName(eglGetError()) + ")");
         }
         makeCurrentImpl();
         finishCreation(desc.debug);
@@ -293,7 +295,8 @@ void EglContext::makeCurrentImpl() {
     }
     if (eglMakeCurrent(m_impl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, m_impl->context) !=
         EGL_TRUE) {
-        throw Error("EGL: eglMakeCurrent failed (" + eglErrorName(eglGetError()) + ")");
+        throw Error(ErrorCode::Gl,
+                    "EGL: eglMakeCurrent failed (" + eglErrorName(eglGetError()) + ")");
     }
 }
 
@@ -332,7 +335,8 @@ namespace terrain {
 struct EglContext::Impl {};
 
 EglContext::EglContext(const ContextDesc&, EglPlatform) {
-    throw Error("EGL: libterrain was built without EGL (install libegl-dev and rebuild)");
+    throw Error(ErrorCode::Gl,
+                "EGL: libterrain was built without EGL (install libegl-dev and rebuild)");
 }
 EglContext::~EglContext() = default;
 void EglContext::makeCurrentImpl() {}

@@ -26,7 +26,8 @@ void Framebuffer::checkComplete(const std::string& name) const {
     bind();
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        throw Error("framebuffer '" + name + "' is not complete: " + framebufferStatusName(status));
+        throw Error(ErrorCode::Gl,
+                    "framebuffer '" + name + "' is not complete: " + framebufferStatusName(status));
     }
 }
 

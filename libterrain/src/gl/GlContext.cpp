@@ -107,9 +107,9 @@ void GlContext::finishCreation(bool debugOutput) {
         for (std::size_t i = 0; i < missing.size() && i < 8; ++i) {
             list += (i ? ", " : "") + missing[i];
         }
-        throw Error(who + ": the driver lacks " + std::to_string(missing.size()) +
-                    " required GL 3.3 entry points (" + list + (missing.size() > 8 ? ", ..." : "") +
-                    ")");
+        throw Error(ErrorCode::Gl, who + ": the driver lacks " + std::to_string(missing.size()) +
+                                       " required GL 3.3 entry points (" + list +
+                                       (missing.size() > 8 ? ", ..." : "") + ")");
     }
     m_functions = std::move(table);
     gl::detail::t_current = m_functions.get();
@@ -120,7 +120,7 @@ void GlContext::finishCreation(bool debugOutput) {
         const std::string got = glString(GL_VERSION);
         releaseCurrentTable();
         m_functions.reset();
-        throw Error(who + ": OpenGL 3.3 core is required, the driver gives " + got);
+        throw Error(ErrorCode::Gl, who + ": OpenGL 3.3 core is required, the driver gives " + got);
     }
     // TERRAIN_GL_POLL_ERRORS=1 takes the path of a driver without KHR_debug, so tests reach it.
     const char* poll = std::getenv("TERRAIN_GL_POLL_ERRORS");

@@ -121,15 +121,16 @@ struct GlfwContext::Impl {
 GlfwContext::GlfwContext(const ContextDesc& desc)
     : m_impl(std::make_unique<Impl>()) {
     if (desc.width < 1 || desc.height < 1) {
-        throw Error("GLFW window: size " + std::to_string(desc.width) + "x" +
-                    std::to_string(desc.height) + " is invalid");
+        throw Error(ErrorCode::Gl, "GLFW window: size " + std::to_string(desc.width) + "x" +
+                                       std::to_string(desc.height) + " is invalid");
     }
     {
         std::lock_guard lock(g_glfwMutex);
         glfwSetErrorCallback(&recordError);
         if (g_glfwWindows == 0 && glfwInit() != GLFW_TRUE) {
-            throw Error("GLFW: cannot open a window: " + t_lastGlfwError +
-                        "; without a display, use a headless context (EGL or OSMesa)");
+            throw Error(ErrorCode::Gl,
+                        "GLFW: cannot open a window: " + t_lastGlfwError +
+                            "; without a display, use a headless context (EGL or OSMesa)");
         }
         ++g_glfwWindows;
     }
@@ -152,7 +153,7 @@ GlfwContext::GlfwContext(const ContextDesc& desc)
         if (--g_glfwWindows == 0) {
             glfwTerminate();
         }
-        throw Error("GLFW: cannot create an OpenGL 3.3 core window: " + why);
+        throw Error(ErrorCode::Gl, "GLFW: cannot create an OpenGL 3.3 core window: " + why);
     }
     glfwSetWindowUserPointer(m_impl->window, this);
     glfwSetKeyCallback(m_impl->window, [](GLFWwindow* w, int key, int, int action, int) {
@@ -223,8 +224,8 @@ void GlfwContext::swapBuffers() {
 
 void GlfwContext::resize(Extent size) {
     if (size.width < 1 || size.height < 1) {
-        throw Error("GLFW window resize: size " + std::to_string(size.width) + "x" +
-                    std::to_string(size.height) + " is invalid");
+        throw Error(ErrorCode::Gl, "GLFW window resize: size " + std::to_string(size.width) + "x" +
+                                       std::to_string(size.height) + " is invalid");
     }
     glfwSetWindowSize(m_impl->window, size.width, size.height);
 }
@@ -296,7 +297,8 @@ namespace terrain {
 struct GlfwContext::Impl {};
 
 GlfwContext::GlfwContext(const ContextDesc&) {
-    throw Error("GLFW: libterrain was built without GLFW (install libglfw3-dev and rebuild)");
+    throw Error(ErrorCode::Gl,
+                "GLFW: libterrain was built without GLFW (install libglfw3-dev and rebuild)");
 }
 GlfwContext::~GlfwContext() = default;
 void GlfwContext::makeCurrentImpl() {}

@@ -44,7 +44,8 @@ OsMesaContext::OsMesaContext(const ContextDesc& desc)
                               0};
     m_impl->context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (m_impl->context == nullptr) {
-        throw Error("OSMesa: cannot create an OpenGL 3.3 core context (OSMesaCreateContextAttribs "
+        throw Error(ErrorCode::Gl,
+                    "OSMesa: cannot create an OpenGL 3.3 core context (OSMesaCreateContextAttribs "
                     "failed; is Mesa's OSMesa built with core profile support?)");
     }
     try {
@@ -72,7 +73,7 @@ OsMesaContext::~OsMesaContext() {
 void OsMesaContext::makeCurrentImpl() {
     if (OSMesaMakeCurrent(m_impl->context, m_impl->buffer.data(), GL_UNSIGNED_BYTE, 1, 1) !=
         GL_TRUE) {
-        throw Error("OSMesa: OSMesaMakeCurrent failed");
+        throw Error(ErrorCode::Gl, "OSMesa: OSMesaMakeCurrent failed");
     }
 }
 
@@ -107,7 +108,8 @@ namespace terrain {
 struct OsMesaContext::Impl {};
 
 OsMesaContext::OsMesaContext(const ContextDesc&) {
-    throw Error("OSMesa: libterrain was built without OSMesa (install libosmesa6-dev and rebuild)");
+    throw Error(ErrorCode::Gl,
+                "OSMesa: libterrain was built without OSMesa (install libosmesa6-dev and rebuild)");
 }
 OsMesaContext::~OsMesaContext() = default;
 void OsMesaContext::makeCurrentImpl() {}

@@ -28,7 +28,8 @@ GLenum stageOf(const std::string& name) {
     if (name.ends_with(".geom")) {
         return GL_GEOMETRY_SHADER;
     }
-    throw Error("shader '" + name + "': name must end in .vert, .frag or .geom to give its stage");
+    throw Error(ErrorCode::Gl,
+                "shader '" + name + "': name must end in .vert, .frag or .geom to give its stage");
 }
 
 std::string nthLine(const std::string& text, int number) {
@@ -88,8 +89,8 @@ Shader compile(const ShaderStage& stage) {
         std::string log(std::size_t(std::max(length, 1)), '\0');
         glGetShaderInfoLog(shader.id(), GLsizei(log.size()), nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
-        throw Error("shader '" + stage.name + "' failed to compile:\n" + log +
-                    quoteFailingLines(log, source, mainText));
+        throw Error(ErrorCode::Gl, "shader '" + stage.name + "' failed to compile:\n" + log +
+                                       quoteFailingLines(log, source, mainText));
     }
     return shader;
 }
@@ -129,7 +130,7 @@ Program Program::create(std::initializer_list<ShaderStage> stages,
         std::string log(std::size_t(std::max(length, 1)), '\0');
         glGetProgramInfoLog(program.id(), GLsizei(log.size()), nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
-        throw Error("program '" + name + "' failed to link:\n" + log);
+        throw Error(ErrorCode::Gl, "program '" + name + "' failed to link:\n" + log);
     }
     program.readActiveUniforms();
     return program;
@@ -189,22 +190,27 @@ GLint Program::resolve(const char* name, GLenum type, int length) const {
         }
         const bool typeMatches = type == 0 ? isSampler(u.type) : u.type == type;
         if (!typeMatches) {
-            throw Error("program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" + [&] {
-                char hex[16];
-                std::snprintf(hex, sizeof hex, "%04X", u.type);
-                return std::string(hex);
-            }() + ", not the type its handle sets");
+            throw Error(
+                ErrorCode::Gl, "program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" +
+                                   [&] {
+                                       char hex[16];
+                                       std::snprintf(hex, sizeof hex, "%04X", u.type);
+                                       return std::string(hex);
+                                   }() +
+                                   ", not the type its handle sets");
         }
         if (u.length < length) {
-            throw Error("program '" + m_name + "': uniform array '" + name + "' has " +
-                        std::to_string(u.length) + " elements, fewer than the " +
-                        std::to_string(length) + " its handle sets");
+            throw Error(ErrorCode::Gl, "program '" + m_name + "': uniform array '" + name +
+                                           "' has " + std::to_string(u.length) +
+                                           " elements, fewer than the " + std::to_string(length) +
+                                           " its handle sets");
         }
         u.resolved = true;
         return u.location;
     }
-    throw Error("program '" + m_name + "' has no active uniform '" + name +
-                "' (misspelt, or unused by the shaders and so removed by the compiler)");
+    throw Error(ErrorCode::Gl,
+                "program '" + m_name + "' has no active uniform '" + name +
+                    "' (misspelt, or unused by the shaders and so removed by the compiler)");
 }
 
 Sampler Program::sampler(const char* name) const {
@@ -219,7 +225,8 @@ void Program::requireEveryUniformResolved() const {
         }
     }
     if (!missing.empty()) {
-        throw Error("program '" + m_name + "': no handle sets the active uniform(s) " + missing);
+        throw Error(ErrorCode::Gl,
+                    "program '" + m_name + "': no handle sets the active uniform(s) " + missing);
     }
 }
 
@@ -228,26 +235,26 @@ void Program::bindUniformBlock(const char* name, GLuint binding, std::size_t siz
     const std::string where = "program '" + m_name + "': uniform block '" + name + "'";
     const GLuint index = glGetUniformBlockIndex(id(), name);
     if (index == GL_INVALID_INDEX) {
-        throw Error(where + " is not active");
+        throw Error(ErrorCode::Gl, where + " is not active");
     }
     GLint dataSize = 0;
     glGetActiveUniformBlockiv(id(), index, GL_UNIFORM_BLOCK_DATA_SIZE, &dataSize);
     if (std::size_t(dataSize) != size) {
-        throw Error(where + " is " + std::to_string(dataSize) + " bytes; its C++ mirror is " +
-                    std::to_string(size));
+        throw Error(ErrorCode::Gl, where + " is " + std::to_string(dataSize) +
+                                       " bytes; its C++ mirror is " + std::to_string(size));
     }
     for (const BlockMember& member : members) {
         GLuint memberIndex = GL_INVALID_INDEX;
         glGetUniformIndices(id(), 1, &member.name, &memberIndex);
         if (memberIndex == GL_INVALID_INDEX) {
-            throw Error(where + " has no member '" + member.name + "'");
+            throw Error(ErrorCode::Gl, where + " has no member '" + member.name + "'");
         }
         GLint offset = -1;
         glGetActiveUniformsiv(id(), 1, &memberIndex, GL_UNIFORM_OFFSET, &offset);
         if (std::size_t(offset) != member.offset) {
-            throw Error(where + ": member '" + member.name + "' is at byte " +
-                        std::to_string(offset) + "; its C++ mirror puts it at " +
-                        std::to_string(member.offset));
+            throw Error(ErrorCode::Gl, where + ": member '" + member.name + "' is at byte " +
+                                           std::to_string(offset) + "; its C++ mirror puts it at " +
+                                           std::to_string(member.offset));
         }
     }
     glUniformBlockBinding(id(), index, binding);

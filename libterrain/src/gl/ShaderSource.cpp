@@ -17,8 +17,8 @@ std::string loadShaderFile(const std::string& name) {
         const std::filesystem::path path = std::filesystem::path(dir) / name;
         std::ifstream in(path, std::ios::binary);
         if (!in) {
-            throw Error("shader '" + name + "': cannot read '" + path.string() +
-                        "' (TERRAIN_SHADER_DIR is set to '" + dir + "')");
+            throw Error(ErrorCode::Gl, "shader '" + name + "': cannot read '" + path.string() +
+                                           "' (TERRAIN_SHADER_DIR is set to '" + dir + "')");
         }
         std::ostringstream text;
         text << in.rdbuf();
@@ -29,14 +29,14 @@ std::string loadShaderFile(const std::string& name) {
             return std::string(shader.source);
         }
     }
-    throw Error("shader '" + name + "': no such file was embedded from shaders/");
+    throw Error(ErrorCode::Gl, "shader '" + name + "': no such file was embedded from shaders/");
 }
 
 namespace {
 
 void expand(const std::string& name, const std::string& text, ShaderSource& out, int depth) {
     if (depth > 16) {
-        throw Error("shader '" + name + "': #include nested more than 16 deep");
+        throw Error(ErrorCode::Gl, "shader '" + name + "': #include nested more than 16 deep");
     }
     const int fileIndex = int(out.files.size());
     out.files.push_back(name);
@@ -61,8 +61,9 @@ void expand(const std::string& name, const std::string& text, ShaderSource& out,
             const auto open = trimmed.find('"');
             const auto close = trimmed.rfind('"');
             if (open == std::string_view::npos || close == open) {
-                throw Error("shader '" + name + "' line " + std::to_string(lineNumber) +
-                            ": malformed #include (write #include \"file.glsl\")");
+                throw Error(ErrorCode::Gl,
+                            "shader '" + name + "' line " + std::to_string(lineNumber) +
+                                ": malformed #include (write #include \"file.glsl\")");
             }
             const std::string included(trimmed.substr(open + 1, close - open - 1));
             if (std::find(out.files.begin(), out.files.end(), included) == out.files.end()) {

@@ -13,24 +13,6 @@
 
 namespace terrain {
 
-void ReflectionDesc::validate() const {
-    if (!(resolutionScale > 0.0f && resolutionScale <= 4.0f)) {
-        throw Error("reflection.resolutionScale must be in (0, 4], got " +
-                    std::to_string(resolutionScale));
-    }
-    if (width < 0 || height < 0 || width > 16384 || height > 16384 ||
-        (width == 0) != (height == 0)) {
-        throw Error(
-            "reflection.width and reflection.height must both be 0 (use resolutionScale) or "
-            "both in 1..16384, got " +
-            std::to_string(width) + "x" + std::to_string(height));
-    }
-    if (!std::isfinite(clipOffset) || std::abs(clipOffset) > 10.0f) {
-        throw Error("reflection.clipOffset must be finite and within +-10, got " +
-                    std::to_string(clipOffset));
-    }
-}
-
 struct ReflectionPass::Impl {
     GlContext& context;
     ReflectionDesc desc;

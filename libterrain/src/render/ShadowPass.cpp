@@ -14,24 +14,6 @@
 
 namespace terrain {
 
-void ShadowDesc::validate() const {
-    if (resolution < 16 || resolution > 16384) {
-        throw Error("shadow.resolution must be in 16..16384, got " + std::to_string(resolution));
-    }
-    if (!(bias >= 0.0f && bias < 0.5f)) {
-        throw Error("shadow.bias must be in [0, 0.5), got " + std::to_string(bias));
-    }
-    if (!(slopeBias >= 0.0f && slopeBias < 0.5f)) {
-        throw Error("shadow.slopeBias must be in [0, 0.5), got " + std::to_string(slopeBias));
-    }
-    if (pcfRadius < 0 || pcfRadius > 4) {
-        throw Error("shadow.pcfRadius must be in 0..4, got " + std::to_string(pcfRadius));
-    }
-    if (!(strength >= 0.0f && strength <= 1.0f)) {
-        throw Error("shadow.strength must be in 0..1, got " + std::to_string(strength));
-    }
-}
-
 namespace {
 
 // The light's view and an orthographic projection that just encloses the terrain's box.

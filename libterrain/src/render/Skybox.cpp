@@ -24,33 +24,6 @@ SkyboxDesc SkyboxDesc::referenceFaces(const std::filesystem::path& folder) {
     return desc;
 }
 
-void SkyboxDesc::validate() const {
-    if (bakedFaceSize < 1 || bakedFaceSize > 8192) {
-        throw Error("skybox.bakedFaceSize must be in 1..8192, got " +
-                    std::to_string(bakedFaceSize));
-    }
-    if (!(sunAngularRadius > 0.0f && sunAngularRadius < 1.5f)) {
-        throw Error("skybox.sunAngularRadius must be in (0, 1.5) radians, got " +
-                    std::to_string(sunAngularRadius));
-    }
-    for (int i = 0; i < 3; ++i) {
-        if (!(scaleRatio[i] > 0.0f)) {
-            throw Error("skybox.scaleRatio components must be > 0");
-        }
-    }
-    int given = 0;
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-        given += faces[i].empty() ? 0 : 1;
-        if (faces[i].empty() && i != 3 && given > 0) {
-            throw Error("skybox.faces[" + std::to_string(i) +
-                        "] is empty; only the bottom face (-Y, index 3) may be left out");
-        }
-    }
-    if (given > 0 && faces[0].empty()) {
-        throw Error("skybox.faces[0] is empty; only the bottom face (-Y, index 3) may be left out");
-    }
-}
-
 namespace {
 
 // A unit cube as 36 vertices (the sky is seen from inside; culling is off while drawing it).

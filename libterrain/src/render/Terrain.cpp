@@ -18,23 +18,6 @@
 
 namespace terrain {
 
-void TerrainDesc::validate() const {
-    heightfield.validate();
-    if (heightmap.empty()) {
-        island.validate();
-    }
-    using namespace detail;
-    checkPositive("terrain.detailLevel", detailLevel);
-    checkRange("terrain.ambient", ambient, 0.0f, 1.0f);
-    checkRange("terrain.diffuse", diffuse, 0.0f, 1.0f);
-    checkRange("terrain.specular", specular, 0.0f, 1.0f);
-    checkRange("terrain.shininess", shininess, 1.0f, 4096.0f);
-    checkFinite("terrain.coastHeight", coastHeight);
-    checkFinite("terrain.snowHeight", snowHeight);
-    lodTree.validate();
-    lod.validate();
-}
-
 namespace {
 
 // Per-instance data of one patch, as terrain_patch.glsl reads it.
@@ -230,9 +213,10 @@ struct Terrain::Impl {
         GLint maxSize = 0;
         glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
         if (field.width() > maxSize || field.height() > maxSize) {
-            throw Error("terrain: heightfield " + std::to_string(field.width()) + "x" +
-                        std::to_string(field.height()) + " exceeds the GL texture size limit of " +
-                        std::to_string(maxSize));
+            throw Error(ErrorCode::LimitExceeded,
+                        "terrain: heightfield " + std::to_string(field.width()) + "x" +
+                            std::to_string(field.height()) +
+                            " exceeds the GL texture size limit of " + std::to_string(maxSize));
         }
         tree.emplace(field, desc.lodTree);
         // Straight from the field's samples: a copy into an Image first would cost a second
@@ -271,7 +255,7 @@ Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
     : m_impl(std::make_unique<Impl>()) {
     desc.validate();
     if (field.empty()) {
-        throw Error("terrain: the heightfield is empty");
+        throw Error(ErrorCode::InvalidValue, "terrain: the heightfield is empty");
     }
     m_impl->desc = desc;
     m_impl->field = std::move(field);

@@ -14,26 +14,6 @@
 
 namespace terrain {
 
-void WeatherDesc::validate() const {
-    rain.validate();
-    fog.validate();
-    if (!(distanceFog.end > distanceFog.start) || !(distanceFog.start >= 0.0f)) {
-        throw Error("weather.distanceFog: start must be >= 0 and end > start, got " +
-                    std::to_string(distanceFog.start) + ".." + std::to_string(distanceFog.end));
-    }
-    if (!(distanceFog.skyBlend >= 0.0f && distanceFog.skyBlend <= 1.0f)) {
-        throw Error("weather.distanceFog.skyBlend must be in 0..1, got " +
-                    std::to_string(distanceFog.skyBlend));
-    }
-    if (!(distanceFog.heightDensity >= 0.0f) || !std::isfinite(distanceFog.heightDensity) ||
-        !(distanceFog.heightFalloff >= 0.0f) || !std::isfinite(distanceFog.heightFalloff)) {
-        throw Error("weather.distanceFog.heightDensity and heightFalloff must be finite and >= 0");
-    }
-    if (!(rainAspect > 0.0f && rainAspect <= 1.0f)) {
-        throw Error("weather.rainAspect must be in (0, 1], got " + std::to_string(rainAspect));
-    }
-}
-
 namespace {
 
 // One sprite layer: an instance buffer over the shared corner quad.
