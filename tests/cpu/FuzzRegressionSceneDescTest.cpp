@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
 
 namespace terrain {
 namespace {
+
+namespace fs = std::filesystem;
 
 template <class F>
 std::string errorOf(F&& f) {
@@ -28,8 +32,18 @@ TEST(FuzzRegressionSceneDesc, NonUtf8PathThrowsErrorNamingTheKey) {
     EXPECT_NE(
         errorOf([&] { (void)desc.toJson(); }).find("terrain.heightmap: the path is not UTF-8"),
         std::string::npos);
-    EXPECT_NE(errorOf([&] { desc.set("water.grid", "64"); }).find("terrain.heightmap"),
-              std::string::npos);
+    // Only JSON text needs UTF-8: another key can still be set, and descs still compare, with
+    // such a path in them (both went through toJson once and failed on it).
+    desc.set("water.grid", "64");
+    EXPECT_EQ(desc.water.grid, 64);
+    EXPECT_EQ(desc.terrain.heightmap, fs::path("non\xff\xff.png"));
+    SceneDesc same = desc;
+    EXPECT_EQ(desc, same);
+    same.terrain.heightmap = "non\xff\xfe.png";
+    EXPECT_FALSE(desc == same);
+    same.terrain.heightmap = desc.terrain.heightmap;
+    same.water.grid = 65;
+    EXPECT_FALSE(desc == same);
 }
 
 // fuzz_export_cli crash-non-utf8-set-value.txt: a bare --set value that is not UTF-8 reached

@@ -75,9 +75,8 @@ struct SceneDesc {
     // The configuration reference (Markdown): every key, its type, default and meaning.
     static std::string configurationReference();
 
-    friend bool operator==(const SceneDesc& a, const SceneDesc& b) {
-        return a.toJson() == b.toJson();
-    }
+    // Every key equal (paths compared as paths, so any path, UTF-8 or not, compares).
+    friend bool operator==(const SceneDesc& a, const SceneDesc& b);
 };
 
 } // namespace terrain

@@ -209,10 +209,14 @@ private:
 // Writes every field of a desc into a JSON object.
 class JsonWriter {
 public:
-    // With fileNamesOnly, paths keep their file name alone (for files handed to others).
-    explicit JsonWriter(json& object, bool fileNamesOnly = false)
+    // With fileNamesOnly, paths keep their file name alone (for files handed to others). With
+    // `paths`, each path goes there instead, its place in the JSON holding its index: a form of
+    // the desc that any path can take, UTF-8 or not (for comparing and for set()).
+    explicit JsonWriter(json& object, bool fileNamesOnly = false,
+                        std::vector<fs::path>* paths = nullptr)
         : m_object(object)
-        , m_fileNamesOnly(fileNamesOnly) {
+        , m_fileNamesOnly(fileNamesOnly)
+        , m_paths(paths) {
         m_object = json::object();
     }
 
@@ -221,20 +225,20 @@ public:
         m_object[name] = toJson(value);
     }
     void field(const char* name, const fs::path& value, const char* /*doc*/) {
-        m_object[name] = toJson(m_fileNamesOnly ? value.filename() : value);
+        m_object[name] = pathJson(value);
     }
     template <std::size_t N>
     void field(const char* name, const std::array<fs::path, N>& value, const char* /*doc*/) {
-        std::array<fs::path, N> written = value;
-        for (fs::path& p : written) {
-            p = m_fileNamesOnly ? p.filename() : p;
+        json array = json::array();
+        for (const fs::path& p : value) {
+            array.push_back(pathJson(p));
         }
-        m_object[name] = toJson(written);
+        m_object[name] = array;
     }
     template <class T>
     void object(const char* name, T& value, const char* /*doc*/) {
         json nested;
-        JsonWriter writer(nested, m_fileNamesOnly);
+        JsonWriter writer(nested, m_fileNamesOnly, m_paths);
         detail::describe(writer, value);
         m_object[name] = nested;
     }
@@ -243,7 +247,7 @@ public:
         json array = json::array();
         for (T& value : values) {
             json nested;
-            JsonWriter writer(nested, m_fileNamesOnly);
+            JsonWriter writer(nested, m_fileNamesOnly, m_paths);
             detail::describe(writer, value);
             array.push_back(nested);
         }
@@ -287,8 +291,16 @@ public:
     }
 
 private:
+    json pathJson(const fs::path& value) const {
+        if (m_paths != nullptr) {
+            m_paths->push_back(value);
+            return m_paths->size() - 1;
+        }
+        return toJson(m_fileNamesOnly ? value.filename() : value);
+    }
     json& m_object;
     bool m_fileNamesOnly;
+    std::vector<fs::path>* m_paths;
 };
 
 // Lists every key with its type, default and meaning, for docs/configuration.md.
@@ -394,8 +406,9 @@ std::optional<std::string> firstNonUtf8(const json& j, const std::string& path) 
     return std::nullopt;
 }
 
-SceneDesc read(const json& j, const std::string& source, const fs::path& baseDir) {
-    SceneDesc desc;
+// Reads `j` over `start`: keys it lacks keep start's values.
+SceneDesc read(const json& j, const std::string& source, const fs::path& baseDir,
+               SceneDesc desc = {}) {
     JsonReader reader(j, source, "", baseDir);
     detail::describe(reader, desc);
     reader.finish();
@@ -475,7 +488,14 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
         throw Error(ErrorCode::InvalidValue,
                     "--set " + std::string(keyPath) + ": the value is not UTF-8 text");
     }
-    json whole = json::parse(toJson());
+    // The keys as they are, paths set aside (any path, UTF-8 or not, may stand elsewhere in the
+    // desc): only the overridden key is read back, over *this.
+    std::vector<fs::path> paths;
+    json whole;
+    JsonWriter writer(whole, false, &paths);
+    detail::describe(writer, *this);
+    json sparse = json::object();
+    json* override = &sparse;
     json* node = &whole;
     std::string walked;
     std::size_t start = 0;
@@ -490,13 +510,28 @@ void SceneDesc::set(std::string_view keyPath, std::string_view value) {
                                                      "' (see docs/configuration.md)");
         }
         node = &(*node)[key];
+        override = &(*override)[key];
         if (dot == std::string_view::npos) {
             break;
         }
         start = dot + 1;
     }
-    *node = parsed;
-    *this = read(whole, "--set " + std::string(keyPath), {});
+    *override = parsed;
+    *this = read(sparse, "--set " + std::string(keyPath), {}, *this);
+}
+
+bool operator==(const SceneDesc& a, const SceneDesc& b) {
+    // Field by field in the JSON form, paths compared as paths (not as text, which a path that
+    // is not UTF-8 cannot be).
+    auto flatten = [](const SceneDesc& desc, std::vector<fs::path>& paths) {
+        json j;
+        JsonWriter writer(j, false, &paths);
+        detail::describe(writer, const_cast<SceneDesc&>(desc)); // the writer only reads
+        return j;
+    };
+    std::vector<fs::path> pathsA;
+    std::vector<fs::path> pathsB;
+    return flatten(a, pathsA) == flatten(b, pathsB) && pathsA == pathsB;
 }
 
 std::string SceneDesc::configurationReference() {
