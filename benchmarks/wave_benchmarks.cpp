@@ -2,6 +2,8 @@
 // algorithm, on the same grid and the same waves, in one binary (docs/performance-waves.md).
 #include <terrain/GerstnerWaves.hpp>
 
+#include "support/GerstnerTestWaves.hpp"
+
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -18,24 +20,10 @@ using terrain::GerstnerGrid;
 using terrain::GerstnerWave;
 using terrain::GerstnerWaves;
 
-// `count` varied waves (spread directions, wavelengths 8..45, sum of k A = 0.6): the same shape
-// of input for both algorithms. Two waves is the reference preset itself.
+// `count` varied waves, the wave tests' own set (tests/support/GerstnerTestWaves.hpp): the same
+// shape of input for both algorithms. Two waves is the reference preset itself.
 GerstnerWaves benchmarkWaves(int count) {
-    if (count == 2) {
-        return GerstnerWaves::referencePreset(1.0f);
-    }
-    GerstnerWaves set;
-    for (int i = 0; i < count; ++i) {
-        const float angle = 0.7f + 2.39996f * float(i);
-        const float wavelength = 8.0f + 37.0f * std::fmod(0.618034f * float(i + 1), 1.0f);
-        const float k = 2.0f * std::numbers::pi_v<float> / wavelength;
-        set.waves.push_back({.direction = {std::cos(angle), std::sin(angle)},
-                             .wavelength = wavelength,
-                             .amplitude = 0.6f / (k * float(count)),
-                             .steepness = 0.3f + 0.7f * std::fmod(0.377f * float(i + 1), 1.0f),
-                             .angularFrequency = 0.5f + 0.25f * float(i)});
-    }
-    return set;
+    return count == 2 ? GerstnerWaves::referencePreset(1.0f) : terrain::test::makeTestWaves(count);
 }
 
 constexpr double kFrameTime = 1.0 / 60.0;

@@ -3,7 +3,7 @@
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/Terrain.hpp>
 
-#include "core/DescCheck.hpp"
+#include "core/GridMesh.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Texture.hpp"
@@ -38,25 +38,9 @@ struct PatchGrid {
 PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     PatchGrid grid;
     grid.quads = quads;
-    std::vector<float> local;
-    local.reserve(std::size_t(quads + 1) * std::size_t(quads + 1) * 2);
-    for (int b = 0; b <= quads; ++b) {
-        for (int a = 0; a <= quads; ++a) {
-            local.push_back(float(a));
-            local.push_back(float(b));
-        }
-    }
-    std::vector<std::uint16_t> index;
-    for (int b = 0; b < quads; ++b) {
-        for (int a = 0; a < quads; ++a) {
-            const auto v0 = std::uint16_t(b * (quads + 1) + a);
-            const auto v1 = std::uint16_t(v0 + 1);
-            const auto v2 = std::uint16_t(v0 + quads + 1);
-            const auto v3 = std::uint16_t(v2 + 1);
-            // Counter-clockwise seen from +Y (x right, z toward the viewer).
-            index.insert(index.end(), {v0, v2, v1, v1, v2, v3});
-        }
-    }
+    // The patch's local sample offsets 0..quads; the shader places and scales them.
+    const std::vector<float> local = detail::gridPoints(quads, 0.0f, float(quads));
+    const std::vector<std::uint16_t> index = detail::gridTriangles<std::uint16_t>(quads);
     grid.indexCount = GLsizei(index.size());
     grid.vao = gl::VertexArray::create();
     grid.vao.bind();

@@ -3,7 +3,7 @@
 #include <terrain/Terrain.hpp>
 #include <terrain/Water.hpp>
 
-#include "core/DescCheck.hpp"
+#include "core/GridMesh.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Texture.hpp"
@@ -56,26 +56,8 @@ Water::Water(GlContext& context, const WaterDesc& desc)
 void Water::Impl::buildGrid(int grid) {
     // The rest grid: (grid + 1)^2 vertices over [-1, 1]^2 (the shader scales it by
     // horizontalScale), two triangles per quad, wound counter-clockwise seen from above.
-    const int n = grid + 1;
-    std::vector<float> rest(std::size_t(n) * std::size_t(n) * 2);
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const std::size_t v = (std::size_t(j) * std::size_t(n) + std::size_t(i)) * 2;
-            rest[v] = -1.0f + 2.0f * float(i) / float(grid);
-            rest[v + 1] = -1.0f + 2.0f * float(j) / float(grid);
-        }
-    }
-    std::vector<std::uint32_t> index;
-    index.reserve(std::size_t(grid) * std::size_t(grid) * 6);
-    for (int j = 0; j < grid; ++j) {
-        for (int i = 0; i < grid; ++i) {
-            const auto a = std::uint32_t(j * n + i);
-            const auto b = a + 1;
-            const auto c = a + std::uint32_t(n);
-            const auto d = c + 1;
-            index.insert(index.end(), {a, c, b, b, c, d});
-        }
-    }
+    const std::vector<float> rest = detail::gridPoints(grid, -1.0f, 2.0f);
+    const std::vector<std::uint32_t> index = detail::gridTriangles<std::uint32_t>(grid);
     indexCount = GLsizei(index.size());
     vao = gl::VertexArray::create();
     vao.bind();
