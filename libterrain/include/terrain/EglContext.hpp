@@ -1,7 +1,7 @@
 #pragma once
 
 #include <terrain/ContextDesc.hpp>
-#include <terrain/GlContext.hpp>
+#include <terrain/OffscreenContext.hpp>
 
 #include <memory>
 
@@ -13,17 +13,13 @@ namespace terrain {
 enum class EglPlatform { Auto, Device, Surfaceless };
 
 // Headless OpenGL 3.3 core through EGL, rendering into an off-screen default framebuffer.
-class EglContext final : public GlContext {
+class EglContext final : public OffscreenContext {
 public:
     explicit EglContext(const ContextDesc& desc = {}, EglPlatform platform = EglPlatform::Auto);
     ~EglContext() override;
 
     Backend backend() const override { return Backend::Egl; }
     ProcAddress getProcAddress(const char* name) const override;
-    Extent framebufferSize() const override;
-    std::uint32_t defaultFramebuffer() const override;
-    void swapBuffers() override;
-    void resize(Extent size) override;
     // The platform actually opened (Device or Surfaceless).
     EglPlatform platform() const;
 

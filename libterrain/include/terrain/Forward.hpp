@@ -18,6 +18,7 @@ class Heightfield;
 class HeightfieldSource;
 class Image;
 class LodQuadtree;
+class OffscreenContext;
 class OsMesaContext;
 class RainSimulation;
 class ReflectionPass;

@@ -48,6 +48,7 @@
 #include <terrain/LodSelection.hpp>
 #include <terrain/LodSettings.hpp>
 #include <terrain/Log.hpp>
+#include <terrain/OffscreenContext.hpp>
 #include <terrain/OsMesaContext.hpp>
 #include <terrain/ParticleInstance.hpp>
 #include <terrain/PixelType.hpp>

@@ -198,7 +198,6 @@ struct EglContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     EglPlatform platform = EglPlatform::Surfaceless;
-    gl::OffscreenTarget target;
 };
 
 EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
@@ -262,7 +261,7 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
         }
         makeCurrentImpl();
         finishCreation(desc.debug);
-        m_impl->target = gl::OffscreenTarget({desc.width, desc.height});
+        createTarget({desc.width, desc.height});
     } catch (...) {
         releaseCurrentTable();
         if (m_impl->context != EGL_NO_CONTEXT) {
@@ -277,7 +276,7 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
 EglContext::~EglContext() {
     try {
         makeCurrent();
-        m_impl->target.reset();
+        destroyTarget();
     } catch (const Error&) {
         // The context is gone with the display; its objects go with it.
     }
@@ -304,24 +303,6 @@ GlContext::ProcAddress EglContext::getProcAddress(const char* name) const {
     return eglGetProcAddress(name);
 }
 
-Extent EglContext::framebufferSize() const {
-    return m_impl->target.size();
-}
-
-std::uint32_t EglContext::defaultFramebuffer() const {
-    return m_impl->target.framebuffer();
-}
-
-void EglContext::swapBuffers() {
-    glFlush();
-}
-
-void EglContext::resize(Extent size) {
-    gl::checkTargetSize(size, "EGL context resize");
-    makeCurrent();
-    m_impl->target = gl::OffscreenTarget(size);
-}
-
 EglPlatform EglContext::platform() const {
     return m_impl->platform;
 }
@@ -343,14 +324,6 @@ void EglContext::makeCurrentImpl() {}
 GlContext::ProcAddress EglContext::getProcAddress(const char*) const {
     return nullptr;
 }
-Extent EglContext::framebufferSize() const {
-    return {};
-}
-std::uint32_t EglContext::defaultFramebuffer() const {
-    return 0;
-}
-void EglContext::swapBuffers() {}
-void EglContext::resize(Extent) {}
 EglPlatform EglContext::platform() const {
     return EglPlatform::Auto;
 }

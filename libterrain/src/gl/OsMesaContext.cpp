@@ -23,7 +23,6 @@ struct OsMesaContext::Impl {
     // OSMesa needs a colour buffer to make a context current. Rendering goes to the off-screen
     // target like EGL's, so this buffer stays 1x1.
     std::vector<unsigned char> buffer = std::vector<unsigned char>(4);
-    gl::OffscreenTarget target;
 };
 
 OsMesaContext::OsMesaContext(const ContextDesc& desc)
@@ -51,7 +50,7 @@ OsMesaContext::OsMesaContext(const ContextDesc& desc)
     try {
         makeCurrentImpl();
         finishCreation(desc.debug);
-        m_impl->target = gl::OffscreenTarget({desc.width, desc.height});
+        createTarget({desc.width, desc.height});
     } catch (...) {
         releaseCurrentTable();
         OSMesaDestroyContext(m_impl->context);
@@ -62,7 +61,7 @@ OsMesaContext::OsMesaContext(const ContextDesc& desc)
 OsMesaContext::~OsMesaContext() {
     try {
         makeCurrent();
-        m_impl->target.reset();
+        destroyTarget();
     } catch (const Error&) {
         // Nothing more can be freed without a current context.
     }
@@ -79,24 +78,6 @@ void OsMesaContext::makeCurrentImpl() {
 
 GlContext::ProcAddress OsMesaContext::getProcAddress(const char* name) const {
     return reinterpret_cast<ProcAddress>(OSMesaGetProcAddress(name));
-}
-
-Extent OsMesaContext::framebufferSize() const {
-    return m_impl->target.size();
-}
-
-std::uint32_t OsMesaContext::defaultFramebuffer() const {
-    return m_impl->target.framebuffer();
-}
-
-void OsMesaContext::swapBuffers() {
-    glFlush();
-}
-
-void OsMesaContext::resize(Extent size) {
-    gl::checkTargetSize(size, "OSMesa context resize");
-    makeCurrent();
-    m_impl->target = gl::OffscreenTarget(size);
 }
 
 } // namespace terrain
@@ -116,14 +97,6 @@ void OsMesaContext::makeCurrentImpl() {}
 GlContext::ProcAddress OsMesaContext::getProcAddress(const char*) const {
     return nullptr;
 }
-Extent OsMesaContext::framebufferSize() const {
-    return {};
-}
-std::uint32_t OsMesaContext::defaultFramebuffer() const {
-    return 0;
-}
-void OsMesaContext::swapBuffers() {}
-void OsMesaContext::resize(Extent) {}
 
 } // namespace terrain
 
