@@ -83,9 +83,10 @@ inline void normalFromSums(float sumXX, float slopeX, float sumXZ, float slopeZ,
 
 void checkOutput(std::span<float> array, const char* field, std::size_t needed) {
     if (array.size() < needed) {
-        throw Error(std::string("GerstnerGridOutput.") + field + " holds " +
-                    std::to_string(array.size()) + " floats; the grid needs " +
-                    std::to_string(needed) + " (GerstnerGrid::vertexCount())");
+        throw Error(ErrorCode::InvalidValue,
+                    std::string("GerstnerGridOutput.") + field + " holds " +
+                        std::to_string(array.size()) + " floats; the grid needs " +
+                        std::to_string(needed) + " (GerstnerGrid::vertexCount())");
     }
 }
 

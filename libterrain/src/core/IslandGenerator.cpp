@@ -141,9 +141,10 @@ Heightfield generateIsland(const IslandDesc& desc) {
     // The size check runs before the big allocation below.
     const long long bytes = static_cast<long long>(w) * h * 4;
     if (static_cast<unsigned long long>(bytes) > HeightfieldDesc::kDefaultMaxBytes) {
-        throw Error("IslandDesc.width/height: " + std::to_string(w) + "x" + std::to_string(h) +
-                    " exceeds the heightfield memory limit of " +
-                    std::to_string(HeightfieldDesc::kDefaultMaxBytes) + " bytes");
+        throw Error(ErrorCode::LimitExceeded,
+                    "terrain.island.width/height: " + std::to_string(w) + "x" + std::to_string(h) +
+                        " exceeds the heightfield memory limit of " +
+                        std::to_string(HeightfieldDesc::kDefaultMaxBytes) + " bytes");
     }
 
     std::vector<float> samples(std::size_t(w) * std::size_t(h));

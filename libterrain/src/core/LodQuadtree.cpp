@@ -42,7 +42,7 @@ void LodSettings::validate() const {
 LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) {
     desc.validate();
     if (field.empty()) {
-        throw Error("LodQuadtree: the heightfield is empty");
+        throw Error(ErrorCode::InvalidValue, "LodQuadtree: the heightfield is empty");
     }
     m_width = field.width();
     m_height = field.height();
@@ -56,9 +56,10 @@ LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) 
         ++top;
     }
     if (top + 1 > LodQuadtreeDesc::kMaxLevels) {
-        throw Error("LodQuadtree: a " + std::to_string(m_width) + "x" + std::to_string(m_height) +
-                    " field needs " + std::to_string(top + 1) + " levels, more than " +
-                    std::to_string(LodQuadtreeDesc::kMaxLevels) + "; use a larger patchSize");
+        throw Error(ErrorCode::LimitExceeded,
+                    "LodQuadtree: a " + std::to_string(m_width) + "x" + std::to_string(m_height) +
+                        " field needs " + std::to_string(top + 1) + " levels, more than " +
+                        std::to_string(LodQuadtreeDesc::kMaxLevels) + "; use a larger patchSize");
     }
     m_levels.resize(std::size_t(top) + 1);
     for (int l = 0; l <= top; ++l) {

@@ -36,16 +36,17 @@ TerrainMesh::TerrainMesh(const Heightfield& field, const TerrainMeshDesc& desc) 
 void TerrainMesh::rebuild(const Heightfield& field, const TerrainMeshDesc& desc) {
     desc.validate();
     if (field.empty()) {
-        throw Error("TerrainMesh: the heightfield is empty");
+        throw Error(ErrorCode::InvalidValue, "TerrainMesh: the heightfield is empty");
     }
     const int rows = desc.rows == 0 ? field.height() - desc.firstRow : desc.rows;
     const int columns = desc.columns == 0 ? field.width() - desc.firstColumn : desc.columns;
     auto outside = [&](const char* what) {
-        throw Error(std::string("TerrainMeshDesc: region rows ") + std::to_string(desc.firstRow) +
-                    "+" + std::to_string(rows) + ", columns " + std::to_string(desc.firstColumn) +
-                    "+" + std::to_string(columns) + " " + what + " of the " +
-                    std::to_string(field.width()) + "x" + std::to_string(field.height()) +
-                    " heightfield");
+        throw Error(ErrorCode::InvalidValue,
+                    std::string("TerrainMeshDesc: region rows ") + std::to_string(desc.firstRow) +
+                        "+" + std::to_string(rows) + ", columns " +
+                        std::to_string(desc.firstColumn) + "+" + std::to_string(columns) + " " +
+                        what + " of the " + std::to_string(field.width()) + "x" +
+                        std::to_string(field.height()) + " heightfield");
     };
     if (rows < 2 || columns < 2 || static_cast<long long>(desc.firstRow) + rows > field.height() ||
         static_cast<long long>(desc.firstColumn) + columns > field.width()) {

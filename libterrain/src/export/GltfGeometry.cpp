@@ -164,7 +164,7 @@ std::array<std::int8_t, 3> quantizeNormal(const glm::vec3& n) {
 
 GltfGrid makeGltfGrid(const TerrainMesh& mesh, int lodLevel) {
     if (mesh.rows() < 2 || mesh.columns() < 2) {
-        throw Error("glTF export: the terrain mesh is empty");
+        throw Error(ErrorCode::InvalidValue, "glTF export: the terrain mesh is empty");
     }
     const int step = 1 << lodLevel;
     GltfGrid grid{&mesh, lodAxis(mesh.rows(), step), lodAxis(mesh.columns(), step), {}};

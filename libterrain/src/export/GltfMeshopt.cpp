@@ -16,15 +16,16 @@ void setMeshoptIndexVersion() {
 void encodeMeshoptVertices(const std::vector<std::uint8_t>& bytes, std::size_t count,
                            std::size_t stride, std::vector<std::uint8_t>& out) {
     if (stride % 4 != 0 || bytes.size() < count * stride) {
-        throw Error("glTF export: meshopt vertex stream of " + std::to_string(bytes.size()) +
-                    " bytes does not hold " + std::to_string(count) + " vertices of stride " +
-                    std::to_string(stride));
+        throw Error(ErrorCode::LimitExceeded, "glTF export: meshopt vertex stream of " +
+                                                  std::to_string(bytes.size()) +
+                                                  " bytes does not hold " + std::to_string(count) +
+                                                  " vertices of stride " + std::to_string(stride));
     }
     out.resize(meshopt_encodeVertexBufferBound(count, stride));
     const std::size_t size =
         meshopt_encodeVertexBuffer(out.data(), out.size(), bytes.data(), count, stride);
     if (size == 0) {
-        throw Error("glTF export: meshopt vertex encoding failed");
+        throw Error(ErrorCode::LimitExceeded, "glTF export: meshopt vertex encoding failed");
     }
     out.resize(size);
 }
@@ -41,9 +42,10 @@ void encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes, std::size_t 
                             std::vector<std::uint8_t>& out, std::vector<unsigned int>& indices) {
     if ((indexSize != 2 && indexSize != 4) || indexCount % 3 != 0 ||
         bytes.size() < indexCount * indexSize) {
-        throw Error("glTF export: meshopt index stream of " + std::to_string(bytes.size()) +
-                    " bytes is not a triangle list of " + std::to_string(indexCount) +
-                    " indices of " + std::to_string(indexSize) + " bytes");
+        throw Error(ErrorCode::LimitExceeded,
+                    "glTF export: meshopt index stream of " + std::to_string(bytes.size()) +
+                        " bytes is not a triangle list of " + std::to_string(indexCount) +
+                        " indices of " + std::to_string(indexSize) + " bytes");
     }
     // The encoder takes 32-bit indices whatever the stored size.
     indices.resize(indexCount);
@@ -60,7 +62,7 @@ void encodeMeshoptTriangles(const std::vector<std::uint8_t>& bytes, std::size_t 
     const std::size_t size =
         meshopt_encodeIndexBuffer(out.data(), out.size(), indices.data(), indexCount);
     if (size == 0) {
-        throw Error("glTF export: meshopt index encoding failed");
+        throw Error(ErrorCode::LimitExceeded, "glTF export: meshopt index encoding failed");
     }
     out.resize(size);
 }

@@ -18,7 +18,7 @@ std::unique_ptr<GlContext> createContext(Backend backend, const ContextDesc& des
     case Backend::Glfw:
         return std::make_unique<GlfwContext>(desc);
     }
-    throw Error("unknown GL back-end");
+    throw Error(ErrorCode::InvalidValue, "unknown GL back-end");
 }
 
 std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc) {
@@ -28,8 +28,8 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc) {
         try {
             return createContext(backend, desc);
         } catch (const Error& error) {
-            throw Error(std::string("no GL context: TERRAIN_GL_BACKEND=") + forced +
-                        " was tried and failed: " + error.what());
+            throw Error(ErrorCode::Gl, std::string("no GL context: TERRAIN_GL_BACKEND=") + forced +
+                                           " was tried and failed: " + error.what());
         }
     }
     std::string failures;
@@ -40,7 +40,7 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc) {
             failures += std::string("\n  ") + toString(backend) + ": " + error.what();
         }
     }
-    throw Error("no headless GL context could be created; tried:" + failures);
+    throw Error(ErrorCode::Gl, "no headless GL context could be created; tried:" + failures);
 }
 
 } // namespace terrain

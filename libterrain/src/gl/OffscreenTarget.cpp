@@ -8,8 +8,9 @@ namespace terrain::gl {
 
 void checkTargetSize(Extent size, const char* what) {
     if (size.width < 1 || size.height < 1) {
-        throw Error(std::string(what) + ": size " + std::to_string(size.width) + "x" +
-                    std::to_string(size.height) + " is invalid; both sides must be at least 1");
+        throw Error(ErrorCode::InvalidValue,
+                    std::string(what) + ": size " + std::to_string(size.width) + "x" +
+                        std::to_string(size.height) + " is invalid; both sides must be at least 1");
     }
 }
 
@@ -18,9 +19,9 @@ OffscreenTarget::OffscreenTarget(Extent size)
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (size.width > maxSize || size.height > maxSize) {
-        throw Error("headless framebuffer: size " + std::to_string(size.width) + "x" +
-                    std::to_string(size.height) + " exceeds the driver's limit of " +
-                    std::to_string(maxSize));
+        throw Error(ErrorCode::Gl, "headless framebuffer: size " + std::to_string(size.width) +
+                                       "x" + std::to_string(size.height) +
+                                       " exceeds the driver's limit of " + std::to_string(maxSize));
     }
     // sRGB storage: renderers enable GL_FRAMEBUFFER_SRGB and shade in linear light (as a window
     // created sRGB-capable does); readPixels returns the encoded bytes.

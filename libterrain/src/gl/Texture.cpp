@@ -27,7 +27,7 @@ TextureFormat textureFormatFor(const Image& image, bool srgb) {
         return {kInternal[image.channels() - 1], format, GL_FLOAT};
     }
     }
-    throw Error("texture: unsupported pixel type");
+    throw Error(ErrorCode::BadData, "texture: unsupported pixel type");
 }
 
 namespace {
@@ -54,7 +54,8 @@ GLuint generate(GLenum target) {
 
 Texture Texture::create2D(const Image& image, const TextureOptions& options) {
     if (image.empty()) {
-        throw Error("texture: cannot create a texture from an empty image");
+        throw Error(ErrorCode::InvalidValue,
+                    "texture: cannot create a texture from an empty image");
     }
     const TextureFormat f = textureFormatFor(image, options.srgb);
     Texture texture(generate(GL_TEXTURE_2D), GL_TEXTURE_2D, image.width(), image.height());
@@ -103,15 +104,17 @@ Texture Texture::createCube(const std::array<const Image*, 6>& faces, bool srgb)
     for (std::size_t i = 0; i < faces.size(); ++i) {
         const Image& face = *faces[i];
         if (face.width() != face.height()) {
-            throw Error("cube map face " + std::to_string(i) + ": " + std::to_string(face.width()) +
-                        "x" + std::to_string(face.height()) + " is not square");
+            throw Error(ErrorCode::BadData, "cube map face " + std::to_string(i) + ": " +
+                                                std::to_string(face.width()) + "x" +
+                                                std::to_string(face.height()) + " is not square");
         }
         if (face.width() != first.width() || face.channels() != first.channels() ||
             face.pixelType() != first.pixelType()) {
-            throw Error("cube map face " + std::to_string(i) + ": " + std::to_string(face.width()) +
-                        "x" + std::to_string(face.height()) + " differs from face 0 (" +
-                        std::to_string(first.width()) + "x" + std::to_string(first.height()) +
-                        "); all six faces need the same size and format");
+            throw Error(ErrorCode::BadData,
+                        "cube map face " + std::to_string(i) + ": " + std::to_string(face.width()) +
+                            "x" + std::to_string(face.height()) + " differs from face 0 (" +
+                            std::to_string(first.width()) + "x" + std::to_string(first.height()) +
+                            "); all six faces need the same size and format");
         }
     }
     Texture texture(generate(GL_TEXTURE_CUBE_MAP), GL_TEXTURE_CUBE_MAP, first.width(),

@@ -144,12 +144,13 @@ Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
         for (std::size_t i = 0; i < 6; ++i) {
             if (faces[i].width() != faces[0].width() || faces[i].height() != faces[0].height() ||
                 faces[i].width() != faces[i].height()) {
-                throw Error("skybox face '" + desc.faces[i].string() +
-                            "': " + std::to_string(faces[i].width()) + "x" +
-                            std::to_string(faces[i].height()) + " does not match face '" +
-                            desc.faces[0].string() + "' (" + std::to_string(faces[0].width()) +
-                            "x" + std::to_string(faces[0].height()) +
-                            "); all faces must be square and the same size");
+                throw Error(ErrorCode::BadData,
+                            "skybox face '" + desc.faces[i].string() +
+                                "': " + std::to_string(faces[i].width()) + "x" +
+                                std::to_string(faces[i].height()) + " does not match face '" +
+                                desc.faces[0].string() + "' (" + std::to_string(faces[0].width()) +
+                                "x" + std::to_string(faces[0].height()) +
+                                "); all faces must be square and the same size");
             }
             if (faces[i].channels() != faces[0].channels() ||
                 faces[i].pixelType() != faces[0].pixelType()) {
