@@ -56,6 +56,9 @@ TEST(MemoryGrowth, ALeakHiddenUnderStepsIsStillCaught) {
 // The soak's measure sees a leak of small objects byte for byte (within malloc's headers), which
 // the resident set (page-sized, moved by trimming) cannot.
 TEST(MemoryGrowth, TheHeapMeasureSeesSmallObjects) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "under AddressSanitizer malloc is ASan's, which mallinfo2 does not see";
+#endif
     std::vector<std::unique_ptr<char[]>> kept;
     kept.reserve(1000);
     const long long before = heapBytesInUse();
