@@ -96,10 +96,7 @@ Image renderFoundationScene(GlContext& context) {
     mesh.toLight.set(glm::normalize(glm::vec3(-0.4f, 0.6f, 1.0f)));
     mesh.lightColour.set(glm::vec3(1.0f));
     mesh.eye.set(glm::vec3(0.0f, 1.0f, 4.0f));
-    mesh.ambient.set(0.2f);
-    mesh.diffuse.set(0.8f);
-    mesh.specular.set(0.3f);
-    mesh.shininess.set(16.0f);
+    mesh.material.set(0.2f, 0.8f, 0.3f, 16.0f);
     target.bind(detail::units::kColour);
     const glm::mat4 models[2] = {
         glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), glm::vec3(0, 1, 0)),

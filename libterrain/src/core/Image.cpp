@@ -126,7 +126,7 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     auto input = OIIO::ImageInput::open(name, &config);
     if (!input) {
         throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
-                                       describeOiioError(OIIO::geterror()));
+                                            describeOiioError(OIIO::geterror()));
     }
     return readOpenImage(input.get(), name, options);
 }
@@ -166,7 +166,7 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
     OIIO::ImageSpec opened;
     if (!input->set_ioproxy(&memory) || !input->open(extension, opened, config)) {
         throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
-                                       describeOiioError(input->geterror()));
+                                            describeOiioError(input->geterror()));
     }
     return readOpenImage(input.get(), name, options);
 }
@@ -219,9 +219,9 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
         0, 0, 0, channels, native ? OIIO::TypeDesc::UNKNOWN : toOiio(type), image.bytes().data());
     const std::string readError = input->geterror();
     if (!read || !readError.empty()) {
-        throw Error(ErrorCode::BadData, "image '" + name +
-                                       "': pixel data cannot be read (truncated or corrupt?): " +
-                                       describeOiioError(readError));
+        throw Error(ErrorCode::BadData,
+                    "image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
+                        describeOiioError(readError));
     }
     input->close();
     return image;

@@ -38,8 +38,7 @@ void OffscreenContext::swapBuffers() {
 }
 
 void OffscreenContext::resize(Extent size) {
-    const std::string what =
-        std::string(toString(backend())) + " context resize";
+    const std::string what = std::string(toString(backend())) + " context resize";
     gl::checkTargetSize(size, what.c_str());
     makeCurrent();
     m_target->target = gl::OffscreenTarget(size);

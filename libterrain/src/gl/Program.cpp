@@ -166,6 +166,12 @@ void Program::readActiveUniforms() {
 
 namespace {
 
+std::string hexOf(GLenum value) {
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", value);
+    return hex;
+}
+
 bool isSampler(GLenum type) {
     switch (type) {
     case GL_SAMPLER_2D:
@@ -190,14 +196,9 @@ GLint Program::resolve(const char* name, GLenum type, int length) const {
         }
         const bool typeMatches = type == 0 ? isSampler(u.type) : u.type == type;
         if (!typeMatches) {
-            throw Error(
-                ErrorCode::Gl, "program '" + m_name + "': uniform '" + name + "' has GLSL type 0x" +
-                                   [&] {
-                                       char hex[16];
-                                       std::snprintf(hex, sizeof hex, "%04X", u.type);
-                                       return std::string(hex);
-                                   }() +
-                                   ", not the type its handle sets");
+            throw Error(ErrorCode::Gl, "program '" + m_name + "': uniform '" + name +
+                                           "' has GLSL type " + hexOf(u.type) +
+                                           ", not the type its handle sets");
         }
         if (u.length < length) {
             throw Error(ErrorCode::Gl, "program '" + m_name + "': uniform array '" + name +

@@ -50,12 +50,12 @@ public:
 
     template <class T>
     Uniform<T> uniform(const char* name) const {
-        return Uniform<T>(resolve(name, UniformType<T>::kGl, 1));
+        return Uniform<T>(resolve(name, glslTypeOf<T>(), 1));
     }
     // An array uniform of at least `length` elements ("uName", not "uName[0]").
     template <class T>
     UniformArray<T> uniformArray(const char* name, int length) const {
-        return UniformArray<T>(resolve(name, UniformType<T>::kGl, length), length);
+        return UniformArray<T>(resolve(name, glslTypeOf<T>(), length));
     }
     // A sampler of any sampler type (2D, cube, shadow, unsigned integer).
     Sampler sampler(const char* name) const;

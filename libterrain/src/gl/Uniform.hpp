@@ -15,44 +15,32 @@
 #include <glm/vec4.hpp>
 
 #include <span>
+#include <type_traits>
 
 namespace terrain::gl {
 
 // The GLSL type a C++ value type sets, for the check at link time.
 template <class T>
-struct UniformType;
-template <>
-struct UniformType<float> {
-    static constexpr GLenum kGl = GL_FLOAT;
-};
-template <>
-struct UniformType<int> {
-    static constexpr GLenum kGl = GL_INT;
-};
-template <>
-struct UniformType<bool> {
-    static constexpr GLenum kGl = GL_BOOL;
-};
-template <>
-struct UniformType<glm::vec2> {
-    static constexpr GLenum kGl = GL_FLOAT_VEC2;
-};
-template <>
-struct UniformType<glm::vec3> {
-    static constexpr GLenum kGl = GL_FLOAT_VEC3;
-};
-template <>
-struct UniformType<glm::vec4> {
-    static constexpr GLenum kGl = GL_FLOAT_VEC4;
-};
-template <>
-struct UniformType<glm::mat3> {
-    static constexpr GLenum kGl = GL_FLOAT_MAT3;
-};
-template <>
-struct UniformType<glm::mat4> {
-    static constexpr GLenum kGl = GL_FLOAT_MAT4;
-};
+constexpr GLenum glslTypeOf() {
+    if constexpr (std::is_same_v<T, float>) {
+        return GL_FLOAT;
+    } else if constexpr (std::is_same_v<T, int>) {
+        return GL_INT;
+    } else if constexpr (std::is_same_v<T, bool>) {
+        return GL_BOOL;
+    } else if constexpr (std::is_same_v<T, glm::vec2>) {
+        return GL_FLOAT_VEC2;
+    } else if constexpr (std::is_same_v<T, glm::vec3>) {
+        return GL_FLOAT_VEC3;
+    } else if constexpr (std::is_same_v<T, glm::vec4>) {
+        return GL_FLOAT_VEC4;
+    } else if constexpr (std::is_same_v<T, glm::mat3>) {
+        return GL_FLOAT_MAT3;
+    } else {
+        static_assert(std::is_same_v<T, glm::mat4>, "no GLSL type for this C++ type");
+        return GL_FLOAT_MAT4;
+    }
+}
 
 // One uniform of type T of the program current when set() is called.
 template <class T>
@@ -107,15 +95,12 @@ template <class T>
 class UniformArray {
 public:
     UniformArray() = default;
-    UniformArray(GLint location, int length)
-        : m_location(location)
-        , m_length(length) {}
+    explicit UniformArray(GLint location)
+        : m_location(location) {}
     void set(std::span<const T> values) const;
-    int length() const { return m_length; }
 
 private:
     GLint m_location = -1;
-    int m_length = 0;
 };
 
 template <>

@@ -62,8 +62,8 @@ void FrameBlock::attach(const gl::Program& program) {
 
 void FrameBlock::use(const FrameInputs& frame) {
     const FrameBlockData data = FrameBlockData::from(frame);
-    if (!m_valid || !(data == m_uploaded)) {
-        const bool first = !m_buffer;
+    const bool first = !m_buffer;
+    if (first || !(data == m_uploaded)) {
         if (first) {
             m_buffer = gl::Buffer::create();
         }
@@ -73,7 +73,6 @@ void FrameBlock::use(const FrameInputs& frame) {
             m_buffer.setLabel("frame block"); // once it exists: bound at least once
         }
         m_uploaded = data;
-        m_valid = true;
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, kBinding, m_buffer.id());
 }

@@ -49,8 +49,7 @@ public:
 
 private:
     gl::Buffer m_buffer;
-    FrameBlockData m_uploaded{};
-    bool m_valid = false;
+    FrameBlockData m_uploaded{}; // what the buffer holds, once it exists
 };
 
 } // namespace terrain::detail

@@ -19,6 +19,19 @@ void checkComplete(const gl::Program& program, bool hasFrameBlock) {
 
 } // namespace
 
+PhongUniforms::PhongUniforms(const gl::Program& p)
+    : m_ambient(p["uAmbient"])
+    , m_diffuse(p["uDiffuse"])
+    , m_specular(p["uSpecular"])
+    , m_shininess(p["uShininess"]) {}
+
+void PhongUniforms::set(float ambient, float diffuse, float specular, float shininess) const {
+    m_ambient.set(ambient);
+    m_diffuse.set(diffuse);
+    m_specular.set(specular);
+    m_shininess.set(shininess);
+}
+
 TerrainFieldUniforms::TerrainFieldUniforms(const gl::Program& p)
     : m_heights(p["uHeights"])
     , m_fieldMax(p["uFieldMax"])
@@ -57,10 +70,7 @@ TerrainProgram::TerrainProgram()
     , detailLevel(program["uDetailLevel"])
     , coastHeight(program["uCoastHeight"])
     , snowHeight(program["uSnowHeight"])
-    , ambient(program["uAmbient"])
-    , diffuse(program["uDiffuse"])
-    , specular(program["uSpecular"])
-    , shininess(program["uShininess"])
+    , material(program)
     , debugLevels(program["uDebugLevels"]) {
     checkComplete(program, true);
 }
@@ -81,10 +91,7 @@ WaterProgram::WaterProgram()
     , textureRepeat(program["uTextureRepeat"])
     , scroll(program["uScroll"])
     , tint(program["uTint"])
-    , ambient(program["uAmbient"])
-    , diffuse(program["uDiffuse"])
-    , specular(program["uSpecular"])
-    , shininess(program["uShininess"])
+    , material(program)
     , terrainReflection(program["uTerrainReflection"])
     , skyReflection(program["uSkyReflection"])
     , fresnel(program["uFresnel"])
@@ -160,10 +167,7 @@ MeshProgram::MeshProgram()
     , toLight(program["uToLight"])
     , lightColour(program["uLightColour"])
     , eye(program["uEye"])
-    , ambient(program["uAmbient"])
-    , diffuse(program["uDiffuse"])
-    , specular(program["uSpecular"])
-    , shininess(program["uShininess"]) {
+    , material(program) {
     checkComplete(program, false);
 }
 

@@ -16,6 +16,20 @@ class LodQuadtree;
 
 namespace terrain::detail {
 
+// The Phong material every lit program passes to lighting.glsl's phong().
+class PhongUniforms {
+public:
+    PhongUniforms() = default;
+    explicit PhongUniforms(const gl::Program& program);
+    void set(float ambient, float diffuse, float specular, float shininess) const;
+
+private:
+    gl::Uniform<float> m_ambient;
+    gl::Uniform<float> m_diffuse;
+    gl::Uniform<float> m_specular;
+    gl::Uniform<float> m_shininess;
+};
+
 // terrain_patch.glsl and terrain_holes.glsl: what both terrain programs read of the field.
 class TerrainFieldUniforms {
 public:
@@ -52,10 +66,7 @@ struct TerrainProgram {
     gl::Uniform<float> detailLevel;
     gl::Uniform<float> coastHeight;
     gl::Uniform<float> snowHeight;
-    gl::Uniform<float> ambient;
-    gl::Uniform<float> diffuse;
-    gl::Uniform<float> specular;
-    gl::Uniform<float> shininess;
+    PhongUniforms material;
     gl::Uniform<bool> debugLevels;
 };
 
@@ -78,10 +89,7 @@ struct WaterProgram {
     gl::Uniform<float> textureRepeat;
     gl::Uniform<glm::vec2> scroll;
     gl::Uniform<glm::vec3> tint;
-    gl::Uniform<float> ambient;
-    gl::Uniform<float> diffuse;
-    gl::Uniform<float> specular;
-    gl::Uniform<float> shininess;
+    PhongUniforms material;
     gl::Uniform<float> terrainReflection;
     gl::Uniform<float> skyReflection;
     gl::Uniform<bool> fresnel;
@@ -162,10 +170,7 @@ struct MeshProgram {
     gl::Uniform<glm::vec3> toLight;
     gl::Uniform<glm::vec3> lightColour;
     gl::Uniform<glm::vec3> eye;
-    gl::Uniform<float> ambient;
-    gl::Uniform<float> diffuse;
-    gl::Uniform<float> specular;
-    gl::Uniform<float> shininess;
+    PhongUniforms material;
 };
 
 } // namespace terrain::detail

@@ -270,10 +270,7 @@ void Terrain::draw(const FrameInputs& frame) {
     p.detailLevel.set(d.detailLevel);
     p.coastHeight.set(d.coastHeight);
     p.snowHeight.set(d.snowHeight);
-    p.ambient.set(d.ambient);
-    p.diffuse.set(d.diffuse);
-    p.specular.set(d.specular);
-    p.shininess.set(d.shininess);
+    p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
     p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);

@@ -95,10 +95,7 @@ void Water::draw(const FrameInputs& frame) const {
     const float scroll = float(std::fmod(double(d.speed) * frame.time, 1.0));
     p.scroll.set(glm::vec2(scroll, scroll));
     p.tint.set(d.tint);
-    p.ambient.set(d.ambient);
-    p.diffuse.set(d.diffuse);
-    p.specular.set(d.specular);
-    p.shininess.set(d.shininess);
+    p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
     p.terrainReflection.set(d.terrainReflectionStrength);
     p.skyReflection.set(d.skyboxReflectionStrength);
     p.fresnel.set(d.fresnel);
