@@ -1,6 +1,7 @@
 // The soak test's leak detector on synthetic resident-memory series: it must catch a leak of one
 // small object per frame ten times over and let a driver's one-off steps and page noise pass.
 #include "support/MemoryGrowth.hpp"
+#include "support/AllocationCounter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,23 +54,23 @@ TEST(MemoryGrowth, ALeakHiddenUnderStepsIsStillCaught) {
     EXPECT_GE(medianGrowthBytesPerFrame(s, kEvery), 10.0 * kSoakGrowthBoundBytesPerFrame);
 }
 
-// The soak's measure sees a leak of small objects byte for byte (within malloc's headers), which
-// the resident set (page-sized, moved by trimming) cannot.
-TEST(MemoryGrowth, TheHeapMeasureSeesSmallObjects) {
-#if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "under AddressSanitizer malloc is ASan's, which mallinfo2 does not see";
-#endif
+// The soak's measure sees a leak of small objects byte for byte, which the resident set
+// (page-sized, moved by trimming) cannot, and returns to where it was when they are freed.
+TEST(MemoryGrowth, TheAllocationCounterSeesSmallObjects) {
+    if (!allocationCounterActive()) {
+        GTEST_SKIP() << "under AddressSanitizer operator new is ASan's, not the counting one";
+    }
     std::vector<std::unique_ptr<char[]>> kept;
     kept.reserve(1000);
-    const long long before = heapBytesInUse();
+    const long long before = liveAllocatedBytes();
     for (int k = 0; k < 1000; ++k) {
-        kept.push_back(std::make_unique<char[]>(48));
+        kept.push_back(std::make_unique<char[]>(16));
     }
-    const long long grown = heapBytesInUse() - before;
-    EXPECT_GE(grown, 48 * 1000);
-    EXPECT_LE(grown, 80 * 1000); // 48 bytes and malloc's 16-byte header, rounded to 16
+    // 16 bytes asked are malloc's smallest block, 24 usable bytes.
+    EXPECT_EQ(liveAllocatedBytes() - before, 24 * 1000);
+    EXPECT_GE(double(liveAllocatedBytes() - before) / 1000.0, 10.0 * kSoakGrowthBoundBytesPerFrame);
     kept.clear();
-    EXPECT_LE(heapBytesInUse() - before, 4096);
+    EXPECT_EQ(liveAllocatedBytes(), before);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // Resource lifetime and isolation: a Scene frees every GL object it made, however often it is
 // recreated; two Scenes on two contexts do not share hidden state. The soak test (ctest label
 // `soak`, its own entry) renders for a long time and checks memory and GL objects stay flat.
+#include "support/AllocationCounter.hpp"
 #include "support/GlTest.hpp"
 #include "support/GoldenImage.hpp"
 #include "support/MemoryGrowth.hpp"
@@ -108,24 +109,25 @@ TEST_F(LifetimeGLTest, TwoScenesOnTwoContextsRenderAsIfAlone) {
 
 // Not part of the quick gl-* runs: ctest's soak-<backend> entries select it by name. Memory is
 // judged by its growth rate (support/MemoryGrowth.hpp), sampled every 1000 frames, not by a
-// first-to-last difference that one driver step can fail: the floor of the heap's bytes in use
-// (the lowest of 40 samples an interval) held to a tenth of a small object a frame, the resident
-// set to a coarse bound. TERRAIN_SOAK_LEAK_BYTES=N leaks N bytes a frame on purpose, to see the
-// test catch it.
+// first-to-last difference that one driver step can fail: the bytes of live C++ allocations
+// (support/AllocationCounter.hpp: the library's and the test's, not the driver's heap, which
+// moves with the machine's load) held to a tenth of a small object a frame, the resident set to
+// a coarse bound. TERRAIN_SOAK_LEAK_BYTES=N leaks N bytes a frame on purpose, to see the test
+// catch it.
 TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
+    ASSERT_TRUE(allocationCounterActive()) << "the soak needs the counting operator new";
     Scene scene(*context, everyFeature());
     Camera camera(scene.desc().cameraDesc());
     const char* leakText = std::getenv("TERRAIN_SOAK_LEAK_BYTES");
     const std::size_t leak = leakText != nullptr ? std::size_t(std::atoll(leakText)) : 0;
     std::vector<std::unique_ptr<char[]>> leaked;
+    leaked.reserve(leak > 0 ? 20000 : 0); // the vector's own growth is not the leak measured
     // Warm-up: particle pools fill, driver caches and the allocator settle.
     renderFrames(*context, scene, camera, 500);
     const std::int64_t objectsAfterWarmUp = liveGlObjectCount();
     constexpr int kFrames = 10000;
     constexpr int kEvery = 1000;
-    constexpr int kHeapSampleEvery = 25;
-    HeapFloor floor;
-    std::vector<long long> heap;
+    std::vector<long long> allocated;
     std::vector<long long> resident;
     // Interval 0 gives the baseline; intervals 1..10 are the 10000 frames judged.
     for (int frame = -kEvery; frame < kFrames; ++frame) {
@@ -136,31 +138,27 @@ TEST_F(LifetimeGLTest, SoakTenThousandFramesKeepMemoryAndObjectsFlat) {
         if (leak > 0 && frame >= 0) {
             leaked.push_back(std::make_unique<char[]>(leak));
         }
-        if (frame % kHeapSampleEvery == 0) {
-            context->finish(); // nothing in flight: the driver's queued frames hold memory too
-            floor.sample();
-        }
         if ((frame + kEvery) % kEvery == kEvery - 1) {
-            context->finish();
+            context->finish(); // nothing in flight: the driver's queued frames hold memory too
             ASSERT_EQ(liveGlObjectCount(), objectsAfterWarmUp) << "at frame " << frame;
-            heap.push_back(floor.take());
+            allocated.push_back(liveAllocatedBytes());
             resident.push_back(residentBytes());
         }
     }
-    const double heapRate = medianGrowthBytesPerFrame(heap, kEvery);
+    const double allocatedRate = medianGrowthBytesPerFrame(allocated, kEvery);
     const double residentRate = medianGrowthBytesPerFrame(resident, kEvery);
-    RecordProperty("heap_growth_bytes_per_frame", std::to_string(heapRate));
+    RecordProperty("allocated_growth_bytes_per_frame", std::to_string(allocatedRate));
     RecordProperty("rss_growth_bytes_per_frame", std::to_string(residentRate));
-    std::printf("heap floor: %lld bytes after warm-up, %+lld after %d frames; median growth "
+    std::printf("allocated: %lld bytes after warm-up, %+lld after %d frames; median growth "
                 "%.2f bytes/frame (bound %.1f)\n",
-                heap.front(), heap.back() - heap.front(), kFrames, heapRate,
+                allocated.front(), allocated.back() - allocated.front(), kFrames, allocatedRate,
                 kSoakGrowthBoundBytesPerFrame);
     std::printf("resident: %lld bytes after warm-up, %+lld after %d frames; median growth "
                 "%.2f bytes/frame (bound %.0f)\n",
                 resident.front(), resident.back() - resident.front(), kFrames, residentRate,
                 kSoakResidentBoundBytesPerFrame);
-    EXPECT_LE(heapRate, kSoakGrowthBoundBytesPerFrame)
-        << "the heap grows by " << heapRate << " bytes a frame";
+    EXPECT_LE(allocatedRate, kSoakGrowthBoundBytesPerFrame)
+        << "live allocations grow by " << allocatedRate << " bytes a frame";
     EXPECT_LE(residentRate, kSoakResidentBoundBytesPerFrame)
         << "resident memory grows by " << residentRate << " bytes a frame";
     EXPECT_EQ(liveGlObjectCount(), objectsAfterWarmUp);

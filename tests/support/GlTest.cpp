@@ -2,10 +2,39 @@
 
 #include <terrain/Error.hpp>
 
+#include <execinfo.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdlib>
 
 namespace terrain::test {
 namespace {
+
+#if !defined(__SANITIZE_ADDRESS__)
+// A crash in a GL test (once a segfault in the soak on a loaded CI machine, not seen again here)
+// prints the stack before the process dies, so the log says where. Only async-signal-safe calls:
+// backtrace() was made ready at install time, backtrace_symbols_fd writes without malloc.
+void printStackAndDie(int signal) {
+    static const char header[] = "\nfatal signal in a GL test; stack (module(+offset)):\n";
+    (void)!write(STDERR_FILENO, header, sizeof header - 1);
+    void* frames[64];
+    const int depth = backtrace(frames, 64);
+    backtrace_symbols_fd(frames, depth, STDERR_FILENO);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+// AddressSanitizer has its own handler with a better report; this one is for the other builds.
+const bool g_crashHandlerInstalled = [] {
+    void* warmUp[1];
+    backtrace(warmUp, 1); // loads libgcc's unwinder now, not inside the handler
+    for (int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) {
+        std::signal(signal, &printStackAndDie);
+    }
+    return true;
+}();
+#endif
 
 bool backendsRequired() {
     const char* value = std::getenv("TERRAIN_REQUIRE_BACKENDS");

@@ -20,21 +20,6 @@ double medianGrowthBytesPerFrame(const std::vector<long long>& samples, int fram
     return n % 2 == 1 ? rates[n / 2] : 0.5 * (rates[n / 2 - 1] + rates[n / 2]);
 }
 
-long long heapBytesInUse() {
-    return static_cast<long long>(mallinfo2().uordblks);
-}
-
-void HeapFloor::sample() {
-    const long long now = heapBytesInUse();
-    m_lowest = m_lowest < 0 ? now : std::min(m_lowest, now);
-}
-
-long long HeapFloor::take() {
-    const long long lowest = m_lowest;
-    m_lowest = -1;
-    return lowest;
-}
-
 long long residentBytes() {
     malloc_trim(0);
     std::ifstream statm("/proc/self/statm");
