@@ -13,7 +13,8 @@ namespace {
 using terrain::Error;
 
 const char* const kDescription =
-    "terrain-export: write libterrain's terrain (and water) as a glTF 2.0 asset.\n"
+    "terrain-export: write libterrain's terrain (and water) as a glTF 2.0 asset (--out), or as\n"
+    "a tile pyramid for web globes and GIS viewers (--tiles: 3D Tiles 1.1 or quantized-mesh).\n"
     "Input: the procedural island of the default scene, --config or --heightmap.\n";
 
 const char* const kFooter =
@@ -31,6 +32,7 @@ struct Parsed {
     ExportOptions options;
     int detailFlags = 0; // how many of --lod, --max-error, --max-triangles were given
     bool noTextures = false;
+    bool formatGiven = false;
 };
 
 // Every option, in the order --help lists them. Each value goes through its converter, which
@@ -46,8 +48,52 @@ void declareOptions(CLI::App& app, Parsed& p) {
     app.add_option("--out", o.out,
                    "FILE.glb: one binary file with everything embedded;\n"
                    "FILE.gltf: JSON plus FILE.bin and PNG images beside it")
-        ->type_name("FILE.glb|FILE.gltf")
-        ->required();
+        ->type_name("FILE.glb|FILE.gltf");
+    app.add_option("--tiles", o.tiles,
+                   "DIR: write a tile pyramid there instead of one file (docs/tiles.md);\n"
+                   "the index (tileset.json or layer.json) is written last")
+        ->type_name("DIR");
+    app.add_option_function<std::string>(
+           "--format",
+           [&o, &p](const std::string& text) {
+               p.formatGiven = true;
+               const std::string f = lower(text);
+               if (f == "3dtiles") {
+                   o.format = ExportOptions::TileFormat::ThreeDTiles;
+               } else if (f == "quantized-mesh") {
+                   o.format = ExportOptions::TileFormat::QuantizedMesh;
+               } else {
+                   throw Error("--format: '" + text + "' is not 3dtiles or quantized-mesh");
+               }
+           },
+           "with --tiles: 3dtiles (3D Tiles 1.1, default) or quantized-mesh\n"
+           "(Cesium quantized-mesh-1.0; needs a georeferenced --heightmap)")
+        ->type_name("3dtiles|quantized-mesh");
+    app.add_option_function<std::string>(
+           "--max-level",
+           [&o](const std::string& text) {
+               o.maxLevel = int(parseWhole("--max-level", text, 0, 24));
+           },
+           "with --tiles: deepest level (default: where tiles reach the source's samples)")
+        ->type_name("N");
+    app.add_option_function<std::string>(
+           "--shard",
+           [&o](const std::string& text) {
+               const auto slash = text.find('/');
+               if (slash == std::string::npos) {
+                   throw Error("--shard: '" + text + "' is not I/N");
+               }
+               const long long i = parseWhole("--shard", text.substr(0, slash), 0, 1 << 20);
+               const long long n = parseWhole("--shard", text.substr(slash + 1), 1, 1 << 20);
+               if (i >= n) {
+                   throw Error("--shard: '" + text + "' needs 0 <= I < N");
+               }
+               o.shardIndex = int(i);
+               o.shardCount = int(n);
+           },
+           "with --tiles: write shard I of N (0 <= I < N), a deterministic share;\n"
+           "N runs together write what one run writes")
+        ->type_name("I/N");
     app.add_flag("--water", o.water, "also export the water surface (node \"water\")");
     app.add_option_function<std::string>(
            "--time", [&o](const std::string& text) { o.time = parseNumber("--time", text); },
@@ -84,7 +130,8 @@ void declareOptions(CLI::App& app, Parsed& p) {
                p.options.maxError = float(e);
                ++p.detailFlags;
            },
-           "simplify until the geometric error E, world units (meshoptimizer)")
+           "simplify until the geometric error E, world units (meshoptimizer);\n"
+           "with --tiles: the finest level's error, metres")
         ->type_name("E");
     app.add_option_function<std::string>(
            "--max-triangles",
@@ -101,6 +148,7 @@ void declareOptions(CLI::App& app, Parsed& p) {
                  "--quantize plus EXT_meshopt_compression (smallest; needs a viewer\n"
                  "that decodes it, e.g. three.js with MeshoptDecoder)");
     app.add_flag("--no-textures", p.noTextures, "no images; materials get a flat average colour");
+
     app.add_flag("--sync", o.sync,
                  "fsync the files before renaming them into place, so that even a\n"
                  "power loss right after leaves the old or the new file (slower: the\n"
@@ -130,6 +178,28 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
     }
     if (p.detailFlags > 1) {
         throw Error("--lod, --max-error and --max-triangles exclude each other; give one");
+    }
+    if (o.out.empty() == o.tiles.empty()) {
+        throw Error("give one of --out FILE.glb|FILE.gltf and --tiles DIR");
+    }
+    if (!o.tiles.empty()) {
+        // Options of the single file that a tile pyramid has no use for.
+        const std::pair<bool, const char*> singleFileOnly[] = {
+            {o.time != 0.0, "--time"},
+            {o.region.has_value(), "--region"},
+            {o.lod != 0, "--lod"},
+            {o.maxTriangles != 0, "--max-triangles"},
+            {o.quantize && !o.compress, "--quantize"},
+            {p.noTextures, "--no-textures"}};
+        for (const auto& [given, name] : singleFileOnly) {
+            if (given) {
+                throw Error(std::string(name) + " is for a single file (--out), not --tiles");
+            }
+        }
+        return o;
+    }
+    if (o.maxLevel != -1 || o.shardCount != 1 || p.formatGiven) {
+        throw Error("--format, --max-level and --shard are for --tiles");
     }
     const std::string ext = lower(o.out.extension().string());
     if (ext != ".glb" && ext != ".gltf") {

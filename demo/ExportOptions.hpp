@@ -14,8 +14,14 @@ namespace demo {
 // Everything terrain-export's command line can say.
 struct ExportOptions {
     bool help = false;
-    SceneArguments scene;         // --config, --heightmap (not both), --set
-    std::filesystem::path out;    // --out FILE.glb|FILE.gltf (required)
+    SceneArguments scene;        // --config, --heightmap (not both), --set
+    std::filesystem::path out;   // --out FILE.glb|FILE.gltf (one of --out and --tiles)
+    std::filesystem::path tiles; // --tiles DIR: a tile pyramid instead of one file
+    enum class TileFormat { ThreeDTiles, QuantizedMesh };
+    TileFormat format = TileFormat::ThreeDTiles; // --format 3dtiles|quantized-mesh
+    int maxLevel = -1;                           // --max-level N (-1: the source's finest)
+    int shardIndex = 0;                          // --shard I/N
+    int shardCount = 1;
     bool water = false;           // --water
     double time = 0.0;            // --time T, seconds
     int lod = 0;                  // --lod N
@@ -31,8 +37,9 @@ struct ExportOptions {
 
 // Parses argv (without the program name). Throws terrain::Error with a one-line message naming
 // the flag on bad input: unknown flags, missing values, malformed numbers, conflicting flags
-// (--config with --heightmap, more than one of --lod/--max-error/--max-triangles), a missing
-// --out or one that does not end in .glb or .gltf. Never exits.
+// (--config with --heightmap, more than one of --lod/--max-error/--max-triangles, single-file
+// options with --tiles), neither or both of --out and --tiles, an --out that does not end in .glb
+// or .gltf, a shard like 3/2. Never exits.
 ExportOptions parseExportOptions(const std::vector<std::string>& args);
 
 // The --help text, generated from the option declarations.

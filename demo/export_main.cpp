@@ -8,7 +8,9 @@
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/SceneDesc.hpp>
 #include <terrain/TerrainMesh.hpp>
+#include <terrain/TileExport.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -83,6 +85,36 @@ terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const terrain::H
     return {.firstRow = i0, .firstColumn = j0, .rows = i1 - i0 + 1, .columns = j1 - j0 + 1};
 }
 
+// --tiles: the pyramid of the whole field; prints one line of totals.
+void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneDesc& scene,
+                       const terrain::Heightfield& field, ProgressBar& bar) {
+    terrain::TileExportDesc desc;
+    desc.scene = scene;
+    desc.format = options.format == demo::ExportOptions::TileFormat::QuantizedMesh
+                      ? terrain::TileExportDesc::Format::QuantizedMesh
+                      : terrain::TileExportDesc::Format::ThreeDTiles;
+    desc.maxLevel = options.maxLevel;
+    desc.maxError = options.maxError;
+    desc.shardIndex = options.shardIndex;
+    desc.shardCount = options.shardCount;
+    desc.compress = options.compress;
+    desc.water = options.water;
+    desc.syncToDisk = options.sync;
+    desc.progress = [&bar](double f) { bar.update(f); };
+    const terrain::TileExportStats stats = terrain::exportTiles(options.tiles, field, desc);
+    bar.finish();
+    double worst = 0.0;
+    for (double e : stats.measuredError) {
+        worst = std::max(worst, e);
+    }
+    std::printf("terrain-export: wrote %zu tiles (levels 0..%d) to %s: %zu vertices, %zu "
+                "triangles, %zu hole samples, largest measured error %.3g m, %zu bytes%s, "
+                "%.2f s\n",
+                stats.tiles, stats.maxLevel, options.tiles.string().c_str(), stats.vertices,
+                stats.triangles, stats.holeSamples, worst, stats.bytes,
+                stats.wroteIndex ? "" : " (index left to the last shard)", stats.seconds);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -109,6 +141,10 @@ int main(int argc, char** argv) {
                                 : terrain::Heightfield::load(t.heightmap, t.heightfield);
         // The water's extent and level follow the terrain as in the viewer.
         desc.scene = desc.scene.fittedTo(field);
+        if (!options.tiles.empty()) {
+            exportTilePyramid(options, desc.scene, field, bar);
+            return 0;
+        }
         const terrain::TerrainMesh mesh(field, regionOf(options, field));
         desc.water = options.water;
         desc.time = options.time;

@@ -37,5 +37,29 @@ for ext in glb gltf; do
     runner=()
 done
 
+# Tile pyramids (--tiles): options checked before anything is made, and a failure part-way takes
+# back what it wrote, so the output folder is as it was.
+default_out=()
+bad "tiles: shard 3 of 2" "--shard" "needs 0 <= I < N" -- --tiles "$out/tiles" --shard 3/2
+bad "tiles: single-file option" "--lod" "is for a single file" -- --tiles "$out/tiles" --lod 2
+if [[ -f $in/dem.tif ]]; then
+    bad "tiles: level beyond the source" "tiles.maxLevel" "beyond the source's resolution" -- \
+        --heightmap "$in/dem.tif" --tiles "$out/tiles" --max-level 3
+    runner=("${full_disk_runner[@]}")
+    bad "tiles on a full disk" "$out/tiles/" "is the disk full" -- \
+        --heightmap "$in/dem.tif" --tiles "$out/tiles"
+    runner=()
+    good "tiles: 3D Tiles of a DEM" --heightmap "$in/dem.tif" --tiles "$out/tiles3d" --water
+    good "tiles: quantized-mesh of a DEM" --heightmap "$in/dem.tif" --tiles "$out/tilesqm" \
+        --format quantized-mesh --water
+fi
+if [[ -f $in/odd-33x17.png ]]; then
+    bad "tiles: quantized-mesh of a plain image" "plain image" "needs a georeferenced raster" -- \
+        --heightmap "$in/odd-33x17.png" --tiles "$out/tiles" --format quantized-mesh
+fi
+bad_out "tiles into unwritable folder" "$out/tiles" "cannot create the output folder|Read-only" read_only_out -- \
+    --tiles "$out/tiles"
+bad_out "tiles onto a file" "$out/keep.glb" "is a file; give a folder" -- --tiles "$out/keep.glb"
+
 echo "$passes passed, $failures failed, $skips skipped"
 [[ $failures -eq 0 ]]

@@ -66,7 +66,17 @@ TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {
         const std::string message = errorOf(args);
         EXPECT_NE(message.find(part), std::string::npos) << message;
     };
-    has({}, "--out is required");
+    has({}, "give one of --out FILE.glb|FILE.gltf and --tiles DIR");
+    has({"--out", "x.glb", "--tiles", "d"}, "give one of --out");
+    has({"--tiles", "d", "--shard", "3/2"}, "--shard: '3/2' needs 0 <= I < N");
+    has({"--tiles", "d", "--shard", "2"}, "--shard: '2' is not I/N");
+    has({"--tiles", "d", "--shard", "0/0"}, "--shard");
+    has({"--tiles", "d", "--format", "kml"}, "--format: 'kml' is not 3dtiles or quantized-mesh");
+    has({"--tiles", "d", "--max-level", "25"}, "--max-level");
+    has({"--tiles", "d", "--lod", "2"}, "--lod is for a single file (--out), not --tiles");
+    has({"--tiles", "d", "--quantize"}, "--quantize is for a single file");
+    has({"--out", "x.glb", "--format", "3dtiles"}, "are for --tiles");
+    has({"--out", "x.glb", "--shard", "0/2"}, "are for --tiles");
     has({"--out", "x.obj"}, ".glb or .gltf");
     has({"--out"}, "--out needs a value");
     has({"--out="}, "--out needs a value");
@@ -87,6 +97,25 @@ TEST(ExportOptionsTest, BadInputIsAnErrorNamingTheFlag) {
     has({"--out", "x.glb", "y.glb"}, "unexpected argument 'y.glb'");
     has({"--out=x.glb", "--lod=two"}, "--lod: 'two' is not a whole number");
     has({"--out=x.glb", "--region=1,2,x,4"}, "--region: 'x' is not a number");
+}
+
+TEST(ExportOptionsTest, TilesTakeTheirOwnOptions) {
+    const demo::ExportOptions o =
+        parseExportOptions({"--heightmap", "dem.tif", "--tiles", "out", "--format=quantized-mesh",
+                            "--max-level", "7", "--shard", "2/5", "--water", "--max-error", "1.5"});
+    EXPECT_EQ(o.tiles, "out");
+    EXPECT_TRUE(o.out.empty());
+    EXPECT_EQ(o.format, demo::ExportOptions::TileFormat::QuantizedMesh);
+    EXPECT_EQ(o.maxLevel, 7);
+    EXPECT_EQ(o.shardIndex, 2);
+    EXPECT_EQ(o.shardCount, 5);
+    EXPECT_TRUE(o.water);
+    EXPECT_EQ(o.maxError, 1.5f);
+    const demo::ExportOptions plain = parseExportOptions({"--tiles=t", "--compress"});
+    EXPECT_EQ(plain.format, demo::ExportOptions::TileFormat::ThreeDTiles);
+    EXPECT_EQ(plain.maxLevel, -1);
+    EXPECT_EQ(plain.shardCount, 1);
+    EXPECT_TRUE(plain.compress);
 }
 
 TEST(ExportOptionsTest, ValueAfterEqualsSignOrAsTheNextArgument) {
@@ -117,13 +146,12 @@ TEST(ExportOptionsTest, ValueAfterEqualsSignOrAsTheNextArgument) {
 TEST(ExportOptionsTest, HelpListsEveryOptionAndTheDocsDescribeThem) {
     const std::string help = demo::exportUsage();
     const std::set<std::string> expected = {
-        "-h",         "--help",     "--config",      "--heightmap",
-        "--set",      "--out",      "--water",       "--time",
-        "--region",   "--lod",      "--max-error",   "--max-triangles",
-        "--quantize", "--compress", "--no-textures", "--sync"};
+        "-h",          "--help",          "--config",   "--heightmap", "--set",
+        "--out",       "--water",         "--time",     "--region",    "--lod",
+        "--max-error", "--max-triangles", "--quantize", "--compress",  "--no-textures",
+        "--sync",      "--tiles",         "--format",   "--max-level", "--shard"};
     EXPECT_EQ(terrain::test::optionsInHelp(help), expected) << help;
     EXPECT_NE(help.find("Usage: terrain-export [OPTIONS]"), std::string::npos) << help;
-    EXPECT_NE(help.find("REQUIRED"), std::string::npos) << help; // --out
     const std::string page = terrain::test::docsPage("export.md");
     ASSERT_FALSE(page.empty());
     for (const std::string& name : terrain::test::optionsInHelp(help)) {

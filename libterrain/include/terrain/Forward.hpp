@@ -66,6 +66,8 @@ struct SkyboxDesc;
 struct TerrainDesc;
 struct TerrainMeshDesc;
 struct TerrainVertex;
+struct TileExportDesc;
+struct TileExportStats;
 struct WaterDesc;
 struct WeatherDesc;
 

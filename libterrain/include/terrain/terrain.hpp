@@ -69,6 +69,9 @@
 #include <terrain/TerrainMesh.hpp>
 #include <terrain/TerrainMeshDesc.hpp>
 #include <terrain/TerrainVertex.hpp>
+#include <terrain/TileExport.hpp>
+#include <terrain/TileExportDesc.hpp>
+#include <terrain/TileExportStats.hpp>
 #include <terrain/Water.hpp>
 #include <terrain/WaterDesc.hpp>
 #include <terrain/WeatherDesc.hpp>

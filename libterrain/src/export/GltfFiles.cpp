@@ -99,6 +99,28 @@ void putU32(std::uint8_t* out, std::uint32_t v) {
     std::memcpy(out, &v, 4); // glb is little-endian, as is every machine this library targets
 }
 
+// Everything of a .glb before its buffer: the 12-byte header, the JSON chunk (padded with spaces)
+// and, when the buffer is not empty, the BIN chunk's 8-byte header. `total` is the file's length.
+std::vector<std::uint8_t> glbHead(const nlohmann::json& doc, std::size_t binarySize,
+                                  std::size_t& total) {
+    std::string json = doc.dump();
+    const std::size_t jsonLength = (json.size() + 3) & ~std::size_t(3);
+    json.resize(jsonLength, ' ');
+    total = 12 + 8 + jsonLength + (binarySize > 0 ? 8 + binarySize : 0);
+    std::vector<std::uint8_t> head(20 + jsonLength + (binarySize > 0 ? 8 : 0));
+    putU32(head.data(), 0x46546C67U); // "glTF"
+    putU32(head.data() + 4, 2);
+    putU32(head.data() + 8, std::uint32_t(total)); // checked against 4 GiB by the callers
+    putU32(head.data() + 12, std::uint32_t(jsonLength));
+    putU32(head.data() + 16, 0x4E4F534AU); // "JSON"
+    std::memcpy(head.data() + 20, json.data(), jsonLength);
+    if (binarySize > 0) {
+        putU32(head.data() + 20 + jsonLength, std::uint32_t(binarySize));
+        putU32(head.data() + 24 + jsonLength, 0x004E4942U); // "BIN\0"
+    }
+    return head;
+}
+
 // Writes the buffer pieces, reporting progress per piece.
 void writePieces(OutputFile& file, const GltfBinary& binary, GltfPieceSource* source,
                  const std::function<void(double)>& progress, double from) {
@@ -163,6 +185,26 @@ std::string uriEncode(const std::string& name) {
     return out;
 }
 
+std::vector<std::uint8_t> glbBytes(const nlohmann::json& doc, const GltfBinary& binary) {
+    std::size_t total = 0;
+    std::vector<std::uint8_t> out = glbHead(doc, binary.size(), total);
+    if (total > 0xffffffffULL) {
+        throw Error(ErrorCode::LimitExceeded, "glb in memory: " + std::to_string(total) +
+                                                  " bytes exceed the 4 GiB limit of .glb");
+    }
+    out.reserve(total);
+    for (const auto& piece : binary.pieces()) {
+        if (piece.deferred) {
+            // Their bytes exist only while writeGltfFiles runs its piece source.
+            throw Error(ErrorCode::InvalidValue,
+                        "glb in memory: buffer piece " + std::to_string(piece.deferredId) +
+                            " is deferred; only writeGltfFiles can write deferred pieces");
+        }
+        out.insert(out.end(), piece.bytes.begin(), piece.bytes.end()); // already padded
+    }
+    return out;
+}
+
 void setGltfWriteFailureAfter(std::size_t bytes) {
     g_failAfter.store(bytes);
 }
@@ -173,13 +215,11 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
                            bool syncToDisk, const std::function<void(double)>& progress,
                            double progressFrom) {
     GltfWritten result;
-    std::string json = doc.dump();
     // Every temporary exists before the first rename; the destructors remove them on any throw.
     std::vector<std::unique_ptr<AtomicFile>> pending;
     if (glb) {
-        const std::size_t jsonLength = (json.size() + 3) & ~std::size_t(3);
-        json.resize(jsonLength, ' ');
-        const std::size_t total = 12 + 8 + jsonLength + (binary.size() > 0 ? 8 + binary.size() : 0);
+        std::size_t total = 0;
+        const std::vector<std::uint8_t> head = glbHead(doc, binary.size(), total);
         if (total > 0xffffffffULL) {
             throw Error(ErrorCode::LimitExceeded,
                         "output '" + path.string() + "': " + std::to_string(total) +
@@ -188,19 +228,8 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
         }
         pending.push_back(std::make_unique<AtomicFile>(path));
         OutputFile file(pending.back()->temporaryPath(), path.string(), syncToDisk);
-        std::uint8_t header[20];
-        putU32(header, 0x46546C67U); // "glTF"
-        putU32(header + 4, 2);
-        putU32(header + 8, std::uint32_t(total));
-        putU32(header + 12, std::uint32_t(jsonLength));
-        putU32(header + 16, 0x4E4F534AU); // "JSON"
-        file.write(header, sizeof header);
-        file.write(json.data(), json.size());
+        file.write(head.data(), head.size());
         if (binary.size() > 0) {
-            std::uint8_t binHeader[8];
-            putU32(binHeader, std::uint32_t(binary.size()));
-            putU32(binHeader + 4, 0x004E4942U); // "BIN\0"
-            file.write(binHeader, sizeof binHeader);
             writePieces(file, binary, source, progress, progressFrom);
         }
         file.close();
@@ -224,6 +253,7 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
             result.bytes += file.bytes();
         }
         // The .gltf last: a reader that finds it finds everything it names.
+        const std::string json = doc.dump();
         pending.push_back(std::make_unique<AtomicFile>(path));
         OutputFile file(pending.back()->temporaryPath(), path.string(), syncToDisk);
         file.write(json.data(), json.size());

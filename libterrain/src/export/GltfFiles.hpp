@@ -74,6 +74,10 @@ GltfWritten writeGltfFiles(const std::filesystem::path& path, bool glb, const nl
                            bool syncToDisk, const std::function<void(double)>& progress,
                            double progressFrom);
 
+// The same .glb as writeGltfFiles writes, in memory: for assets small enough to hold whole (the
+// tiles of a 3D Tiles pyramid). `binary` must have no deferred pieces.
+std::vector<std::uint8_t> glbBytes(const nlohmann::json& doc, const GltfBinary& binary);
+
 // Test hook: after this many more bytes, the next write fails as a full disk would
 // (0 = never; the default). Process-wide.
 void setGltfWriteFailureAfter(std::size_t bytes);

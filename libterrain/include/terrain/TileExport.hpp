@@ -1,0 +1,23 @@
+#pragma once
+
+#include <terrain/TileExportDesc.hpp>
+#include <terrain/TileExportStats.hpp>
+
+#include <filesystem>
+
+namespace terrain {
+
+class Heightfield;
+
+// Writes `field` as a tile pyramid into `directory` (created if missing) in desc.format:
+// 3D Tiles 1.1 (tileset.json, subtrees/, tiles/) or quantized-mesh-1.0 (layer.json,
+// {z}/{x}/{y}.terrain). Neighbouring tiles share their edge vertices exactly; each tile's error
+// against the source samples is measured and stays within the error announced for its level.
+//
+// Every file is written to a temporary name and renamed into place; the index files come last,
+// so a failed or interrupted export never leaves an index that names a missing tile. Throws Error
+// naming the directory, file or field at fault.
+TileExportStats exportTiles(const std::filesystem::path& directory, const Heightfield& field,
+                            const TileExportDesc& desc = {});
+
+} // namespace terrain

@@ -1,0 +1,41 @@
+#pragma once
+// A tile's regular grid of (cells + 1)^2 points over its scheme rectangle, row 0 along the
+// north side, column 0 along the west side, each mapped onto the heightfield and sampled there.
+// Neighbouring tiles compute their shared side's points from the same doubles, so they get the
+// same heights bit for bit: what makes their edges match.
+
+#include "export/TileScheme.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace terrain {
+class Heightfield;
+}
+
+namespace terrain::detail {
+
+enum class GridPoint : std::uint8_t {
+    Valid,   // on the field, every sample it blends is data
+    Hole,    // on the field, blending a hole sample
+    Outside, // off the field's samples (or off its map)
+};
+
+struct TileGrid {
+    int cells = 0;
+    std::vector<glm::dvec2> scheme; // (cells + 1)^2, row-major
+    std::vector<glm::dvec2> world;  // world (x, z) of each point (NaN when off the map)
+    std::vector<double> height;     // world height (0 where not Valid)
+    std::vector<GridPoint> state;
+
+    int side() const { return cells + 1; }
+    std::size_t index(int row, int column) const { return std::size_t(row) * side() + column; }
+    // True when some point is Valid.
+    bool anyValid() const;
+};
+
+// Samples `rect` of `scheme` on `field` (bilinear in double precision) into `out` (reused).
+void sampleTileGrid(const TileScheme& scheme, const Heightfield& field, const SchemeRect& rect,
+                    int cells, TileGrid& out);
+
+} // namespace terrain::detail
