@@ -109,17 +109,19 @@ void pyramidArguments(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_TilePyramid3dTiles)->Apply(pyramidArguments);
 BENCHMARK(BM_TilePyramidQuantizedMesh)->Apply(pyramidArguments);
 
-// One 257^2 tile at full resolution (the finest level's grid over the DEM's north-west corner),
+// One 257^2 tile at full resolution (256 cells of one sample each, north-east of the DEM's centre,
+// over the island's slopes),
 // meshed at range(0) / 100 metres of error. TERRAIN_TILE_HEIGHTS=FILE also writes the tile's
 // heights there (257^2 little-endian floats, row 0 north) for the martini comparison.
 void BM_TileMesh257(benchmark::State& state) {
     const Heightfield& field = demOfSize(2049);
     const auto scheme = detail::TileScheme::localFrame(field);
     const detail::SchemeRect root = scheme->rootRect();
-    // 256 cells of one sample each from the north-west corner.
+    // 256 cells of one sample each, the south-west corner at the centre sample.
     const double cell = root.width() / double(field.width() - 1);
-    const detail::SchemeRect rect{root.west, root.north - 256.0 * cell, root.west + 256.0 * cell,
-                                  root.north};
+    const double cx = 0.5 * (root.west + root.east);
+    const double cy = 0.5 * (root.south + root.north);
+    const detail::SchemeRect rect{cx, cy, cx + 256.0 * cell, cy + 256.0 * cell};
     detail::TileGrid grid;
     detail::sampleTileGrid(*scheme, field, rect, 256, grid);
     if (const char* path = std::getenv("TERRAIN_TILE_HEIGHTS")) {

@@ -101,18 +101,37 @@ void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneD
     desc.water = options.water;
     desc.syncToDisk = options.sync;
     desc.progress = [&bar](double f) { bar.update(f); };
+    if (desc.format == terrain::TileExportDesc::Format::QuantizedMesh && !field.georeference()) {
+        const std::string source = scene.terrain.heightmap.empty()
+                                       ? std::string("the procedural island")
+                                       : "'" + scene.terrain.heightmap.string() + "'";
+        throw terrain::Error(terrain::ErrorCode::InvalidValue,
+                             "--format quantized-mesh: " + source +
+                                 " is a plain image without a place on the globe; it needs a "
+                                 "georeferenced raster (GeoTIFF, COG, .hgt, ...), or use "
+                                 "--format 3dtiles");
+    }
     const terrain::TileExportStats stats = terrain::exportTiles(options.tiles, field, desc);
     bar.finish();
-    double worst = 0.0;
-    for (double e : stats.measuredError) {
-        worst = std::max(worst, e);
+    // The level whose measured error comes closest to (or goes past) what it announces.
+    double ratio = 0.0;
+    int level = 0;
+    for (std::size_t l = 0; l < stats.measuredError.size(); ++l) {
+        const double r = stats.measuredError[l] / stats.announcedError[l];
+        if (r > ratio) {
+            ratio = r;
+            level = int(l);
+        }
     }
     std::printf("terrain-export: wrote %zu tiles (levels 0..%d) to %s: %zu vertices, %zu "
-                "triangles, %zu hole samples, largest measured error %.3g m, %zu bytes%s, "
-                "%.2f s\n",
+                "triangles, %zu hole samples, %zu bytes%s, %.2f s; largest error %.3g m of "
+                "%.3g m announced (level %d)\n",
                 stats.tiles, stats.maxLevel, options.tiles.string().c_str(), stats.vertices,
-                stats.triangles, stats.holeSamples, worst, stats.bytes,
-                stats.wroteIndex ? "" : " (index left to the last shard)", stats.seconds);
+                stats.triangles, stats.holeSamples, stats.bytes,
+                stats.wroteIndex ? "" : " (index left to the last shard)", stats.seconds,
+                stats.measuredError.empty() ? 0.0 : stats.measuredError[std::size_t(level)],
+                stats.announcedError.empty() ? 0.0 : stats.announcedError[std::size_t(level)],
+                level);
 }
 
 } // namespace

@@ -13,6 +13,7 @@ PACKAGES=(
     xvfb xauth python3 imagemagick libmagickcore-6.q16-6-extra # EXR for the bad-input tests
     libgdal-dev gdal-bin
     nodejs $(command -v npm >/dev/null || echo npm) # glTF-Validator; NodeSource nodejs bundles npm
+    chromium # cesium-tiles: CesiumJS loads the tiled exports in headless Chromium
 )
 
 ensure_packages() {

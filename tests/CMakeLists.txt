@@ -132,3 +132,40 @@ if(TARGET terrain-export)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_export.sh $<TARGET_FILE:terrain-export>)
     set_tests_properties(cli-bad-input-export PROPERTIES LABELS "cli" TIMEOUT 600)
 endif()
+
+# Tiled exports read by third-party decoders: HERE's quantized-mesh decoder (heights compared with
+# the DEM by check_decoded_heights) and the Khronos glTF-Validator on every 3D Tiles glb.
+add_executable(check_decoded_heights tiles/check_decoded_heights.cpp)
+target_link_libraries(check_decoded_heights PRIVATE terrain terrain_warnings GDAL::GDAL
+    nlohmann_json::nlohmann_json)
+if(TARGET terrain-export AND TARGET terrain-make-dem AND NODE_EXECUTABLE AND NPM_EXECUTABLE)
+    add_test(NAME tiles-consumers
+        COMMAND ${CMAKE_COMMAND} -DEXPORT=$<TARGET_FILE:terrain-export>
+                -DMAKE_DEM=$<TARGET_FILE:terrain-make-dem>
+                -DCHECK=$<TARGET_FILE:check_decoded_heights>
+                -DNODE=${NODE_EXECUTABLE} -DNPM=${NPM_EXECUTABLE}
+                -DNODE_DIR=${CMAKE_BINARY_DIR}/node-tiles
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tiles-consumers
+                -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tiles/RunTileConsumers.cmake)
+    set_tests_properties(tiles-consumers PROPERTIES LABELS "tiles" TIMEOUT 600)
+endif()
+
+# Tiled exports in real CesiumJS: one DEM exported as quantized-mesh and as 3D Tiles, loaded by
+# headless Chromium (SwiftShader WebGL) from a local server that is all the browser may reach
+# (tests/tiles/cesium_check.mjs). The npm packages cesium and puppeteer-core are installed into
+# the build tree by the test itself; without Debian's chromium the test is not added.
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(TARGET terrain-export AND TARGET terrain-make-dem AND NODE_EXECUTABLE AND NPM_EXECUTABLE
+   AND CHROMIUM_EXECUTABLE)
+    add_test(NAME cesium-tiles
+        COMMAND ${CMAKE_COMMAND} -DEXPORT=$<TARGET_FILE:terrain-export>
+                -DMAKE_DEM=$<TARGET_FILE:terrain-make-dem>
+                -DNODE=${NODE_EXECUTABLE} -DNPM=${NPM_EXECUTABLE}
+                -DNODE_DIR=${CMAKE_BINARY_DIR}/node-cesium
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cesium-tiles
+                -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/tiles/cesium_check.mjs
+                -DCHROMIUM=${CHROMIUM_EXECUTABLE}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tiles/RunCesiumCheck.cmake)
+    set_tests_properties(cesium-tiles PROPERTIES LABELS "tiles" TIMEOUT 600)
+endif()

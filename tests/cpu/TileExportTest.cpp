@@ -278,7 +278,7 @@ TEST(TileExport, BadOptionsAndPlainImagesForQuantizedMeshAreClearErrors) {
     TileExportDesc qm;
     qm.format = TileExportDesc::Format::QuantizedMesh;
     expectErrorNaming([&] { exportTiles(scratch / "c", plain, qm); },
-                      {"plain image", "quantized-mesh needs a georeferenced raster"});
+                      {"tiles: the heightfield is a plain image", "quantized-mesh needs a georeferenced raster"});
     expectErrorNaming([&] { exportTiles("/proc/no-such-dir/tiles", field, {}); },
                       {"tiles: cannot create the output folder", "/proc/no-such-dir/tiles"});
     // None of them wrote anything.

@@ -276,6 +276,15 @@ def arguments():
         "bad-set.txt": ["--set", "water.grid=0", "--out", "plain.glb"],
         "frobnicate.txt": ["--frobnicate"],
         "help.txt": ["--help"],
+        "tiles.txt": ["--heightmap", "dem.tif", "--tiles", "out", "--water"],
+        "tiles-quantized-mesh.txt": ["--tiles", "out", "--format", "quantized-mesh", "--max-level", "7"],
+        "tiles-shard.txt": ["--tiles", "out", "--shard", "2/5", "--max-error", "1.5", "--compress"],
+        "tiles-shard-bad.txt": ["--tiles", "out", "--shard", "3/2"],
+        "tiles-shard-slash.txt": ["--tiles=out", "--shard=0/"],
+        "tiles-and-out.txt": ["--tiles", "out", "--out", "x.glb"],
+        "tiles-lod.txt": ["--tiles", "out", "--lod", "2"],
+        "tiles-format-bad.txt": ["--tiles", "out", "--format", "kml"],
+        "format-without-tiles.txt": ["--out", "x.glb", "--format", "3dtiles"],
     }
     for name, args in demo.items():
         write("fuzz_demo_cli", name, "\n".join(args) + "\n")

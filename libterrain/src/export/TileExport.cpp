@@ -176,7 +176,7 @@ TileExportStats exportTiles(const fs::path& directory, const Heightfield& field,
     }
     const bool quantized = desc.format == TileExportDesc::Format::QuantizedMesh;
     const std::unique_ptr<TileScheme> scheme =
-        quantized ? TileScheme::geodetic(field, "heightfield") : TileScheme::localFrame(field);
+        quantized ? TileScheme::geodetic(field, "the heightfield") : TileScheme::localFrame(field);
     const TilePyramidPlan plan = planTilePyramid(*scheme, field, desc);
     const std::unique_ptr<TileFormat> format = quantized
                                                    ? TileFormat::quantizedMesh(*scheme, desc)

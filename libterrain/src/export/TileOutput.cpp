@@ -34,8 +34,10 @@ void TileOutput::makeFolders(const fs::path& folder) {
     }
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
         if (!fs::create_directory(*it, ec) && !fs::is_directory(*it)) {
-            throw Error(ErrorCode::Io, "tiles: cannot create the output folder '" + it->string() +
-                                           "': " + (ec ? ec.message() : "not a folder"));
+            const std::string why = ec ? ec.message() : "not a folder";
+            throw Error(ErrorCode::Io,
+                        "tiles: cannot create the output folder '" + folder.string() + "'" +
+                            (*it == folder ? "" : " (at '" + it->string() + "')") + ": " + why);
         }
         m_newFolders.push_back(*it);
     }

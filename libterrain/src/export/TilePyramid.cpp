@@ -3,6 +3,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/Heightfield.hpp>
 
+#include "core/DescCheck.hpp"
 #include "export/Ellipsoid.hpp"
 
 #include <algorithm>
@@ -45,7 +46,7 @@ TilePyramidPlan planTilePyramid(const TileScheme& scheme, const Heightfield& fie
     if (plan.maxLevel > plan.finestLevel) {
         throw Error(ErrorCode::InvalidValue,
                     "tiles.maxLevel " + std::to_string(desc.maxLevel) +
-                        " is beyond the source's resolution: its " + std::to_string(spacing) +
+                        " is beyond the source's resolution: its " + formatValue(spacing) +
                         " m samples are reached at level " + std::to_string(plan.finestLevel));
     }
     // Half a sample spacing: CesiumJS expects about one cell of its own levels.

@@ -245,10 +245,10 @@ public:
     GeodeticScheme(const Heightfield& field, const std::string& name) {
         if (!field.georeference()) {
             throw Error(ErrorCode::InvalidValue,
-                        "'" + name +
-                            "' is a plain image without a place on the globe; "
-                            "quantized-mesh needs a georeferenced raster (GeoTIFF, "
-                            "COG, .hgt, ...), or use --format 3dtiles");
+                        "tiles: " + name +
+                            " is a plain image without a place on the globe; quantized-mesh "
+                            "needs a georeferenced raster (GeoTIFF, COG, .hgt, ...), or use "
+                            "--format 3dtiles");
         }
         const Georeference& geo = *field.georeference();
         m_rootColumns = 2;
