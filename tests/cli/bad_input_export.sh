@@ -54,7 +54,7 @@ if [[ -f $in/dem.tif ]]; then
         --format quantized-mesh --water
 fi
 if [[ -f $in/odd-33x17.png ]]; then
-    bad "tiles: quantized-mesh of a plain image" "plain image" "needs a georeferenced raster" -- \
+    bad "tiles: quantized-mesh of a plain image" "$in/odd-33x17.png" "plain image.*needs a georeferenced raster" -- \
         --heightmap "$in/odd-33x17.png" --tiles "$out/tiles" --format quantized-mesh
 fi
 bad_out "tiles into unwritable folder" "$out/tiles" "cannot create the output folder|Read-only" read_only_out -- \
