@@ -115,7 +115,7 @@ BENCHMARK(BM_TilePyramidQuantizedMesh)->Apply(pyramidArguments);
 // heights there (257^2 little-endian floats, row 0 north) for the martini comparison.
 void BM_TileMesh257(benchmark::State& state) {
     const Heightfield& field = demOfSize(2049);
-    const auto scheme = detail::TileScheme::localFrame(field);
+    const auto scheme = detail::TileScheme::localFrame(field, detail::SampleRegion::whole(field));
     const detail::SchemeRect root = scheme->rootRect();
     // 256 cells of one sample each, the south-west corner at the centre sample.
     const double cell = root.width() / double(field.width() - 1);

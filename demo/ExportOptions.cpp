@@ -186,7 +186,7 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
         // Options of the single file that a tile pyramid has no use for.
         const std::pair<bool, const char*> singleFileOnly[] = {
             {o.time != 0.0, "--time"},
-            {o.region.has_value(), "--region"},
+
             {o.lod != 0, "--lod"},
             {o.maxTriangles != 0, "--max-triangles"},
             {o.quantize && !o.compress, "--quantize"},

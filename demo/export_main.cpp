@@ -90,6 +90,11 @@ void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneD
                        const terrain::Heightfield& field, ProgressBar& bar) {
     terrain::TileExportDesc desc;
     desc.scene = scene;
+    const terrain::TerrainMeshDesc region = regionOf(options, field);
+    desc.firstRow = region.firstRow;
+    desc.firstColumn = region.firstColumn;
+    desc.rows = region.rows;
+    desc.columns = region.columns;
     desc.format = options.format == demo::ExportOptions::TileFormat::QuantizedMesh
                       ? terrain::TileExportDesc::Format::QuantizedMesh
                       : terrain::TileExportDesc::Format::ThreeDTiles;

@@ -62,15 +62,20 @@ TEST(MemoryGrowth, TheAllocationCounterSeesSmallObjects) {
     }
     std::vector<std::unique_ptr<char[]>> kept;
     kept.reserve(1000);
-    const long long before = liveAllocatedBytes();
+    // This thread's count is exact; the process's (what the soak reads) also moves with what
+    // other threads of the test program's libraries allocate and free meanwhile.
+    const long long before = liveAllocatedBytesOfThisThread();
     for (int k = 0; k < 1000; ++k) {
         kept.push_back(std::make_unique<char[]>(16));
     }
-    // 16 bytes asked are malloc's smallest block, 24 usable bytes.
-    EXPECT_EQ(liveAllocatedBytes() - before, 24 * 1000);
-    EXPECT_GE(double(liveAllocatedBytes() - before) / 1000.0, 10.0 * kSoakGrowthBoundBytesPerFrame);
+    // 16 bytes asked are malloc's smallest block, 24 usable bytes; a block carved from a free
+    // chunk too small to split has a few more.
+    EXPECT_GE(liveAllocatedBytesOfThisThread() - before, 24 * 1000);
+    EXPECT_LE(liveAllocatedBytesOfThisThread() - before, 32 * 1000);
+    EXPECT_GE(double(liveAllocatedBytesOfThisThread() - before) / 1000.0,
+              10.0 * kSoakGrowthBoundBytesPerFrame);
     kept.clear();
-    EXPECT_EQ(liveAllocatedBytes(), before);
+    EXPECT_EQ(liveAllocatedBytesOfThisThread(), before);
 }
 
 } // namespace

@@ -148,8 +148,9 @@ TEST(TileExport, NeighbouringTilesShareTheirEdgeVerticesExactly) {
     ScratchDir scratch;
     const Heightfield field = demWithHole(scratch);
     for (const bool geodetic : {false, true}) {
-        const auto scheme = geodetic ? detail::TileScheme::geodetic(field, "dem")
-                                     : detail::TileScheme::localFrame(field);
+        const auto whole = detail::SampleRegion::whole(field);
+        const auto scheme = geodetic ? detail::TileScheme::geodetic(field, whole, "dem")
+                                     : detail::TileScheme::localFrame(field, whole);
         TileExportDesc desc;
         desc.format =
             geodetic ? TileExportDesc::Format::QuantizedMesh : TileExportDesc::Format::ThreeDTiles;
@@ -262,6 +263,32 @@ TEST(TileExport, QuantizedMeshLayerListsWhatIsWritten) {
     EXPECT_GE(stats.maxLevel, 11);
 }
 
+// A region's tiles cover only its samples, in the field's frame: its pyramid is smaller, its
+// hole count is the region's, and its root lies inside the whole field's root.
+TEST(TileExport, ARegionIsTiledInTheFieldsFrame) {
+    ScratchDir scratch;
+    const Heightfield field = demWithHole(scratch);
+    TileExportDesc desc;
+    desc.threads = 2;
+    desc.firstRow = 60;
+    desc.firstColumn = 299;
+    desc.rows = 201;
+    desc.columns = 301; // 6 km x 9 km around the block of nodata, the eastern half
+    const TileExportStats stats = exportTiles(scratch / "region", field, desc);
+    EXPECT_EQ(stats.maxLevel, 1);
+    EXPECT_EQ(stats.holeSamples, 40u * 50u);
+    const auto box = nlohmann::json::parse(
+        readBytes(scratch / "region/tileset.json"))["root"]["boundingVolume"]["box"];
+    // Centre east of the field's centre (columns 299..599 of 600), half-width 4.5 km.
+    EXPECT_NEAR(double(box[3]), 0.5 * 300 * 30.0, 30.0);
+    EXPECT_GT(double(box[0]), 2000.0);
+    TileExportDesc bad = desc;
+    bad.columns = 400;
+    expectErrorNaming([&] { exportTiles(scratch / "bad", field, bad); },
+                      {"tiles.region", "columns 299..698", "600"});
+    EXPECT_FALSE(fs::exists(scratch / "bad"));
+}
+
 TEST(TileExport, BadOptionsAndPlainImagesForQuantizedMeshAreClearErrors) {
     ScratchDir scratch;
     const Heightfield field = demWithHole(scratch);
@@ -277,8 +304,9 @@ TEST(TileExport, BadOptionsAndPlainImagesForQuantizedMeshAreClearErrors) {
     const Heightfield plain = Heightfield::fromSamples(9, 9, flat, {}, "plain.png");
     TileExportDesc qm;
     qm.format = TileExportDesc::Format::QuantizedMesh;
-    expectErrorNaming([&] { exportTiles(scratch / "c", plain, qm); },
-                      {"tiles: the heightfield is a plain image", "quantized-mesh needs a georeferenced raster"});
+    expectErrorNaming(
+        [&] { exportTiles(scratch / "c", plain, qm); },
+        {"tiles: the heightfield is a plain image", "quantized-mesh needs a georeferenced raster"});
     expectErrorNaming([&] { exportTiles("/proc/no-such-dir/tiles", field, {}); },
                       {"tiles: cannot create the output folder", "/proc/no-such-dir/tiles"});
     // None of them wrote anything.

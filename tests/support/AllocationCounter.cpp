@@ -12,6 +12,9 @@ namespace {
 // Relaxed: the total is read only with the other threads' work finished (after a GL finish),
 // and each update is one atomic add; no ordering with other memory is needed.
 std::atomic<long long> g_live{0};
+// The same, for what this thread allocated less what it freed: exact while other threads
+// allocate too (the CPU tests' libraries keep pools of threads).
+thread_local long long t_live = 0;
 
 } // namespace
 
@@ -25,6 +28,10 @@ long long liveAllocatedBytes() {
     return 0;
 }
 
+long long liveAllocatedBytesOfThisThread() {
+    return 0;
+}
+
 #else
 
 bool allocationCounterActive() {
@@ -35,22 +42,28 @@ long long liveAllocatedBytes() {
     return g_live.load(std::memory_order_relaxed);
 }
 
+long long liveAllocatedBytesOfThisThread() {
+    return t_live;
+}
+
 namespace {
 
 // malloc_usable_size, not the requested size: an unsized delete knows only the block, and both
 // sides must count the same bytes.
 void* counted(void* block) {
     if (block != nullptr) {
-        g_live.fetch_add(static_cast<long long>(malloc_usable_size(block)),
-                         std::memory_order_relaxed);
+        const auto bytes = static_cast<long long>(malloc_usable_size(block));
+        g_live.fetch_add(bytes, std::memory_order_relaxed);
+        t_live += bytes;
     }
     return block;
 }
 
 void release(void* block) noexcept {
     if (block != nullptr) {
-        g_live.fetch_sub(static_cast<long long>(malloc_usable_size(block)),
-                         std::memory_order_relaxed);
+        const auto bytes = static_cast<long long>(malloc_usable_size(block));
+        g_live.fetch_sub(bytes, std::memory_order_relaxed);
+        t_live -= bytes;
         std::free(block);
     }
 }

@@ -17,4 +17,8 @@ bool allocationCounterActive();
 // 0 when the counter is not active.
 long long liveAllocatedBytes();
 
+// What this thread allocated through operator new less what it deleted (blocks it frees that
+// another thread allocated count against it): exact while other threads allocate.
+long long liveAllocatedBytesOfThisThread();
+
 } // namespace terrain::test

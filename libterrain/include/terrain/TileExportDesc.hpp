@@ -31,6 +31,13 @@ struct TileExportDesc {
     // coarser level doubles it (3D Tiles); quantized-mesh levels use the error CesiumJS expects
     // of each level instead, never above it.
     float maxError = 0.0f;
+    // The rectangle of samples cut into tiles: rows i and columns j as in TerrainMeshDesc, zero
+    // sizes meaning "to the end of the field" (default: all of it). The tiles keep the field's
+    // world frame and georeference, so a region's tiles land where the whole field's would.
+    int firstRow = 0;
+    int firstColumn = 0;
+    int rows = 0;
+    int columns = 0;
     // Writes only the tiles of shard `shardIndex` of `shardCount` (0 <= index < count): a
     // deterministic share, so N runs with shards 0..N-1 write together exactly what one run
     // writes. The index files (tileset.json and subtrees, or layer.json) are written by the run

@@ -23,6 +23,14 @@ void TileExportDesc::validate() const {
                   std::to_string(shardIndex) + "/" + std::to_string(shardCount));
     }
     checkRange("tiles.threads", threads, 0, 1024);
+    if (firstRow < 0 || firstColumn < 0) {
+        failField("tiles.region", "a first row and column >= 0",
+                  std::to_string(firstRow) + ", " + std::to_string(firstColumn));
+    }
+    if (rows < 0 || rows == 1 || columns < 0 || columns == 1) {
+        failField("tiles.region", "0 (to the end) or >= 2 rows and columns",
+                  std::to_string(rows) + " x " + std::to_string(columns));
+    }
 }
 
 } // namespace terrain

@@ -21,6 +21,24 @@ namespace {
 using namespace detail;
 namespace fs = std::filesystem;
 
+// The desc's sample rectangle, checked against the field.
+SampleRegion regionOf(const Heightfield& field, const TileExportDesc& desc) {
+    SampleRegion r;
+    r.i0 = desc.firstRow;
+    r.j0 = desc.firstColumn;
+    r.i1 = desc.rows == 0 ? field.height() - 1 : desc.firstRow + desc.rows - 1;
+    r.j1 = desc.columns == 0 ? field.width() - 1 : desc.firstColumn + desc.columns - 1;
+    if (r.i1 > field.height() - 1 || r.j1 > field.width() - 1 || r.i1 - r.i0 < 1 ||
+        r.j1 - r.j0 < 1) {
+        throw Error(ErrorCode::InvalidValue,
+                    "tiles.region: rows " + std::to_string(r.i0) + ".." + std::to_string(r.i1) +
+                        ", columns " + std::to_string(r.j0) + ".." + std::to_string(r.j1) +
+                        " do not lie inside the field's " + std::to_string(field.height()) + " x " +
+                        std::to_string(field.width()) + " samples with at least 2 x 2 of them");
+    }
+    return r;
+}
+
 // Runs `work(k)` for k in [0, count) on `threads` threads (the caller's among them), calling
 // `progress` from the caller's thread; the first exception stops the others and is rethrown.
 template <typename Work>
@@ -76,7 +94,14 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
     TileExportStats stats;
     stats.maxLevel = plan.maxLevel;
     stats.finestLevel = plan.finestLevel;
-    stats.holeSamples = field.holeCount();
+    const SampleRegion& region = scheme->region();
+    if (field.holeCount() > 0) {
+        for (int i = region.i0; i <= region.i1; ++i) {
+            for (int j = region.j0; j <= region.j1; ++j) {
+                stats.holeSamples += field.isHole(i, j) ? 1 : 0;
+            }
+        }
+    }
 
     // Every tile's contents first, from its grid alone: what every shard agrees on, what the
     // index and quantized-mesh's child availability are made of.
@@ -175,8 +200,10 @@ TileExportStats exportTiles(const fs::path& directory, const Heightfield& field,
         throw Error(ErrorCode::InvalidValue, "tiles: the heightfield is empty");
     }
     const bool quantized = desc.format == TileExportDesc::Format::QuantizedMesh;
+    const SampleRegion region = regionOf(field, desc);
     const std::unique_ptr<TileScheme> scheme =
-        quantized ? TileScheme::geodetic(field, "the heightfield") : TileScheme::localFrame(field);
+        quantized ? TileScheme::geodetic(field, region, "the heightfield")
+                  : TileScheme::localFrame(field, region);
     const TilePyramidPlan plan = planTilePyramid(*scheme, field, desc);
     const std::unique_ptr<TileFormat> format = quantized
                                                    ? TileFormat::quantizedMesh(*scheme, desc)

@@ -35,8 +35,8 @@ void sampleTileGrid(const TileScheme& scheme, const Heightfield& field, const Sc
     const double oz = field.origin().y;
     const double sx = field.spacing().x;
     const double sz = field.spacing().y;
-    const int w = field.width();
-    const int h = field.height();
+    // Only the scheme's region of samples is data; beyond it is Outside like beyond the field.
+    const SampleRegion& region = scheme.region();
     // A point a rounding error beyond the border is on it (the scheme's boundary maps back
     // there only to within a few ulps of a metre).
     constexpr double kEdge = 1e-6;
@@ -44,13 +44,14 @@ void sampleTileGrid(const TileScheme& scheme, const Heightfield& field, const Sc
         const glm::dvec2 p = out.world[k];
         double u = (p.x - ox) / sx;
         double v = (p.y - oz) / sz;
-        if (!(u >= -kEdge && v >= -kEdge && u <= w - 1 + kEdge && v <= h - 1 + kEdge)) {
+        if (!(u >= region.j0 - kEdge && v >= region.i0 - kEdge && u <= region.j1 + kEdge &&
+              v <= region.i1 + kEdge)) {
             continue; // NaN (off the map) lands here too
         }
-        u = std::clamp(u, 0.0, double(w - 1));
-        v = std::clamp(v, 0.0, double(h - 1));
-        const int j0 = std::min(int(u), w - 2);
-        const int i0 = std::min(int(v), h - 2);
+        u = std::clamp(u, double(region.j0), double(region.j1));
+        v = std::clamp(v, double(region.i0), double(region.i1));
+        const int j0 = std::min(int(u), region.j1 - 1);
+        const int i0 = std::min(int(v), region.i1 - 1);
         const double fu = u - j0;
         const double fv = v - i0;
         // Only samples with weight count: a point exactly on a row blends no sample beside it.

@@ -93,10 +93,12 @@ struct GridFrame {
 
 // Points along the boundary of the field's samples, world (x, z): what the data rectangle of
 // a scheme is the bounding box of (a projected rectangle's edges bend on the globe).
-std::vector<glm::dvec2> boundaryPoints(const Heightfield& field) {
+std::vector<glm::dvec2> boundaryPoints(const Heightfield& field, const SampleRegion& region) {
     constexpr int kPerSide = 64;
-    const glm::dvec2 lo{field.origin()};
-    const glm::dvec2 hi = lo + glm::dvec2(field.worldWidth(), field.worldDepth());
+    const glm::dvec2 origin{field.origin()};
+    const glm::dvec2 spacing{field.spacing()};
+    const glm::dvec2 lo = origin + spacing * glm::dvec2(region.j0, region.i0);
+    const glm::dvec2 hi = origin + spacing * glm::dvec2(region.j1, region.i1);
     std::vector<glm::dvec2> points;
     for (int k = 0; k <= kPerSide; ++k) {
         const double t = double(k) / kPerSide;
@@ -122,10 +124,11 @@ SchemeRect boundsOf(const std::vector<glm::dvec2>& points) {
 // A plain image: the local frame is the world frame itself, east = x, north = -z.
 class PlainLocalScheme final : public TileScheme {
 public:
-    explicit PlainLocalScheme(const Heightfield& field) {
-        const double x0 = field.origin().x;
-        const double z0 = field.origin().y;
-        m_data = {x0, -(z0 + double(field.worldDepth())), x0 + double(field.worldWidth()), -z0};
+    PlainLocalScheme(const Heightfield& field, const SampleRegion& region) {
+        m_region = region;
+        const std::vector<glm::dvec2> corners = boundaryPoints(field, region);
+        const SchemeRect world = boundsOf(corners); // x and z
+        m_data = {world.west, -world.north, world.east, -world.south};
         m_root = m_data;
     }
     void toWorld(std::span<const glm::dvec2> scheme, std::span<glm::dvec2> world) const override {
@@ -147,7 +150,9 @@ public:
 // high d metres from the origin leans by h * d / R (2.4 m for 1 km at 15 km).
 class GlobeLocalScheme final : public TileScheme {
 public:
-    GlobeLocalScheme(const Heightfield& field, const std::string& name) {
+    GlobeLocalScheme(const Heightfield& field, const SampleRegion& region,
+                     const std::string& name) {
+        m_region = region;
         const Georeference& geo = *field.georeference();
         m_grid = {geo.originInGrid, geo.gridUnitMetres};
         m_toEcef = {geo.gridCrsWkt, 0, "", 4978};
@@ -173,7 +178,7 @@ public:
         m_radius = std::sqrt(meridional * normal);
         m_id = g_nextSchemeId++;
 
-        std::vector<glm::dvec2> points = boundaryPoints(field);
+        std::vector<glm::dvec2> points = boundaryPoints(field, region);
         std::vector<double> x(points.size()), y(points.size()), z(points.size(), 0.0);
         for (std::size_t k = 0; k < points.size(); ++k) {
             const glm::dvec2 g = m_grid.toGrid(points[k]);
@@ -242,7 +247,8 @@ private:
 // quantized-mesh's geodetic scheme: longitude and latitude in degrees on WGS84.
 class GeodeticScheme final : public TileScheme {
 public:
-    GeodeticScheme(const Heightfield& field, const std::string& name) {
+    GeodeticScheme(const Heightfield& field, const SampleRegion& region, const std::string& name) {
+        m_region = region;
         if (!field.georeference()) {
             throw Error(ErrorCode::InvalidValue,
                         "tiles: " + name +
@@ -260,7 +266,7 @@ public:
         ensureGdalRegistered();
         const OGRSpatialReference grid = crsFromWkt(geo.gridCrsWkt, name);
         const TransformPtr toGeographic = makeTransform(grid, crsFromEpsg(4326));
-        std::vector<glm::dvec2> points = boundaryPoints(field);
+        std::vector<glm::dvec2> points = boundaryPoints(field, region);
         std::vector<double> x(points.size()), y(points.size());
         for (std::size_t k = 0; k < points.size(); ++k) {
             const glm::dvec2 g = m_grid.toGrid(points[k]);
@@ -308,16 +314,22 @@ private:
 
 } // namespace
 
-std::unique_ptr<TileScheme> TileScheme::localFrame(const Heightfield& field) {
+SampleRegion SampleRegion::whole(const Heightfield& field) {
+    return {0, 0, field.height() - 1, field.width() - 1};
+}
+
+std::unique_ptr<TileScheme> TileScheme::localFrame(const Heightfield& field,
+                                                   const SampleRegion& region) {
     if (field.georeference() && !field.georeference()->gridCrsWkt.empty()) {
-        return std::make_unique<GlobeLocalScheme>(field, "heightfield");
+        return std::make_unique<GlobeLocalScheme>(field, region, "the heightfield");
     }
-    return std::make_unique<PlainLocalScheme>(field);
+    return std::make_unique<PlainLocalScheme>(field, region);
 }
 
 std::unique_ptr<TileScheme> TileScheme::geodetic(const Heightfield& field,
+                                                 const SampleRegion& region,
                                                  const std::string& name) {
-    return std::make_unique<GeodeticScheme>(field, name);
+    return std::make_unique<GeodeticScheme>(field, region, name);
 }
 
 SchemeRect TileScheme::tileRect(const TileId& id) const {

@@ -37,6 +37,15 @@ struct SchemeRect {
     double height() const { return north - south; }
 };
 
+// A rectangle of samples, inclusive: rows i0..i1, columns j0..j1 (at least 2 x 2 samples).
+struct SampleRegion {
+    int i0 = 0;
+    int j0 = 0;
+    int i1 = 0;
+    int j1 = 0;
+    static SampleRegion whole(const Heightfield& field);
+};
+
 class TileScheme {
 public:
     virtual ~TileScheme() = default;
@@ -44,11 +53,17 @@ public:
     // 3D Tiles over `field`: the local east-north-up frame at the world origin (on the WGS84
     // globe for a georeferenced field, whose curvature the heights then include; a flat local
     // frame for a plain image). The root rectangle is the field's extent in that frame.
-    static std::unique_ptr<TileScheme> localFrame(const Heightfield& field);
+    // `region` (default: the whole field) is the part of the field the tiles cover; the frame is
+    // the field's either way, so a region's tiles line up with the whole field's.
+    static std::unique_ptr<TileScheme> localFrame(const Heightfield& field,
+                                                  const SampleRegion& region);
     // quantized-mesh's geodetic TMS scheme (EPSG:4326, two root tiles) over a georeferenced
     // field; throws Error naming `name` when the field has no CRS.
-    static std::unique_ptr<TileScheme> geodetic(const Heightfield& field, const std::string& name);
+    static std::unique_ptr<TileScheme>
+    geodetic(const Heightfield& field, const SampleRegion& region, const std::string& name);
 
+    // The samples the tiles cover.
+    const SampleRegion& region() const { return m_region; }
     // Tiles along x at level 0 (rows: always one).
     int rootColumns() const { return m_rootColumns; }
     const SchemeRect& rootRect() const { return m_root; }
@@ -75,6 +90,7 @@ public:
     virtual double metresPerUnit() const = 0;
 
 protected:
+    SampleRegion m_region;
     int m_rootColumns = 1;
     SchemeRect m_root;
     SchemeRect m_data;
