@@ -21,7 +21,7 @@ if [[ -n ${1:-} ]]; then
 else
     max_time=${FUZZ_MAX_TIME:-40}
 fi
-targets=(${FUZZ_TARGETS:-fuzz_heightfield_image fuzz_scene_json fuzz_demo_cli fuzz_export_cli})
+targets=(${FUZZ_TARGETS:-fuzz_heightfield_image fuzz_heightfield_gdal fuzz_scene_json fuzz_demo_cli fuzz_export_cli})
 
 build=$ROOT/build/fuzz
 cd "$ROOT"

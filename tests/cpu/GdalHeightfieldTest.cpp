@@ -272,6 +272,35 @@ TEST(GdalHeightfield, TiledCompressedGeoTiffReadsLikeAStripedOne) {
     EXPECT_TRUE(std::equal(a.heights().begin(), a.heights().end(), b.heights().begin()));
 }
 
+// Found by fuzz_heightfield_gdal: a corrupt GeoTIFF header's pixel size of ~1e-300 passed the
+// "not zero" check and became a spacing of 0 in the float world frame.
+TEST(GdalHeightfield, PixelSizesTheWorldFrameCannotHoldAreErrors) {
+    ScratchDir scratch;
+    for (const double pixel : {1e-300, 1e-5, 1e7}) {
+        RasterSpec spec = utmDem();
+        spec.geotransform = {500000.0, pixel, 0.0, 4200000.0, 0.0, -pixel};
+        const fs::path path = scratch / "tiny.tif";
+        writeRaster(path, spec);
+        expectErrorNaming([&] { (void)Heightfield::load(path); },
+                          {path.string(), "pixel size", "outside what a terrain can be"});
+    }
+}
+
+// Found by fuzz_heightfield_gdal: a geographic raster centred at longitude -1e47 overflowed the
+// UTM zone's int (undefined behaviour) instead of being refused.
+TEST(GdalHeightfield, AGeographicExtentOffTheGlobeIsAnError) {
+    ScratchDir scratch;
+    for (const std::array<double, 2> corner : {std::array<double, 2>{-1e47, 45.0}, {9.0, 95.0}}) {
+        RasterSpec spec = utmDem();
+        spec.crs = "EPSG:4326";
+        spec.geotransform = {corner[0], 0.001, 0.0, corner[1], 0.0, -0.001};
+        const fs::path path = scratch / "off.tif";
+        writeRaster(path, spec);
+        expectErrorNaming([&] { (void)Heightfield::load(path); },
+                          {path.string(), "is not on the globe"});
+    }
+}
+
 TEST(GdalHeightfield, AGeotransformWithoutCrsIsMetres) {
     const ScratchDir dir;
     RasterSpec spec = utmDem();

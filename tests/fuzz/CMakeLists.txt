@@ -10,6 +10,7 @@ function(terrain_add_fuzzer name source)
 endfunction()
 
 terrain_add_fuzzer(fuzz_heightfield_image HeightfieldImageFuzzer.cpp)
+terrain_add_fuzzer(fuzz_heightfield_gdal HeightfieldGdalFuzzer.cpp GDAL::GDAL)
 terrain_add_fuzzer(fuzz_scene_json SceneJsonFuzzer.cpp)
 terrain_add_fuzzer(fuzz_demo_cli DemoCliFuzzer.cpp terrain_demo_options)
 terrain_add_fuzzer(fuzz_export_cli ExportCliFuzzer.cpp terrain_export_options)

@@ -321,6 +321,37 @@ def dictionaries():
         dump(target, sorted(flags) + [p + "=" for p in key_paths(config)])
 
 
+def gdal_rasters():
+    """Seeds for fuzz_heightfield_gdal: small georeferenced rasters as GDAL writes them (gdal-bin)."""
+    import shutil
+    import subprocess
+    import tempfile
+    if shutil.which("gdal_translate") is None:
+        print("gdal_translate not found: fuzz_heightfield_gdal seeds not written")
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        asc = tmp / "dem.asc"
+        rows = [" ".join(str((r * 7 + c * 3) % 50 - 5) for c in range(6)) for r in range(5)]
+        asc.write_text("ncols 6\nnrows 5\nxllcorner 500000\nyllcorner 4000000\ncellsize 90\n"
+                       "NODATA_value -9999\n" + "\n".join(rows).replace("-5", "-9999", 1) + "\n")
+        write("fuzz_heightfield_gdal", "esri-ascii.asc", asc.read_bytes())
+        variants = {
+            "utm-float32.tif": ["-ot", "Float32", "-a_srs", "EPSG:32632"],
+            "utm-int16-nodata.tif": ["-ot", "Int16", "-a_srs", "EPSG:32632", "-a_nodata", "-9999"],
+            "geographic.tif": ["-ot", "Float32", "-a_srs", "EPSG:4326", "-a_ullr", "9", "45.05", "9.06", "45"],
+            "south-up.tif": ["-ot", "Float32", "-a_srs", "EPSG:32632", "-a_ullr", "500000", "4000000", "500540", "4000450"],
+            "feet.tif": ["-ot", "UInt16", "-a_srs", "EPSG:2227"],
+            "tiled-deflate.tif": ["-ot", "Float32", "-a_srs", "EPSG:32632", "-co", "TILED=YES",
+                                  "-co", "BLOCKXSIZE=16", "-co", "BLOCKYSIZE=16", "-co", "COMPRESS=DEFLATE"],
+            "no-crs.tif": ["-ot", "Float32"],
+        }
+        for name, extra in variants.items():
+            out = tmp / name
+            subprocess.run(["gdal_translate", "-q", *extra, str(asc), str(out)], check=True)
+            write("fuzz_heightfield_gdal", name, out.read_bytes())
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--demo", help="terrain-demo, for the full default configuration")
@@ -328,6 +359,7 @@ def main():
     images()
     configs(options.demo)
     arguments()
+    gdal_rasters()
     dictionaries()
 
 

@@ -30,6 +30,10 @@ DatasetPtr adopt(GDALDataset* dataset) {
     });
 }
 
+// The smallest pixel and the widest raster the world frame (float metres) can place.
+constexpr double kMinSpacingMetres = 1e-3;
+constexpr double kMaxExtentMetres = 1e8;
+
 [[noreturn]] void fail(const std::string& name, const std::string& what) {
     throw Error(ErrorCode::BadData, "heightfield '" + name + "': " + what);
 }
@@ -87,6 +91,12 @@ double verticalUnitMetres(const std::string& unit, const std::string& name) {
 // the centre on the source's own datum, or UPS near the poles where UTM is not defined.
 OGRSpatialReference metricFrameFor(const OGRSpatialReference& geographic, double lon, double lat,
                                    const std::string& name) {
+    // Longitudes from -360 to 360 cover both the -180..180 and the 0..360 conventions.
+    if (!(std::abs(lat) <= 90.0 && std::abs(lon) <= 360.0)) {
+        fail(name, "its centre at longitude " + formatValue(lon) + ", latitude " +
+                       formatValue(lat) + " degrees is not on the globe; fix its geotransform " +
+                       "with gdal_translate -a_ullr");
+    }
     OGRSpatialReference frame;
     frame.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     const bool wgs84 = epsgOf(geographic) == 4326;
@@ -260,6 +270,19 @@ public:
         m_info.width = w;
         m_info.height = h;
         m_info.spacing = {std::abs(g[1]) * unit, std::abs(g[5]) * unit};
+        // The world frame is float metres: a pixel size that rounds to 0 there (a corrupt
+        // header's 1e-300) or an extent beyond what a float holds would give a field of no size
+        // or of infinite size.
+        const double widest =
+            std::max(double(w - 1) * m_info.spacing.x, double(h - 1) * m_info.spacing.y);
+        if (!(m_info.spacing.x >= kMinSpacingMetres && m_info.spacing.y >= kMinSpacingMetres &&
+              widest <= kMaxExtentMetres)) {
+            fail(name, "its pixel size " + formatValue(m_info.spacing.x) + " x " +
+                           formatValue(m_info.spacing.y) + " m (an extent of " +
+                           formatValue(widest) + " m) is outside what a terrain can be: " +
+                           "pixels of at least 1 mm, at most 1e8 m across; fix its geotransform " +
+                           "with gdal_translate -a_ullr");
+        }
 
         int hasNodata = 0;
         m_nodata = m_band->GetNoDataValue(&hasNodata);
