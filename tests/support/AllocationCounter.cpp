@@ -7,17 +7,6 @@
 #include <new>
 
 namespace terrain::test {
-namespace {
-
-// Relaxed: the total is read only with the other threads' work finished (after a GL finish),
-// and each update is one atomic add; no ordering with other memory is needed.
-std::atomic<long long> g_live{0};
-// The same, for what this thread allocated less what it freed: exact while other threads
-// allocate too (the CPU tests' libraries keep pools of threads).
-thread_local long long t_live = 0;
-
-} // namespace
-
 #if defined(__SANITIZE_ADDRESS__)
 
 bool allocationCounterActive() {
@@ -33,6 +22,17 @@ long long liveAllocatedBytesOfThisThread() {
 }
 
 #else
+
+namespace {
+
+// Relaxed: the total is read only with the other threads' work finished (after a GL finish),
+// and each update is one atomic add; no ordering with other memory is needed.
+std::atomic<long long> g_live{0};
+// The same, for what this thread allocated less what it freed: exact while other threads
+// allocate too (the CPU tests' libraries keep pools of threads).
+thread_local long long t_live = 0;
+
+} // namespace
 
 bool allocationCounterActive() {
     return true;
