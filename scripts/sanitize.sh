@@ -41,6 +41,11 @@ ASAN_OPTIONS=$asan:fast_unwind_on_malloc=0 \
 dri=$(pkg-config --variable=dridriverdir dri 2>/dev/null || true)
 dri=${dri:-/usr/lib/x86_64-linux-gnu/dri}
 preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; exit}')"
+# The `tiles` tests (third-party decoders and CesiumJS in Chromium reading the tiled exports) are
+# left out too: they check the files, which the ci preset's run already does, and the preloaded
+# Mesa drivers would go into node and Chromium; the tiler itself runs under the sanitizers in the
+# CPU tests (TileExport.*).
 ASAN_OPTIONS=$asan:verify_asan_link_order=0 LD_PRELOAD=$preload \
-    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak)$' "$@" || status=1
+    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak|tiles)$' "$@" ||
+    status=1
 exit $status
