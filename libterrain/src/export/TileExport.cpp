@@ -85,16 +85,14 @@ void runParallel(std::size_t count, int threads, Work&& work,
 }
 
 TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
-                             const TileExportDesc& desc, const TileScheme& schemeRef,
-                             const TilePyramidPlan& plan, const TileFormat& formatRef, int threads,
+                             const TileExportDesc& desc, const TileScheme& scheme,
+                             const TilePyramidPlan& plan, const TileFormat& format, int threads,
                              std::chrono::steady_clock::time_point start) {
-    const TileScheme* scheme = &schemeRef;
-    const TileFormat* format = &formatRef;
     const fs::path& directory = output.directory();
     TileExportStats stats;
     stats.maxLevel = plan.maxLevel;
     stats.finestLevel = plan.finestLevel;
-    const SampleRegion& region = scheme->region();
+    const SampleRegion& region = scheme.region();
     if (field.holeCount() > 0) {
         for (int i = region.i0; i <= region.i1; ++i) {
             for (int j = region.j0; j <= region.j1; ++j) {
@@ -112,9 +110,9 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
                 [&](std::size_t k) {
                     thread_local TileGrid grid;
                     const TileId id = plan.tiles[k];
-                    sampleTileGrid(*scheme, field, scheme->tileRect(id), TileExportDesc::kTileCells,
+                    sampleTileGrid(scheme, field, scheme.tileRect(id), TileExportDesc::kTileCells,
                                    grid);
-                    inputs.contents[k] = format->contentOf(grid);
+                    inputs.contents[k] = format.contentOf(grid);
                 },
                 {});
 
@@ -134,11 +132,11 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
         thread_local TileMesh mesh;
         const std::size_t k = mine[m];
         const TileId id = plan.tiles[k];
-        sampleTileGrid(*scheme, field, scheme->tileRect(id), TileExportDesc::kTileCells, grid);
-        meshTile(grid, *scheme, field, format->meshOptions(plan, id.level), mesh);
+        sampleTileGrid(scheme, field, scheme.tileRect(id), TileExportDesc::kTileCells, grid);
+        meshTile(grid, scheme, field, format.meshOptions(plan, id.level), mesh);
         tileError[k] = mesh.measuredError;
         std::size_t bytes = 0;
-        for (const TileFile& file : format->encode(id, grid, mesh, inputs.contents[k], inputs)) {
+        for (const TileFile& file : format.encode(id, grid, mesh, inputs.contents[k], inputs)) {
             bytes += output.write(file.path, file.bytes);
         }
         std::lock_guard<std::mutex> lock(statsMutex);
@@ -156,7 +154,7 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
                 [&](std::size_t m) {
                     const std::size_t k = others[m];
                     const TileId id = plan.tiles[k];
-                    for (const fs::path& file : format->contentPaths(id, inputs.contents[k])) {
+                    for (const fs::path& file : format.contentPaths(id, inputs.contents[k])) {
                         std::error_code exists;
                         if (!fs::is_regular_file(directory / file, exists)) {
                             missing = true;
@@ -164,7 +162,7 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
                         }
                     }
                     if (!missing) {
-                        tileError[k] = format->measuredErrorOf(directory, id, inputs.contents[k]);
+                        tileError[k] = format.measuredErrorOf(directory, id, inputs.contents[k]);
                     }
                 },
                 {});
@@ -175,9 +173,9 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
         level = std::max(level, tileError[k]);
     }
     stats.measuredError = inputs.measuredError;
-    stats.announcedError = format->announcedErrors(inputs);
+    stats.announcedError = format.announcedErrors(inputs);
     if (!missing) {
-        for (const TileFile& file : format->index(inputs)) {
+        for (const TileFile& file : format.index(inputs)) {
             stats.bytes += output.write(file.path, file.bytes);
         }
         stats.wroteIndex = true;
