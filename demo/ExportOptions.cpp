@@ -208,6 +208,21 @@ ExportOptions parseExportOptions(const std::vector<std::string>& args) {
     return o;
 }
 
+terrain::TileExportDesc tileExportDescFor(const ExportOptions& o) {
+    terrain::TileExportDesc desc;
+    desc.format = o.format == ExportOptions::TileFormat::QuantizedMesh
+                      ? terrain::TileExportDesc::Format::QuantizedMesh
+                      : terrain::TileExportDesc::Format::ThreeDTiles;
+    desc.maxLevel = o.maxLevel;
+    desc.maxError = o.maxError;
+    desc.shardIndex = o.shardIndex;
+    desc.shardCount = o.shardCount;
+    desc.compress = o.compress;
+    desc.water = o.water;
+    desc.syncToDisk = o.sync;
+    return desc;
+}
+
 std::string exportUsage() {
     Parsed unused;
     CLI::App app(kDescription, "terrain-export");

@@ -2,6 +2,8 @@
 
 #include "SceneArguments.hpp"
 
+#include <terrain/TileExportDesc.hpp>
+
 #include <array>
 #include <cstddef>
 #include <filesystem>
@@ -42,6 +44,9 @@ struct ExportOptions {
 // or .gltf, a shard like 3/2. Never exits.
 ExportOptions parseExportOptions(const std::vector<std::string>& args);
 
+// What --tiles' options ask of terrain::exportTiles: format, levels, error, shard, compression,
+// water, sync. The scene, the region (which needs the field) and progress are the caller's.
+terrain::TileExportDesc tileExportDescFor(const ExportOptions& options);
 // The --help text, generated from the option declarations.
 std::string exportUsage();
 

@@ -88,23 +88,13 @@ terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const terrain::H
 // --tiles: the pyramid of the whole field; prints one line of totals.
 void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneDesc& scene,
                        const terrain::Heightfield& field, ProgressBar& bar) {
-    terrain::TileExportDesc desc;
+    terrain::TileExportDesc desc = demo::tileExportDescFor(options);
     desc.scene = scene;
     const terrain::TerrainMeshDesc region = regionOf(options, field);
     desc.firstRow = region.firstRow;
     desc.firstColumn = region.firstColumn;
     desc.rows = region.rows;
     desc.columns = region.columns;
-    desc.format = options.format == demo::ExportOptions::TileFormat::QuantizedMesh
-                      ? terrain::TileExportDesc::Format::QuantizedMesh
-                      : terrain::TileExportDesc::Format::ThreeDTiles;
-    desc.maxLevel = options.maxLevel;
-    desc.maxError = options.maxError;
-    desc.shardIndex = options.shardIndex;
-    desc.shardCount = options.shardCount;
-    desc.compress = options.compress;
-    desc.water = options.water;
-    desc.syncToDisk = options.sync;
     desc.progress = [&bar](double f) { bar.update(f); };
     if (desc.format == terrain::TileExportDesc::Format::QuantizedMesh && !field.georeference()) {
         const std::string source = scene.terrain.heightmap.empty()

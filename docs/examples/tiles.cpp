@@ -24,8 +24,8 @@ int main() {
     desc.format = terrain::TileExportDesc::Format::ThreeDTiles;
     desc.water = true;
     const terrain::TileExportStats stats = terrain::exportTiles("island-tiles", field, desc);
-    std::printf("%zu tiles, levels 0..%d, %zu triangles, %zu bytes\n", stats.tiles,
-                stats.maxLevel, stats.triangles, stats.bytes);
+    std::printf("%zu tiles, levels 0..%d, %zu triangles, %zu bytes\n", stats.tiles, stats.maxLevel,
+                stats.triangles, stats.bytes);
     for (int level = 0; level <= stats.maxLevel; ++level) {
         std::printf("level %d: error %.4f measured, %.4f announced\n", level,
                     stats.measuredError[level], stats.announcedError[level]);

@@ -111,6 +111,15 @@ TEST(ExportOptionsTest, TilesTakeTheirOwnOptions) {
     EXPECT_EQ(o.shardCount, 5);
     EXPECT_TRUE(o.water);
     EXPECT_EQ(o.maxError, 1.5f);
+    // What terrain-export hands exportTiles.
+    const terrain::TileExportDesc desc = demo::tileExportDescFor(o);
+    EXPECT_EQ(desc.format, terrain::TileExportDesc::Format::QuantizedMesh);
+    EXPECT_EQ(desc.maxLevel, 7);
+    EXPECT_EQ(desc.shardIndex, 2);
+    EXPECT_EQ(desc.shardCount, 5);
+    EXPECT_TRUE(desc.water);
+    EXPECT_EQ(desc.maxError, 1.5f);
+    EXPECT_NO_THROW(desc.validate());
     const demo::ExportOptions plain = parseExportOptions({"--tiles=t", "--compress"});
     EXPECT_EQ(plain.format, demo::ExportOptions::TileFormat::ThreeDTiles);
     EXPECT_EQ(plain.maxLevel, -1);

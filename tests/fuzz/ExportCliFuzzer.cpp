@@ -27,13 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (!options.tiles.empty()) {
         // What terrain-export hands the library: accepted options must be valid ones.
-        terrain::TileExportDesc tiles;
-        tiles.maxLevel = options.maxLevel;
-        tiles.maxError = options.maxError;
-        tiles.shardIndex = options.shardIndex;
-        tiles.shardCount = options.shardCount;
-        tiles.compress = options.compress;
-        tiles.water = options.water;
+        const terrain::TileExportDesc tiles = demo::tileExportDescFor(options);
         try {
             tiles.validate();
         } catch (const terrain::Error& e) {

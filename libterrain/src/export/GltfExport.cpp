@@ -120,23 +120,9 @@ public:
                        bool indices) {
         const std::size_t length = compressed.size();
         const std::size_t offset = binary.append(std::move(compressed));
-        const std::size_t rawLength = count * std::size_t(stride);
-        json view = {{"buffer", 1},
-                     {"byteOffset", fallbackSize},
-                     {"byteLength", rawLength},
-                     {"target", indices ? kElementArrayBuffer : kArrayBuffer},
-                     {"extensions",
-                      {{"EXT_meshopt_compression",
-                        {{"buffer", 0},
-                         {"byteOffset", offset},
-                         {"byteLength", length},
-                         {"byteStride", stride},
-                         {"count", count},
-                         {"mode", indices ? "TRIANGLES" : "ATTRIBUTES"}}}}}};
-        if (!indices) {
-            view["byteStride"] = stride; // index views must not have one
-        }
-        fallbackSize += (rawLength + 3) & ~std::size_t(3);
+        json view = detail::meshoptBufferView(offset, length, fallbackSize, count,
+                                              std::size_t(stride), indices);
+        fallbackSize += detail::meshoptFallbackBytes(count, std::size_t(stride));
         return push("bufferViews", std::move(view));
     }
 

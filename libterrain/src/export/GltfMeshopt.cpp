@@ -9,6 +9,29 @@
 
 namespace terrain::detail {
 
+nlohmann::json meshoptBufferView(std::size_t encodedOffset, std::size_t encodedLength,
+                                 std::size_t fallbackOffset, std::size_t count, std::size_t stride,
+                                 bool indices) {
+    constexpr int kArrayBuffer = 34962;
+    constexpr int kElementArrayBuffer = 34963;
+    nlohmann::json view = {{"buffer", 1},
+                           {"byteOffset", fallbackOffset},
+                           {"byteLength", count * stride},
+                           {"target", indices ? kElementArrayBuffer : kArrayBuffer},
+                           {"extensions",
+                            {{"EXT_meshopt_compression",
+                              {{"buffer", 0},
+                               {"byteOffset", encodedOffset},
+                               {"byteLength", encodedLength},
+                               {"byteStride", stride},
+                               {"count", count},
+                               {"mode", indices ? "TRIANGLES" : "ATTRIBUTES"}}}}}};
+    if (!indices) {
+        view["byteStride"] = stride; // index views must not have one
+    }
+    return view;
+}
+
 void setMeshoptIndexVersion() {
     meshopt_encodeIndexVersion(1);
 }

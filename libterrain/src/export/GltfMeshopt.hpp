@@ -5,11 +5,26 @@
 // triangle lists ("TRIANGLES" mode). Decoding gives the very bytes that were encoded, except
 // that the index codec may rotate a triangle's three indices (winding kept).
 
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace terrain::detail {
+
+// The bufferView of an EXT_meshopt_compression stream: `encodedLength` bytes at `encodedOffset`
+// in the real buffer (0) decode to `count` elements of `stride` bytes at `fallbackOffset` in the
+// fallback buffer (1), which has no data. `indices`: a triangle list (TRIANGLES mode, element
+// array target, no byteStride); else vertex attributes (ATTRIBUTES mode).
+nlohmann::json meshoptBufferView(std::size_t encodedOffset, std::size_t encodedLength,
+                                 std::size_t fallbackOffset, std::size_t count, std::size_t stride,
+                                 bool indices);
+
+// Bytes such a view takes in the fallback buffer: count * stride, 4-byte aligned.
+inline std::size_t meshoptFallbackBytes(std::size_t count, std::size_t stride) {
+    return (count * stride + 3) & ~std::size_t(3);
+}
 
 // Selects the index codec version EXT_meshopt_compression specifies (1, header byte 0xe1).
 // meshoptimizer keeps it as global state: call before encoding threads start.

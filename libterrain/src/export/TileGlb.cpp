@@ -88,9 +88,8 @@ public:
     // Bytes the decoded compressed views take in the fallback buffer.
     std::size_t fallbackSize = 0;
 
-    // A view of `count` elements of `stride` bytes; compressed, as GltfExport's compressedView:
-    // the encoded bytes in buffer 0, the view itself describing the decoded layout inside the
-    // fallback buffer (1), which has no data.
+    // A view of `count` elements of `stride` bytes; compressed, a meshoptBufferView (as the
+    // single-file export's) whose encoded bytes go into buffer 0.
     int view(std::vector<std::uint8_t>&& bytes, std::size_t count, std::size_t stride, bool indices,
              std::size_t vertexCount) {
         json v;
@@ -100,27 +99,17 @@ public:
                         : encodeMeshoptVertices(bytes, count, stride);
             const std::size_t length = encoded.size();
             const std::size_t offset = binary.append(std::move(encoded));
-            v = {{"buffer", 1},
-                 {"byteOffset", fallbackSize},
-                 {"byteLength", bytes.size()},
-                 {"extensions",
-                  {{"EXT_meshopt_compression",
-                    {{"buffer", 0},
-                     {"byteOffset", offset},
-                     {"byteLength", length},
-                     {"byteStride", stride},
-                     {"count", count},
-                     {"mode", indices ? "TRIANGLES" : "ATTRIBUTES"}}}}}};
-            fallbackSize += (bytes.size() + 3) & ~std::size_t(3);
+            v = meshoptBufferView(offset, length, fallbackSize, count, stride, indices);
+            fallbackSize += meshoptFallbackBytes(count, stride);
         } else {
             const std::size_t length = bytes.size();
             v = {{"buffer", 0},
                  {"byteOffset", binary.append(std::move(bytes))},
-                 {"byteLength", length}};
-        }
-        v["target"] = indices ? kElementArrayBuffer : kArrayBuffer;
-        if (!indices) {
-            v["byteStride"] = stride; // index views must not have one
+                 {"byteLength", length},
+                 {"target", indices ? kElementArrayBuffer : kArrayBuffer}};
+            if (!indices) {
+                v["byteStride"] = stride; // index views must not have one
+            }
         }
         doc["bufferViews"].push_back(std::move(v));
         return int(doc["bufferViews"].size()) - 1;
