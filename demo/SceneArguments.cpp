@@ -13,6 +13,11 @@ void addSceneOptions(CLI::App& app, SceneArguments& into) {
                    "a DEM (GeoTIFF, .hgt, .asc, VRT, ...: metres, with its CRS) or a\n"
                    "height image (8/16-bit or float), instead of the procedural island")
         ->type_name("FILE");
+    app.add_option("--look", into.look,
+                   "modern (default: HDR, Preetham sky, haze, FXAA) or reference (the\n"
+                   "reference program's shading), applied before --set")
+        ->type_name("modern|reference")
+        ->check(CLI::IsMember({"modern", "reference"}));
     app.add_option_function<std::vector<std::string>>(
            "--set",
            [&into](const std::vector<std::string>& texts) {
@@ -37,6 +42,9 @@ terrain::SceneDesc sceneDescFor(const SceneArguments& arguments) {
                                                        : terrain::SceneDesc::load(arguments.config);
     if (!arguments.heightmap.empty()) {
         desc.terrain.heightmap = arguments.heightmap;
+    }
+    if (arguments.look == "reference") {
+        desc = desc.withReferenceLook();
     }
     for (const auto& [key, value] : arguments.sets) {
         desc.set(key, value);

@@ -16,4 +16,6 @@ layout(std140) uniform FrameBlock {
     bool uLit;              // false: base colour only (the viewer's L key)
     bool uFogEnabled;
     vec2 uViewport;         // target size, pixels
+    vec3 uSkyStretch;       // the sky cube's stretch: its sample direction is world / it
+    float uHazeDensity;     // aerial perspective's extinction per world unit (0 = none)
 };

@@ -4,6 +4,7 @@
 #include "fog.glsl"
 #include "shadow.glsl"
 #include "terrain_holes.glsl"
+#include "atmosphere.glsl"
 
 in vec3 vWorld;
 in vec4 vLightClip;
@@ -72,5 +73,5 @@ void main() {
         float shadow = shadowAmount(vLightClip, n, toLight);
         colour = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, uSpecular, uShininess, shadow);
     }
-    fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), 1.0);
+    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y), 1.0);
 }

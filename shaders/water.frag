@@ -3,6 +3,7 @@
 #include "light.glsl"
 #include "fog.glsl"
 #include "shadow.glsl"
+#include "atmosphere.glsl"
 
 in vec3 vWorld;
 in vec4 vLightClip;
@@ -11,7 +12,6 @@ in vec2 vUv;
 in vec4 vClip;
 
 uniform sampler2D uTexture;
-uniform samplerCube uSky;
 uniform sampler2D uReflection;
 uniform bool uHaveReflection;
 uniform vec3 uTint;
@@ -81,5 +81,6 @@ void main() {
     float amount = uFresnel ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
     vec3 colour = mix(lit, reflected, amount);
     // Reflected light is not see-through: the reflected share stays opaque.
-    fragColour = vec4(applyFog(colour, length(toEye), vWorld.y), mix(opacity, 1.0, amount));
+    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y),
+                      mix(opacity, 1.0, amount));
 }

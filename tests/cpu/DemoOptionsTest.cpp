@@ -149,9 +149,9 @@ TEST(DemoOptionsTest, BadInputIsAnErrorNamingTheFlagAndTheText) {
 TEST(DemoOptionsTest, HelpListsEveryOptionAndTheDocsDescribeThem) {
     const std::string help = demo::demoUsage();
     const std::set<std::string> expected = {
-        "-h",     "--help",         "--headless",   "--backend", "--size",      "--frames",
-        "--time", "--camera",       "--screenshot", "--stats",   "--config",    "--heightmap",
-        "--set",  "--print-config", "--path",       "--record",  "--debug-view"};
+        "-h",     "--help",         "--headless",   "--backend", "--size",       "--frames",
+        "--time", "--camera",       "--screenshot", "--stats",   "--config",     "--heightmap",
+        "--set",  "--print-config", "--path",       "--record",  "--debug-view", "--look"};
     EXPECT_EQ(terrain::test::optionsInHelp(help), expected) << help;
     EXPECT_NE(help.find("Usage: terrain-demo [OPTIONS]"), std::string::npos) << help;
     EXPECT_NE(help.find("Exit status: 0 on success, 2 on bad arguments or input."),

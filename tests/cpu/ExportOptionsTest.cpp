@@ -158,7 +158,8 @@ TEST(ExportOptionsTest, HelpListsEveryOptionAndTheDocsDescribeThem) {
         "-h",          "--help",          "--config",   "--heightmap", "--set",
         "--out",       "--water",         "--time",     "--region",    "--lod",
         "--max-error", "--max-triangles", "--quantize", "--compress",  "--no-textures",
-        "--sync",      "--tiles",         "--format",   "--max-level", "--shard"};
+        "--sync",      "--tiles",         "--format",   "--max-level", "--shard",
+        "--look"};
     EXPECT_EQ(terrain::test::optionsInHelp(help), expected) << help;
     EXPECT_NE(help.find("Usage: terrain-export [OPTIONS]"), std::string::npos) << help;
     const std::string page = terrain::test::docsPage("export.md");

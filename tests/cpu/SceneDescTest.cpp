@@ -43,7 +43,7 @@ TEST(SceneDescTest, DefaultsAreTheReferenceEngines) {
     EXPECT_FLOAT_EQ(d.water.specular, 0.5f);
     EXPECT_FLOAT_EQ(d.water.shininess, 64.0f);
     EXPECT_EQ(d.skybox.scaleRatio, glm::vec3(1.0f, 1.0f, 1.4f));
-    EXPECT_EQ(d.light.position, glm::vec3(-10.0f, 6.0f, -10.0f));
+    EXPECT_EQ(d.withReferenceLook().light.position, glm::vec3(-10.0f, 6.0f, -10.0f));
     EXPECT_EQ(d.light.colour, glm::vec3(1.0f));
     EXPECT_EQ(d.camera.position, glm::vec3(-3.0f, 3.0f, -3.0f));
     EXPECT_FLOAT_EQ(d.camera.yaw, 45.0f);
@@ -160,6 +160,47 @@ TEST(SceneDescTest, SetOverridesOneKey) {
               std::string::npos);
     EXPECT_NE(errorOf([&] { d.set("water.grid", "-4"); }).find("water.grid"), std::string::npos);
     EXPECT_EQ(d.water.grid, 200) << "a failed --set changes nothing";
+}
+
+TEST(SceneDescTest, LookKeysReadWriteAndCheck) {
+    SceneDesc d;
+    d.set("post.toneMapping", "none");
+    EXPECT_EQ(d.post.toneMapping, ToneMapping::None);
+    d.set("skybox.model", "gradient");
+    EXPECT_EQ(d.skybox.model, SkyModel::Gradient);
+    EXPECT_EQ(SceneDesc::fromJson(d.toJson()), d);
+    EXPECT_NE(d.toJson().find("\"toneMapping\": \"none\""), std::string::npos);
+    EXPECT_NE(errorOf([&] {
+                  d.set("post.toneMapping", "filmic");
+              }).find("post.toneMapping: must be \"none\" or \"aces\", got \"filmic\""),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { d.set("skybox.model", "3"); }).find("skybox.model"), std::string::npos);
+    EXPECT_NE(errorOf([&] { d.set("post.exposure", "0"); }).find("post.exposure must be in (0"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { d.set("skybox.turbidity", "1"); }).find("skybox.turbidity"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { d.set("skybox.cloudCover", "1.5"); }).find("skybox.cloudCover"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] { d.set("skybox.hazeDistance", "-3"); }).find("skybox.hazeDistance"),
+              std::string::npos);
+}
+
+TEST(SceneDescTest, ReferenceLookTurnsTheModernLookOff) {
+    const SceneDesc modern;
+    EXPECT_TRUE(modern.post.hdr);
+    EXPECT_TRUE(modern.post.fxaa);
+    EXPECT_EQ(modern.post.toneMapping, ToneMapping::Aces);
+    EXPECT_EQ(modern.skybox.model, SkyModel::Preetham);
+    const SceneDesc reference = modern.withReferenceLook();
+    EXPECT_FALSE(reference.post.hdr);
+    EXPECT_FALSE(reference.post.fxaa);
+    EXPECT_EQ(reference.post.toneMapping, ToneMapping::None);
+    EXPECT_EQ(reference.skybox.model, SkyModel::Gradient);
+    EXPECT_FALSE(reference.skybox.clouds);
+    EXPECT_FALSE(reference.skybox.aerialPerspective);
+    EXPECT_EQ(reference.light.position.value(), LightDesc::kReferenceLightPosition);
+    EXPECT_EQ(reference.water.grid, modern.water.grid) << "data and other keys are kept";
+    EXPECT_FALSE(SceneDesc::referenceAssets("/seed").post.hdr) << "the reference's data, its look";
 }
 
 TEST(SceneDescTest, ConfigurationReferenceIsUpToDate) {

@@ -21,7 +21,8 @@ TEST(SceneFit, TheIslandGetsExactlyTheReferencesNumbers) {
     EXPECT_EQ(fitted.camera.pitch.value(), -10.0f);
     EXPECT_EQ(fitted.camera.maxSpeed.value(), 10.0f);
     EXPECT_EQ(fitted.camera.farPlane.value(), 100.0f);
-    EXPECT_EQ(fitted.light.position.value(), glm::vec3(-10.0f, 6.0f, -10.0f));
+    EXPECT_EQ(fitted.light.position.value(), glm::vec3(-9.0f, 4.5f, 9.0f));
+    EXPECT_EQ(fitted.skybox.hazeDistance.value(), 200.0f);
     EXPECT_EQ(fitted.water.level.value(), -1.0f);
     EXPECT_EQ(fitted.water.horizontalScale.value(), 200.0f);
     EXPECT_EQ(fitted.weather.rain.spawnHeight.value(), 10.0f);
@@ -61,7 +62,9 @@ TEST(SceneFit, ADemScalesDistancesWithItsExtentAndColoursWithItsRelief) {
     EXPECT_NEAR(f.terrain.snowHeight.value(), 900.0f * 2.9f / 3.6f, 1e-2f);
     EXPECT_NEAR(f.water.depthFalloff.value(), 3.0f * 3.6f / 900.0f, 1e-6f);
     // The sun's direction does not change.
-    EXPECT_EQ(f.light.toLight(), desc.light.toLight());
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(f.light.toLight()[axis], desc.light.toLight()[axis], 1e-6f);
+    }
     // The camera sees every sample, on a 4:3 screen.
     const Camera camera(f.cameraDesc());
     const glm::mat4 vp = camera.projectionMatrix(4.0f / 3.0f) * camera.viewMatrix();

@@ -116,7 +116,8 @@ TEST_F(ProgramGLTest, AFrameBlockThatDiffersFromItsMirrorIsAnError) {
                          "  mat4 uViewProjection; vec3 uEye; float uFogStart; vec4 uClipPlane;\n"
                          "  vec3 uToLight; float uFogEnd; vec4 uLightPosition; vec3 uLightColour;\n"
                          "  float uFogHeightDensity; vec3 uFogColour; float uFogHeightFalloff;\n"
-                         "  bool uLit; bool uFogEnabled; vec2 uViewport;\n"
+                         "  bool uLit; bool uFogEnabled; vec2 uViewport; vec3 uSkyStretch;\n"
+                         "  float uHazeDensity;\n"
                          "};\n"
                          "void main() { gl_Position = uViewProjection * uClipPlane; }\n";
     const gl::Program program = gl::Program::create({{"block.vert", vertex},

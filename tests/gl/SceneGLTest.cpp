@@ -113,7 +113,9 @@ TEST_F(SceneGLTest, WeatherAtAFixedSeedMatchesGolden) {
 }
 
 TEST_F(SceneGLTest, LightingToggleFallsBackToBaseColour) {
-    Scene scene(*context, {});
+    // The reference look: its sun at (-10, 6, -10), where the camera below looks for the cube,
+    // and no bright sun disc behind the cube.
+    Scene scene(*context, SceneDesc().withReferenceLook());
     Camera camera(SceneDesc().cameraDesc());
     const Image lit = render(scene, camera);
     scene.setLighting(false);
@@ -128,7 +130,7 @@ TEST_F(SceneGLTest, LightingToggleFallsBackToBaseColour) {
 }
 
 TEST_F(SceneGLTest, PointLightLightsTheSideItIsOn) {
-    // From (16, 4, 16) we see the island's +x+z side, away from the default sun at (-10, 6, -10).
+    // From (16, 4, 16) we see the island's +x+z side, away from the reference sun at (-10, 6, -10).
     Camera camera = cameraAt({16.0f, 4.0f, 16.0f}, 225.0f, -12.0f);
     auto centreBrightness = [&](const Image& image) {
         long sum = 0;
@@ -141,7 +143,7 @@ TEST_F(SceneGLTest, PointLightLightsTheSideItIsOn) {
         }
         return sum;
     };
-    SceneDesc desc;
+    SceneDesc desc = SceneDesc().withReferenceLook();
     Scene sun(*context, desc);
     const long sunSide = centreBrightness(render(sun, camera));
     desc.light.directional = false;

@@ -65,7 +65,10 @@ float occlusion(const Heightfield& field, glm::vec3 p, glm::vec3 toLight) {
 }
 
 TEST_F(ShadowGLTest, LeeOfAMountainIsDarkerAndLitGroundIsUnchanged) {
-    const SceneDesc desc;
+    // The reference look: its higher sun leaves ground that is clearly lit or clearly in a lee
+    // (the default low sun leaves too little of either), and without tone mapping and haze a
+    // shadow's share of the light shows as it is in the frame's values.
+    const SceneDesc desc = SceneDesc().withReferenceLook();
     Camera camera;
     camera.setPose({6.4f, 16.0f, 6.4f}, 0.0f, -89.0f); // straight down on the whole island
     const Image on = renderWithShadows(desc, true, camera);

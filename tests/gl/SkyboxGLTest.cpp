@@ -172,19 +172,45 @@ TEST_F(SkyboxGLTest, EquirectangularPanoramaMapsUpToTheTopRow) {
     EXPECT_GT(prime[1], 200) << "longitude 0 of the panorama faces +X";
 }
 
-TEST_F(SkyboxGLTest, ProceduralSkyMatchesGolden) {
-    context->resize({160, 90});
-    width = 160;
-    height = 90;
-    const Skybox sky(*context, {}, glm::normalize(glm::vec3(10.0f, 6.0f, 10.0f)));
-    glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebuffer());
-    glViewport(0, 0, width, height);
+// The sky of `desc` toward (1, 0.25, 1), its sun toward (10, 6, 10), as a 160x90 image.
+Image drawSky(GlContext& context, const SkyboxDesc& desc, double time) {
+    context.resize({160, 90});
+    const Skybox sky(context, desc, glm::normalize(glm::vec3(10.0f, 6.0f, 10.0f)));
+    glBindFramebuffer(GL_FRAMEBUFFER, context.defaultFramebuffer());
+    glViewport(0, 0, 160, 90);
     glEnable(GL_FRAMEBUFFER_SRGB);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     sky.draw(glm::lookAt(glm::vec3(0.0f), glm::normalize(glm::vec3(1.0f, 0.25f, 1.0f)),
                          glm::vec3(0, 1, 0)),
-             glm::perspective(glm::radians(70.0f), 160.0f / 90.0f, 0.1f, 100.0f), {});
-    EXPECT_TRUE(matchesGolden(context->readPixels(), "skybox_procedural", tag()));
+             glm::perspective(glm::radians(70.0f), 160.0f / 90.0f, 0.1f, 100.0f), {}, time);
+    return context.readPixels();
+}
+
+TEST_F(SkyboxGLTest, GradientSkyMatchesGolden) {
+    SkyboxDesc desc;
+    desc.model = SkyModel::Gradient;
+    EXPECT_TRUE(matchesGolden(drawSky(*context, desc, 0.0), "skybox_procedural", tag()));
+}
+
+TEST_F(SkyboxGLTest, PreethamSkyMatchesGolden) {
+    EXPECT_TRUE(matchesGolden(drawSky(*context, {}, 3.0), "skybox_preetham", tag(),
+                              {.meanDifference = 1.0, .outlierFraction = 0.01}));
+}
+
+// Preetham's sky is bluer overhead than at the horizon and brightest around the sun.
+TEST_F(SkyboxGLTest, PreethamSkyIsBlueOverheadAndBrightAtTheSun) {
+    SkyboxDesc desc;
+    desc.clouds = false;
+    const glm::vec3 toSun = glm::normalize(glm::vec3(10.0f, 6.0f, 10.0f));
+    const Skybox sky(*context, desc, toSun);
+    const auto zenith = look(sky, {0.0f, 1.0f, 0.0f}, {1, 0, 0});
+    const auto horizonAway = look(sky, glm::normalize(glm::vec3(-1.0f, 0.05f, -1.0f)), {0, 1, 0});
+    const auto nearSun = look(sky, glm::normalize(toSun + glm::vec3(0.0f, 0.08f, 0.0f)), {0, 1, 0});
+    EXPECT_GT(zenith[2], zenith[0] + 60) << "the zenith is blue";
+    EXPECT_GT(horizonAway[0] + horizonAway[1], zenith[0] + zenith[1]) << "the horizon is paler";
+    EXPECT_GT(nearSun[0], horizonAway[0]) << "the sky brightens toward the sun";
+    const auto atSun = look(sky, toSun, {0, 1, 0});
+    EXPECT_GT(atSun[0], 250) << "the disc is drawn at the light";
 }
 
 } // namespace

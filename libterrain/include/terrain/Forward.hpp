@@ -57,6 +57,7 @@ struct LodSelection;
 struct LodSettings;
 struct MorphedVertex;
 struct ParticleInstance;
+struct PostDesc;
 struct RainDesc;
 struct ReflectionDesc;
 struct RenderView;
@@ -81,7 +82,9 @@ enum class Key;
 enum class KeyAction;
 enum class LogLevel;
 enum class PixelType;
+enum class SkyModel;
 enum class SpawnDistribution;
 enum class TerrainDebugView;
+enum class ToneMapping;
 
 } // namespace terrain

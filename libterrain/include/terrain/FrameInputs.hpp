@@ -22,6 +22,9 @@ struct FrameInputs {
     const ReflectionPass* reflection = nullptr; // planar reflection in water (null: none)
     const ShadowPass* shadow = nullptr;         // shadow map (null: no shadows)
     const Terrain* terrain = nullptr;           // water depth effects (null: none)
+    // Aerial perspective: surfaces fade toward `sky`'s colour at the horizon behind them by
+    // 1 - exp(-distance * hazeDensity) (0 or no sky: none). Scene sets 1 / skybox.hazeDistance.
+    float hazeDensity = 0.0f;
 };
 
 } // namespace terrain

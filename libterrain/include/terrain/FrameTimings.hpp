@@ -13,6 +13,7 @@ struct FrameTimings {
     double water = 0.0;      // main-pass water
     double sky = 0.0;        // sky box
     double particles = 0.0;  // weather billboards
+    double post = 0.0;       // tone mapping and FXAA pass (0 without PostDesc::hdr)
     double total = 0.0;      // the whole render() call
     bool shadowRendered = false;
 };

@@ -8,10 +8,15 @@ namespace terrain {
 
 // The scene's light: a sun (directional, the default) or a point light.
 struct LightDesc {
-    // Reference light position (-10, 6, -10), scaled with the terrain's extent (Fitted.hpp), so
-    // the sun's direction never changes with the terrain. The sun shines from there toward the
-    // origin; a point light sits there; the light marker cube (M key) is drawn there.
-    Fitted<glm::vec3> position = Fitted<glm::vec3>::follow({-10.0f, 6.0f, -10.0f});
+    // The reference's light position (-10, 6, -10): behind the start pose's camera, so its
+    // shadows fall where the camera cannot see them (SceneDesc::withReferenceLook uses it).
+    static constexpr glm::vec3 kReferenceLightPosition{-10.0f, 6.0f, -10.0f};
+    // Light position, scaled with the terrain's extent (Fitted.hpp), so the sun's direction never
+    // changes with the terrain. The default sun stands low (about 19 degrees) square on the
+    // start pose's right, so the first view shows lit and shaded slopes and the shadows they cast.
+    // The sun shines from there toward the origin; a point light sits there; the light marker cube
+    // (M key) is drawn there.
+    Fitted<glm::vec3> position = Fitted<glm::vec3>::follow({-9.0f, 4.5f, 9.0f});
     bool directional = true;            // true: sun along normalize(-position); false: point light
     glm::vec3 colour{1.0f, 1.0f, 1.0f}; // linear RGB (default white)
     float intensity = 1.0f;             // multiplies colour (default 1)

@@ -2,6 +2,7 @@
 
 #include <terrain/CameraDesc.hpp>
 #include <terrain/LightDesc.hpp>
+#include <terrain/PostDesc.hpp>
 #include <terrain/ReflectionDesc.hpp>
 #include <terrain/ShadowDesc.hpp>
 #include <terrain/SkyboxDesc.hpp>
@@ -29,11 +30,18 @@ struct SceneDesc {
     ReflectionDesc reflection{};
     ShadowDesc shadow{};
     WeatherDesc weather{};
+    PostDesc post{};
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
 
     // The reference engine's scene from its data files in `folder` (heightmap.bmp, terrain.bmp,
     // detail.bmp, water.bmp, skybox/SkyBox0..4.bmp, rain.png, fog.png), with its defaults.
     static SceneDesc referenceAssets(const std::filesystem::path& folder);
+
+    // This desc with the reference's shading: no HDR, tone mapping or FXAA, the gradient sky
+    // without clouds or haze, and the reference's light (-10, 6, -10).
+    // Data, camera and every other key are kept, so the same scene compares before and after
+    // the modern look (referenceAssets applies it).
+    SceneDesc withReferenceLook() const;
 
     // The camera desc with collision's water level taken from water.level.
     CameraDesc cameraDesc() const;

@@ -25,8 +25,10 @@ public:
 
     // Moves the procedural sun (re-bakes the cube map; no-op for image skies).
     void setSunDirection(glm::vec3 toSun);
-    // Draws into the bound framebuffer. Never throws.
-    void draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog) const;
+    // Draws into the bound framebuffer; `time` (seconds) drifts the Preetham sky's clouds.
+    // Never throws.
+    void draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog,
+              double time = 0.0) const;
 
     bool isProcedural() const;
     const SkyboxDesc& desc() const;

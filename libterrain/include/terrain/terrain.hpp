@@ -52,6 +52,7 @@
 #include <terrain/OsMesaContext.hpp>
 #include <terrain/ParticleInstance.hpp>
 #include <terrain/PixelType.hpp>
+#include <terrain/PostDesc.hpp>
 #include <terrain/RainDesc.hpp>
 #include <terrain/RainSimulation.hpp>
 #include <terrain/ReflectionDesc.hpp>
@@ -61,6 +62,7 @@
 #include <terrain/SceneDesc.hpp>
 #include <terrain/ShadowDesc.hpp>
 #include <terrain/ShadowPass.hpp>
+#include <terrain/SkyModel.hpp>
 #include <terrain/Skybox.hpp>
 #include <terrain/SkyboxDesc.hpp>
 #include <terrain/SpawnDistribution.hpp>
@@ -72,6 +74,7 @@
 #include <terrain/TileExport.hpp>
 #include <terrain/TileExportDesc.hpp>
 #include <terrain/TileExportStats.hpp>
+#include <terrain/ToneMapping.hpp>
 #include <terrain/Water.hpp>
 #include <terrain/WaterDesc.hpp>
 #include <terrain/WeatherDesc.hpp>

@@ -45,11 +45,31 @@ void describe(V& v, SkyboxDesc& d) {
             "stretch of the sky cube (the reference's skyboxScaleRatio)");
     v.field("bakedFaceSize", d.bakedFaceSize,
             "face size when baking a panorama or the procedural sky, pixels");
-    v.field("zenithColour", d.zenithColour, "procedural sky overhead, linear RGB");
-    v.field("horizonColour", d.horizonColour, "procedural sky at the horizon, linear RGB");
-    v.field("groundColour", d.groundColour, "procedural sky below the horizon, linear RGB");
-    v.field("sunColour", d.sunColour, "procedural sun disc, linear RGB");
-    v.field("sunAngularRadius", d.sunAngularRadius, "procedural sun radius, radians");
+    v.field("model", d.model, "the procedural sky: Preetham's daylight model or a gradient");
+    v.field("turbidity", d.turbidity, "Preetham haziness, 1.7 (very clear) to 10 (hazy)");
+    v.field("skyBrightness", d.skyBrightness,
+            "Preetham radiance (kcd/m^2) to linear colour; 0.04: clear zenith about 0.2");
+    v.field("sunBrightness", d.sunBrightness, "Preetham sun disc radiance at its centre, linear");
+    v.field("clouds", d.clouds, "drifting procedural clouds over the Preetham sky");
+    v.field("cloudCover", d.cloudCover, "share of the sky the clouds hide, 0 to 1");
+    v.field("cloudSpeed", d.cloudSpeed, "cloud drift, cloud-layer heights per second");
+    v.field("aerialPerspective", d.aerialPerspective,
+            "terrain and water fade toward the sky's horizon with distance (Preetham sky)");
+    v.field("hazeDistance", d.hazeDistance,
+            "distance at which the haze hides 63% of what is behind it, units");
+    v.field("zenithColour", d.zenithColour, "gradient sky overhead, linear RGB");
+    v.field("horizonColour", d.horizonColour, "gradient sky at the horizon, linear RGB");
+    v.field("groundColour", d.groundColour, "gradient sky below the horizon, linear RGB");
+    v.field("sunColour", d.sunColour, "gradient sky's sun disc, linear RGB");
+    v.field("sunAngularRadius", d.sunAngularRadius, "procedural sun disc radius, radians");
+}
+
+template <class V>
+void describe(V& v, PostDesc& d) {
+    v.field("hdr", d.hdr, "shade in linear HDR (RGBA16F), then tone map into the output");
+    v.field("exposure", d.exposure, "multiplies the linear colour before tone mapping (hdr)");
+    v.field("toneMapping", d.toneMapping, "HDR to display: ACES filmic (fitted) or a clamp");
+    v.field("fxaa", d.fxaa, "FXAA anti-aliasing of the tone-mapped frame (hdr)");
 }
 
 template <class V>
@@ -182,7 +202,8 @@ void describe(V& v, ShadowDesc& d) {
     v.field("resolution", d.resolution, "shadow map edge, texels");
     v.field("bias", d.bias, "constant depth bias, depth-map units");
     v.field("slopeBias", d.slopeBias, "extra bias times tan(angle to the light)");
-    v.field("pcfRadius", d.pcfRadius, "PCF kernel radius, texels (0: hard shadows)");
+    v.field("pcfRadius", d.pcfRadius,
+            "PCF kernel radius, texels: (2r + 1)^2 hardware-filtered taps");
     v.field("strength", d.strength, "how much diffuse light a shadow removes, 0..1");
 }
 
@@ -264,6 +285,7 @@ void describe(V& v, SceneDesc& d) {
     v.object("reflection", d.reflection, "the planar reflection pass");
     v.object("shadow", d.shadow, "the shadow pass");
     v.object("weather", d.weather, "rain, fog and distance fog");
+    v.object("post", d.post, "HDR, tone mapping and anti-aliasing of the frame");
     v.field("clearColour", d.clearColour, "colour behind everything, linear RGB");
 }
 

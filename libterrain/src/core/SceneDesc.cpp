@@ -13,7 +13,20 @@ SceneDesc SceneDesc::referenceAssets(const std::filesystem::path& folder) {
     desc.weather.fogTexture = folder / "fog.png";
     // The reference's camera, speeds and distances are for its own 12.75-unit map: kept as they
     // are rather than fitted to it.
-    return desc.pinned();
+    return desc.withReferenceLook().pinned();
+}
+
+SceneDesc SceneDesc::withReferenceLook() const {
+    SceneDesc d = *this;
+    d.post.hdr = false;
+    d.post.fxaa = false;
+    d.post.toneMapping = ToneMapping::None;
+    d.post.exposure = 1.0f;
+    d.skybox.model = SkyModel::Gradient;
+    d.skybox.clouds = false;
+    d.skybox.aerialPerspective = false;
+    d.light.position = Fitted<glm::vec3>::follow(LightDesc::kReferenceLightPosition);
+    return d;
 }
 
 CameraDesc SceneDesc::cameraDesc() const {
@@ -31,6 +44,7 @@ void SceneDesc::validate() const {
     reflection.validate();
     shadow.validate();
     weather.validate();
+    post.validate();
 }
 
 } // namespace terrain

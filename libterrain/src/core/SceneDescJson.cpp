@@ -2,6 +2,7 @@
 #include <terrain/SceneDesc.hpp>
 
 #include "core/AtomicFile.hpp"
+#include "core/DescEnums.hpp"
 #include "core/DescFields.hpp"
 
 #include <nlohmann/json.hpp>
@@ -135,15 +136,16 @@ private:
         }
         out = j.get<std::uint64_t>();
     }
-    void read(const json& j, const std::string& path, SpawnDistribution& out) const {
+    template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+    void read(const json& j, const std::string& path, E& out) const {
         const std::string text = j.is_string() ? j.get<std::string>() : std::string();
-        if (text == "uniformDisc") {
-            out = SpawnDistribution::UniformDisc;
-        } else if (text == "centreBiased") {
-            out = SpawnDistribution::CentreBiased;
-        } else {
-            fail(m_source, path, "must be \"uniformDisc\" or \"centreBiased\", got " + j.dump());
+        for (const auto& [value, name] : detail::EnumNames<E>::kNames) {
+            if (text == name) {
+                out = value;
+                return;
+            }
         }
+        fail(m_source, path, "must be " + detail::enumChoices<E>() + ", got " + j.dump());
     }
     void read(const json& j, const std::string& path, std::optional<float>& out) const {
         if (j.is_null()) {
@@ -263,8 +265,9 @@ public:
     static json toJson(int v) { return v; }
     static json toJson(std::uint32_t v) { return v; }
     static json toJson(std::uint64_t v) { return v; }
-    static json toJson(SpawnDistribution v) {
-        return v == SpawnDistribution::UniformDisc ? "uniformDisc" : "centreBiased";
+    template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+    static json toJson(E v) {
+        return detail::enumName(v);
     }
     static json toJson(const std::optional<float>& v) { return v ? toJson(*v) : json(nullptr); }
     static json toJson(bool v) { return v; }
@@ -351,7 +354,10 @@ private:
     static const char* typeOf(int) { return "integer"; }
     static const char* typeOf(std::uint32_t) { return "integer >= 0"; }
     static const char* typeOf(std::uint64_t) { return "integer >= 0"; }
-    static const char* typeOf(SpawnDistribution) { return "string"; }
+    template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+    static std::string typeOf(E) {
+        return "string: " + detail::enumChoices<E>();
+    }
     static const char* typeOf(const std::optional<float>&) { return "number or null"; }
     static const char* typeOf(bool) { return "boolean"; }
     static const char* typeOf(const fs::path&) { return "path"; }

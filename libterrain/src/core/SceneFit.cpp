@@ -146,8 +146,8 @@ void frameHeightmap(CameraDesc& camera, const Heightfield& field, const Bounds& 
             lowRight = std::min(lowRight, glm::dot(q, right) / depth);
             highRight = std::max(highRight, glm::dot(q, right) / depth);
         }
-        aim += (up * (0.5f * (lowUp + highUp)) + right * (0.5f * (lowRight + highRight))) *
-               distance;
+        aim +=
+            (up * (0.5f * (lowUp + highUp)) + right * (0.5f * (lowRight + highRight))) * distance;
     }
     camera.position.resolve(aim - front * distance);
 }
@@ -204,6 +204,7 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
     d.light.position.resolve(d.light.position.value() * k); // the sun's direction is unchanged
     scale(d.light.markerSize);
 
+    scale(d.skybox.hazeDistance);
     scale(d.water.horizontalScale);
     d.water.depthFalloff.resolve(d.water.depthFalloff.value() / kv);
     d.water.clarity.resolve(d.water.clarity.value() / kv);

@@ -14,6 +14,19 @@ void SkyboxDesc::validate() const {
     if (!(sunAngularRadius > 0.0f && sunAngularRadius < 1.5f)) {
         failField("skybox.sunAngularRadius", "in (0, 1.5) radians", sunAngularRadius);
     }
+    if (model != SkyModel::Gradient && model != SkyModel::Preetham) {
+        failField("skybox.model", "\"gradient\" or \"preetham\"", int(model));
+    }
+    if (!(turbidity >= 1.7f && turbidity <= 10.0f)) {
+        failField("skybox.turbidity", "in [1.7, 10]", turbidity);
+    }
+    checkPositive("skybox.skyBrightness", skyBrightness);
+    checkPositive("skybox.sunBrightness", sunBrightness);
+    if (!(cloudCover >= 0.0f && cloudCover <= 1.0f)) {
+        failField("skybox.cloudCover", "in [0, 1]", cloudCover);
+    }
+    checkFinite("skybox.cloudSpeed", cloudSpeed);
+    checkPositive("skybox.hazeDistance", hazeDistance.value());
     if (!(scaleRatio.x > 0.0f && scaleRatio.y > 0.0f && scaleRatio.z > 0.0f)) {
         failField("skybox.scaleRatio", "> 0 in every component", scaleRatio);
     }

@@ -1,5 +1,8 @@
 #include "render/FrameBlock.hpp"
 
+#include <terrain/Skybox.hpp>
+#include <terrain/SkyboxDesc.hpp>
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -12,7 +15,8 @@ namespace terrain::detail {
 // follow in its last four, which these members rely on.
 static_assert(offsetof(FrameBlockData, fogStart) == 92);
 static_assert(offsetof(FrameBlockData, viewport) == 168);
-static_assert(sizeof(FrameBlockData) == 176);
+static_assert(offsetof(FrameBlockData, skyStretch) == 176);
+static_assert(sizeof(FrameBlockData) == 192);
 
 FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
     FrameBlockData b;
@@ -32,6 +36,10 @@ FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
     b.fogHeightFalloff = frame.fog.heightFalloff;
     b.viewport = glm::vec2(float(std::max(1, frame.view.viewport.width)),
                            float(std::max(1, frame.view.viewport.height)));
+    if (frame.sky != nullptr && frame.hazeDensity > 0.0f) {
+        b.hazeDensity = frame.hazeDensity;
+        b.skyStretch = frame.sky->desc().scaleRatio;
+    }
     return b;
 }
 
@@ -55,6 +63,8 @@ void FrameBlock::attach(const gl::Program& program) {
         TERRAIN_MEMBER("uLit", lit),
         TERRAIN_MEMBER("uFogEnabled", fogEnabled),
         TERRAIN_MEMBER("uViewport", viewport),
+        TERRAIN_MEMBER("uSkyStretch", skyStretch),
+        TERRAIN_MEMBER("uHazeDensity", hazeDensity),
     };
 #undef TERRAIN_MEMBER
     program.bindUniformBlock("FrameBlock", kBinding, sizeof(FrameBlockData), kMembers);

@@ -71,7 +71,8 @@ TerrainProgram::TerrainProgram()
     , coastHeight(program["uCoastHeight"])
     , snowHeight(program["uSnowHeight"])
     , material(program)
-    , debugLevels(program["uDebugLevels"]) {
+    , debugLevels(program["uDebugLevels"])
+    , sky(program["uSky"]) {
     checkComplete(program, true);
 }
 
@@ -134,7 +135,15 @@ SkyDrawProgram::SkyDrawProgram()
     , sky(program["uSky"])
     , fogEnabled(program["uSkyFogEnabled"])
     , fogColour(program["uSkyFogColour"])
-    , fogSkyBlend(program["uFogSkyBlend"]) {
+    , fogSkyBlend(program["uFogSkyBlend"])
+    , sunDisc(program["uSunDisc"])
+    , toSun(program["uToSun"])
+    , sunCos(program["uSunCos"])
+    , sunRadiance(program["uSunRadiance"])
+    , clouds(program["uClouds"])
+    , cloudCover(program["uCloudCover"])
+    , cloudOffset(program["uCloudOffset"])
+    , cloudLight(program["uCloudLight"]) {
     checkComplete(program, false);
 }
 
@@ -150,10 +159,38 @@ SkyProceduralBakeProgram::SkyProceduralBakeProgram()
     checkComplete(program, false);
 }
 
+SkyPreethamBakeProgram::SkyPreethamBakeProgram()
+    : program(gl::Program::fromFiles("fullscreen.vert", "sky_preetham.frag"))
+    , face(program["uFace"])
+    , scaleRatio(program["uScaleRatio"])
+    , toSun(program["uToSun"])
+    , perezA(program["uPerezA"])
+    , perezB(program["uPerezB"])
+    , perezC(program["uPerezC"])
+    , perezD(program["uPerezD"])
+    , perezE(program["uPerezE"])
+    , zenith(program["uZenith"])
+    , sunZenith(program["uSunZenith"])
+    , brightness(program["uBrightness"])
+    , ground(program["uGround"])
+    , whiteBalance(program["uWhiteBalance"]) {
+    checkComplete(program, false);
+}
+
 SkyPanoramaBakeProgram::SkyPanoramaBakeProgram()
     : program(gl::Program::fromFiles("fullscreen.vert", "sky_panorama.frag"))
     , face(program["uFace"])
     , panorama(program["uPanorama"]) {
+    checkComplete(program, false);
+}
+
+PostProgram::PostProgram()
+    : program(gl::Program::fromFiles("fullscreen.vert", "post.frag"))
+    , hdr(program["uHdr"])
+    , exposure(program["uExposure"])
+    , aces(program["uAces"])
+    , fxaa(program["uFxaa"])
+    , texel(program["uTexel"]) {
     checkComplete(program, false);
 }
 

@@ -68,6 +68,7 @@ struct TerrainProgram {
     gl::Uniform<float> snowHeight;
     PhongUniforms material;
     gl::Uniform<bool> debugLevels;
+    gl::Sampler sky; // aerial perspective's colour
 };
 
 // terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.
@@ -124,7 +125,8 @@ struct ParticleProgram {
     gl::Uniform<float> pixelsPerUnit;
 };
 
-// skybox.vert + skybox.frag: the sky cube around the eye.
+// skybox.vert + skybox.frag: the sky cube around the eye, with the Preetham sky's sun disc and
+// clouds over it.
 struct SkyDrawProgram {
     SkyDrawProgram();
     gl::Program program;
@@ -135,6 +137,14 @@ struct SkyDrawProgram {
     gl::Uniform<bool> fogEnabled;
     gl::Uniform<glm::vec3> fogColour;
     gl::Uniform<float> fogSkyBlend;
+    gl::Uniform<bool> sunDisc;
+    gl::Uniform<glm::vec3> toSun;
+    gl::Uniform<float> sunCos;
+    gl::Uniform<glm::vec3> sunRadiance;
+    gl::Uniform<bool> clouds;
+    gl::Uniform<float> cloudCover;
+    gl::Uniform<glm::vec2> cloudOffset;
+    gl::Uniform<glm::vec3> cloudLight;
 };
 
 // fullscreen.vert + sky_procedural.frag: bakes the gradient sky and sun into the cube's faces.
@@ -150,12 +160,42 @@ struct SkyProceduralBakeProgram {
     gl::Uniform<float> sunCos;
 };
 
+// fullscreen.vert + sky_preetham.frag: bakes the Preetham sky into the cube's faces.
+struct SkyPreethamBakeProgram {
+    SkyPreethamBakeProgram();
+    gl::Program program;
+    gl::Uniform<int> face;
+    gl::Uniform<glm::vec3> scaleRatio;
+    gl::Uniform<glm::vec3> toSun;
+    gl::Uniform<glm::vec3> perezA;
+    gl::Uniform<glm::vec3> perezB;
+    gl::Uniform<glm::vec3> perezC;
+    gl::Uniform<glm::vec3> perezD;
+    gl::Uniform<glm::vec3> perezE;
+    gl::Uniform<glm::vec3> zenith;
+    gl::Uniform<float> sunZenith;
+    gl::Uniform<float> brightness;
+    gl::Uniform<glm::vec3> ground;
+    gl::Uniform<glm::vec3> whiteBalance;
+};
+
 // fullscreen.vert + sky_panorama.frag: bakes an equirectangular panorama into the cube's faces.
 struct SkyPanoramaBakeProgram {
     SkyPanoramaBakeProgram();
     gl::Program program;
     gl::Uniform<int> face;
     gl::Sampler panorama;
+};
+
+// fullscreen.vert + post.frag: the HDR frame, exposed, tone mapped and FXAA'd, into the output.
+struct PostProgram {
+    PostProgram();
+    gl::Program program;
+    gl::Sampler hdr;
+    gl::Uniform<float> exposure;
+    gl::Uniform<bool> aces;
+    gl::Uniform<bool> fxaa;
+    gl::Uniform<glm::vec2> texel;
 };
 
 // mesh.vert + mesh.frag: a textured, optionally Phong-lit mesh (the light marker, tests).

@@ -6,6 +6,7 @@
 
 #include "gl/Gl.hpp"
 #include "render/LightMarker.hpp"
+#include "render/PostProcess.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -45,6 +46,7 @@ struct Scene::Impl {
     Terrain terrain;
     WeatherSystem weather;
     detail::LightMarker marker;
+    detail::PostProcess post;
     double time = 0.0;
     bool lighting = true;
     bool timing = false;
@@ -66,7 +68,8 @@ struct Scene::Impl {
         , terrain(c, std::move(loaded), desc.terrain)
         , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
-        , marker(desc.light) {
+        , marker(desc.light)
+        , post(desc.post) {
         water.setDesc(desc.water);
     }
 
@@ -80,6 +83,10 @@ struct Scene::Impl {
         frame.shadow = desc.shadow.enabled ? &shadow : nullptr;
         frame.fog = weather.fogState();
         frame.terrain = &terrain;
+        const SkyboxDesc& sky = desc.skybox;
+        if (sky.aerialPerspective && skybox.isProcedural() && sky.model == SkyModel::Preetham) {
+            frame.hazeDensity = 1.0f / sky.hazeDistance;
+        }
         return frame;
     }
 
@@ -155,9 +162,14 @@ void Scene::render(const Camera& camera) {
     }
     mark(&t.reflection, start, "the reflection pass");
 
-    glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
-    glViewport(0, 0, size.width, size.height);
-    // Shading is in linear light; the target stores sRGB.
+    // Shading is in linear light, into the HDR target or straight into the output, which stores
+    // sRGB.
+    if (s.post.enabled()) {
+        s.post.begin(size);
+    } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
+        glViewport(0, 0, size.width, size.height);
+    }
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -176,10 +188,14 @@ void Scene::render(const Camera& camera) {
     if (s.lightMarker) {
         s.marker.draw(projection * view);
     }
-    s.skybox.draw(view, projection, frame.fog);
+    s.skybox.draw(view, projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky");
     s.weather.draw(frame);
     mark(&t.particles, start, "the particles");
+    if (s.post.enabled()) {
+        s.post.finish(s.context.defaultFramebuffer());
+    }
+    mark(&t.post, start, "the post passes");
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (s.timing) {

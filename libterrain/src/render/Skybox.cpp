@@ -1,6 +1,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/Skybox.hpp>
 
+#include "core/PreethamSky.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Framebuffer.hpp"
 #include "gl/Texture.hpp"
@@ -11,6 +12,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -76,10 +78,13 @@ Image fillBottom(const std::array<Image, 6>& faces) {
 struct Skybox::Impl {
     SkyboxDesc desc;
     bool procedural = false;
+    bool preetham = false; // procedural, Preetham's model: sun disc and clouds drawn per pixel
+    detail::PreethamSky model;
     gl::Texture cube;
     gl::Texture panorama;
     std::optional<detail::SkyDrawProgram> drawProgram;
     std::optional<detail::SkyProceduralBakeProgram> proceduralBake;
+    std::optional<detail::SkyPreethamBakeProgram> preethamBake;
     std::optional<detail::SkyPanoramaBakeProgram> panoramaBake;
     gl::Buffer vertices;
     gl::VertexArray vao;
@@ -94,7 +99,24 @@ struct Skybox::Impl {
         glDisable(GL_CULL_FACE);
         glDisable(GL_FRAMEBUFFER_SRGB);
         const gl::Uniform<int>* faceUniform = nullptr;
-        if (procedural) {
+        if (preetham) {
+            model = detail::PreethamSky::make(toSun, desc.turbidity);
+            const detail::SkyPreethamBakeProgram& p = *preethamBake;
+            p.program.use();
+            p.scaleRatio.set(desc.scaleRatio);
+            p.toSun.set(model.toSun);
+            p.perezA.set(model.a);
+            p.perezB.set(model.b);
+            p.perezC.set(model.c);
+            p.perezD.set(model.d);
+            p.perezE.set(model.e);
+            p.zenith.set(model.zenith);
+            p.sunZenith.set(model.sunZenith);
+            p.brightness.set(desc.skyBrightness);
+            p.whiteBalance.set(detail::kSkyWhiteBalance);
+            p.ground.set(desc.groundColour / glm::max(desc.horizonColour, glm::vec3(1e-3f)));
+            faceUniform = &p.face;
+        } else if (procedural) {
             const detail::SkyProceduralBakeProgram& p = *proceduralBake;
             p.program.use();
             // The cube is drawn stretched by scaleRatio but sampled by its unstretched position,
@@ -168,7 +190,10 @@ Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
                 gl::Texture::create2D(Image::load(desc.panorama),
                                       {.srgb = true, .mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
         }
-        if (s.procedural) {
+        s.preetham = s.procedural && desc.model == SkyModel::Preetham;
+        if (s.preetham) {
+            s.preethamBake.emplace();
+        } else if (s.procedural) {
             s.proceduralBake.emplace();
         } else {
             s.panoramaBake.emplace();
@@ -192,7 +217,8 @@ void Skybox::setSunDirection(glm::vec3 toSun) {
     }
 }
 
-void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog) const {
+void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog,
+                  double time) const {
     const Impl& s = *m_impl;
     GLint depthFunc = GL_LESS;
     glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
@@ -209,6 +235,25 @@ void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogS
     p.fogEnabled.set(fog.enabled);
     p.fogColour.set(fog.colour);
     p.fogSkyBlend.set(fog.skyBlend);
+    p.sunDisc.set(s.preetham);
+    p.clouds.set(s.preetham && s.desc.clouds);
+    if (s.preetham) {
+        const glm::vec3 transmittance =
+            detail::sunTransmittance(s.model.sunZenith, s.desc.turbidity);
+        p.toSun.set(s.model.toSun);
+        p.sunCos.set(std::cos(s.desc.sunAngularRadius));
+        p.sunRadiance.set(s.desc.sunBrightness * transmittance);
+        p.cloudCover.set(s.desc.cloudCover);
+        // The wind blows toward +x, a little toward +z; the phase wraps so float time stays
+        // exact after hours.
+        const double drift = std::fmod(double(s.desc.cloudSpeed) * time, 4096.0);
+        p.cloudOffset.set(glm::vec2(float(drift), float(0.3 * drift)));
+        // A cloud in full sun: the sun's colour through the air, plus the sky's light from above.
+        const glm::vec3 sunTint =
+            transmittance / std::max({transmittance.r, transmittance.g, transmittance.b});
+        p.cloudLight.set(0.7f * sunTint +
+                         0.5f * s.desc.skyBrightness * s.model.linearRgb({0.0f, 1.0f, 0.0f}));
+    }
     s.cube.bind(detail::units::kSky);
     s.vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 36);

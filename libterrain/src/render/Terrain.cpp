@@ -1,6 +1,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/LodQuadtree.hpp>
+#include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
 
 #include "core/GridMesh.hpp"
@@ -272,6 +273,10 @@ void Terrain::draw(const FrameInputs& frame) {
     p.snowHeight.set(d.snowHeight);
     p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
     p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
+    p.sky.set(detail::units::kSky);
+    if (frame.sky != nullptr) {
+        gl::bindTexture(GL_TEXTURE_CUBE_MAP, frame.sky->cubeMapName(), detail::units::kSky);
+    }
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);

@@ -15,6 +15,7 @@ inline constexpr gl::TextureUnit kHeights{4};    // the terrain's R32F heights
 inline constexpr gl::TextureUnit kLodHeights{5}; // the LOD quadtree's grid
 inline constexpr gl::TextureUnit kCellHoles{6};  // the terrain's R8UI hole cells
 inline constexpr gl::TextureUnit kShadowMap{7};  // the shadow pass's depth map
+inline constexpr gl::TextureUnit kFrame{8};      // the post passes' input frame
 } // namespace units
 
 } // namespace terrain::detail

@@ -1,0 +1,17 @@
+#include <terrain/PostDesc.hpp>
+
+#include "core/DescCheck.hpp"
+
+namespace terrain {
+
+void PostDesc::validate() const {
+    using namespace detail;
+    if (!(exposure > 0.0f && exposure <= 1e4f)) {
+        failField("post.exposure", "in (0, 10000]", exposure);
+    }
+    if (toneMapping != ToneMapping::None && toneMapping != ToneMapping::Aces) {
+        failField("post.toneMapping", "\"none\" or \"aces\"", int(toneMapping));
+    }
+}
+
+} // namespace terrain

@@ -1,0 +1,46 @@
+#pragma once
+
+// Preetham, Shirley and Smits, "A Practical Analytic Model for Daylight" (SIGGRAPH 1999): the
+// clear sky's radiance in any direction from the sun's direction and the air's turbidity T.
+// Luminance Y (kcd/m^2) and chromaticity x, y each follow Perez's five-parameter distribution,
+// scaled to the zenith's value, whose fits in T and the sun's zenith angle are the paper's
+// (its appendix A.2, and eq. (1) for the zenith luminance). The sky shader evaluates the same
+// distribution with these numbers as uniforms (shaders/sky_preetham.frag); the CPU version is
+// what the tests check.
+#include <glm/vec3.hpp>
+
+namespace terrain::detail {
+
+struct PreethamSky {
+    // Perez's A..E for (Y, x, y), one vec3 per letter.
+    glm::vec3 a{}, b{}, c{}, d{}, e{};
+    glm::vec3 zenith{};     // (Y, x, y) at the zenith; Y in kcd/m^2
+    glm::vec3 toSun{};      // unit vector toward the sun, above the horizon (clamped there)
+    float sunZenith = 0.0f; // the sun's zenith angle, radians (at most 89 degrees)
+
+    // For a sun toward `toSun` (any length; a sun below 1 degree of elevation is held there,
+    // where the model's fits end) and turbidity in [1.7, 10].
+    static PreethamSky make(glm::vec3 toSun, float turbidity);
+
+    // (Y, x, y) seen along unit `direction` (held at the horizon below it).
+    glm::vec3 yxy(glm::vec3 direction) const;
+    // Linear sRGB (Rec. 709 primaries), white-balanced (kSkyWhiteBalance), seen along
+    // `direction`, in kcd/m^2.
+    glm::vec3 linearRgb(glm::vec3 direction) const;
+};
+
+// The model's chromaticities put white at equal energy (x = y = 1/3), which sRGB's D65 white
+// shows pink: each channel scaled so that white is (1, 1, 1) again (luminance unchanged), which
+// leaves the horizon the grey-blue it looks rather than rose.
+inline constexpr glm::vec3 kSkyWhiteBalance{1.0f / 1.2048f, 1.0f / 0.9484f, 1.0f / 0.9087f};
+
+// CIE (Y, x, y) to linear sRGB.
+glm::vec3 yxyToLinearRgb(glm::vec3 yxy);
+
+// The fraction of sunlight that crosses the air toward the sun at `sunZenith` radians, per
+// linear sRGB channel: Rayleigh and aerosol (Angstrom, its beta from the turbidity) optical
+// depths at 680, 550 and 440 nm times the Kasten-Young relative air mass. Reddens and dims the
+// sun as it sets.
+glm::vec3 sunTransmittance(float sunZenith, float turbidity);
+
+} // namespace terrain::detail

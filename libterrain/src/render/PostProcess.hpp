@@ -1,0 +1,39 @@
+#pragma once
+
+#include "gl/Framebuffer.hpp"
+#include "gl/Texture.hpp"
+#include "gl/VertexArray.hpp"
+#include "render/Programs.hpp"
+
+#include <terrain/Extent.hpp>
+#include <terrain/PostDesc.hpp>
+
+#include <optional>
+
+namespace terrain::detail {
+
+// The frame's HDR target and the pass that brings it to the output (PostDesc): the scene is
+// shaded into an RGBA16F colour and a depth texture, then exposed, tone mapped and FXAA'd in one
+// full-screen pass into the output framebuffer. Without hdr it does nothing and the scene draws
+// into the output directly.
+class PostProcess {
+public:
+    explicit PostProcess(const PostDesc& desc);
+
+    bool enabled() const { return m_desc.hdr; }
+    // Binds the HDR target, sized `size` (made or remade to fit), for the frame's passes.
+    void begin(Extent size);
+    // Tone maps the HDR target into `output`, a framebuffer of the same size.
+    void finish(GLuint output);
+
+private:
+    PostDesc m_desc;
+    Extent m_size{0, 0};
+    gl::Texture m_hdr;
+    gl::Texture m_depth;
+    gl::Framebuffer m_hdrTarget;
+    std::optional<PostProgram> m_program;
+    gl::VertexArray m_emptyVao; // the fullscreen triangle needs no buffers
+};
+
+} // namespace terrain::detail

@@ -1,0 +1,65 @@
+#version 330 core
+// The HDR frame to the output in one pass: exposure, tone mapping (ACES filmic in Narkowicz's fit,
+// or a clamp), and FXAA in its "console" form (Timothy Lottes, NVIDIA, 2009-2011) on the
+// tone-mapped values: where the local contrast of luma is high, blend along the edge found from
+// the four diagonal neighbours. One pass, no intermediate target: each tap is tone mapped as it
+// is read (a few multiply-adds; a second full-screen pass costs far more on a software
+// rasteriser). Writes linear colour; the output encodes it as sRGB (GL_FRAMEBUFFER_SRGB).
+uniform sampler2D uHdr; // bilinear: FXAA samples between pixels along an edge
+uniform float uExposure;
+uniform bool uAces;
+uniform bool uFxaa;
+uniform vec2 uTexel; // 1 / frame size
+
+out vec4 fragColour;
+
+// Krzysztof Narkowicz, "ACES Filmic Tone Mapping Curve" (2015): a rational fit of the ACES
+// reference rendering and output transforms.
+vec3 toneMap(vec3 hdr) {
+    vec3 x = max(hdr * uExposure, vec3(0.0));
+    return uAces ? clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0)
+                 : min(x, vec3(1.0));
+}
+
+// Perceptual luma of a linear colour (the square root stands in for the sRGB curve).
+float luma(vec3 linear) {
+    return sqrt(dot(linear, vec3(0.299, 0.587, 0.114)));
+}
+
+vec3 at(vec2 uv) {
+    return toneMap(texture(uHdr, uv).rgb);
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec3 centre = toneMap(texelFetch(uHdr, pixel, 0).rgb);
+    if (!uFxaa) {
+        fragColour = vec4(centre, 1.0);
+        return;
+    }
+    ivec2 last = textureSize(uHdr, 0) - 1;
+    float lM = luma(centre);
+    float lNW = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(-1, -1), ivec2(0), last), 0).rgb));
+    float lNE = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(1, -1), ivec2(0), last), 0).rgb));
+    float lSW = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(-1, 1), ivec2(0), last), 0).rgb));
+    float lSE = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(1, 1), ivec2(0), last), 0).rgb));
+    float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
+    float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
+    // Flat areas (most of a frame) keep their pixel: the rest of the work is for edges only.
+    if (lMax - lMin < max(0.0312, lMax * 0.125)) {
+        fragColour = vec4(centre, 1.0);
+        return;
+    }
+    const float kReduceMul = 1.0 / 8.0;
+    const float kReduceMin = 1.0 / 128.0;
+    const float kSpanMax = 8.0;
+    vec2 uv = gl_FragCoord.xy * uTexel;
+    vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
+    float reduce = max((lNW + lNE + lSW + lSE) * 0.25 * kReduceMul, kReduceMin);
+    float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+    dir = clamp(dir * scale, vec2(-kSpanMax), vec2(kSpanMax)) * uTexel;
+    vec3 a = 0.5 * (at(uv + dir * (1.0 / 3.0 - 0.5)) + at(uv + dir * (2.0 / 3.0 - 0.5)));
+    vec3 b = a * 0.5 + 0.25 * (at(uv - dir * 0.5) + at(uv + dir * 0.5));
+    float lB = luma(b);
+    fragColour = vec4(lB < lMin || lB > lMax ? a : b, 1.0);
+}

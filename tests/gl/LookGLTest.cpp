@@ -1,0 +1,211 @@
+// The modern look (HDR, tone mapping, FXAA, the Preetham sky with clouds, aerial perspective,
+// the default sun) through the public Scene API, beside the reference look it replaced.
+#include "support/GlTest.hpp"
+#include "support/GoldenImage.hpp"
+
+#include <terrain/Scene.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace terrain::test {
+namespace {
+
+class LookGLTest : public GlTest {
+protected:
+    void SetUp() override {
+        width = 160;
+        height = 120;
+        GlTest::SetUp();
+    }
+
+    Image render(const SceneDesc& desc, const Camera& camera, double time = 0.0) {
+        Scene scene(*context, desc);
+        scene.setTime(time);
+        scene.render(camera);
+        return context->readPixels();
+    }
+
+    static Camera cameraAt(glm::vec3 position, float yaw, float pitch) {
+        Camera camera;
+        camera.setPose(position, yaw, pitch);
+        return camera;
+    }
+
+    int channel(const Image& image, int x, int y, int c) const {
+        return image
+            .u8()[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(c)];
+    }
+    double luma(const Image& image, int x, int y) const {
+        return 0.299 * channel(image, x, y, 0) + 0.587 * channel(image, x, y, 1) +
+               0.114 * channel(image, x, y, 2);
+    }
+    // Mean of channel c over rows [y0, y1).
+    double rowsMean(const Image& image, int y0, int y1, int c) const {
+        double sum = 0.0;
+        for (int y = y0; y < y1; ++y) {
+            for (int x = 0; x < width; ++x) {
+                sum += channel(image, x, y, c);
+            }
+        }
+        return sum / double((y1 - y0) * width);
+    }
+};
+
+// The reference look is the picture from before the modern look, pixel for pixel within the
+// golden tolerance: its golden is the default island's golden from before.
+TEST_F(LookGLTest, ReferenceLookMatchesThePictureFromBefore) {
+    const SceneDesc desc = SceneDesc().withReferenceLook();
+    EXPECT_TRUE(
+        matchesGolden(render(desc, Camera(desc.cameraDesc())), "scene_reference_look", tag()));
+}
+
+// The HDR target and the post pass change nothing by themselves: without tone mapping, FXAA or
+// exposure the frame is the direct one (16-bit floats hold every 8-bit sRGB level). The water is
+// made opaque here: translucent water blends in linear light in the HDR target, while the
+// direct path's blending into sRGB storage is the driver's choice (llvmpipe's differs visibly
+// in the shallows).
+TEST_F(LookGLTest, HdrWithoutToneMappingIsTheDirectFrame) {
+    SceneDesc desc = SceneDesc().withReferenceLook();
+    desc.water.depthEffects = false;
+    const Camera camera(desc.cameraDesc());
+    const Image direct = render(desc, camera);
+    desc.post.hdr = true;
+    const Image viaHdr = render(desc, camera);
+    const ImageDifference d = compareImages(direct, viaHdr, 2);
+    EXPECT_LT(d.meanDifference, 0.1);
+    EXPECT_LT(d.outlierFraction, 0.001);
+}
+
+TEST_F(LookGLTest, ExposureAndToneMappingChangeTheFrame) {
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    const Camera camera(desc.cameraDesc());
+    const Image base = render(desc, camera);
+    desc.post.exposure = 2.0f;
+    const Image brighter = render(desc, camera);
+    EXPECT_GT(rowsMean(brighter, 0, height, 1), rowsMean(base, 0, height, 1) + 20.0);
+    desc.post.exposure = 1.0f;
+    desc.post.toneMapping = ToneMapping::None;
+    EXPECT_GT(compareImages(base, render(desc, camera), 8).outlierFraction, 0.2)
+        << "ACES must differ from a clamp";
+}
+
+// FXAA changes pixels on edges (a high local contrast in the unfiltered frame) and nowhere else.
+TEST_F(LookGLTest, FxaaSmoothsEdgesOnly) {
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    const Camera camera(desc.cameraDesc());
+    const Image plain = render(desc, camera);
+    desc.post.fxaa = true;
+    const Image smoothed = render(desc, camera);
+    int changed = 0;
+    int changedOffEdges = 0;
+    for (int y = 1; y + 1 < height; ++y) {
+        for (int x = 1; x + 1 < width; ++x) {
+            int most = 0;
+            for (int c = 0; c < 3; ++c) {
+                most =
+                    std::max(most, std::abs(channel(plain, x, y, c) - channel(smoothed, x, y, c)));
+            }
+            if (most <= 2) {
+                continue;
+            }
+            ++changed;
+            double lo = 255.0;
+            double hi = 0.0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    lo = std::min(lo, luma(plain, x + dx, y + dy));
+                    hi = std::max(hi, luma(plain, x + dx, y + dy));
+                }
+            }
+            changedOffEdges += hi - lo < 6.0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(changed, width * height / 200) << "FXAA must smooth the island's outline";
+    EXPECT_LT(changedOffEdges, changed / 20) << "FXAA must leave flat areas alone";
+}
+
+// The default sun stands so that shadows show from the start pose: a fair share of the frame
+// is darker with them than without.
+TEST_F(LookGLTest, ShadowsShowFromTheStartPose) {
+    SceneDesc desc;
+    const Camera camera(desc.cameraDesc());
+    const Image shadowed = render(desc, camera);
+    desc.shadow.enabled = false;
+    const Image unshadowed = render(desc, camera);
+    int darker = 0;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            darker += luma(unshadowed, x, y) - luma(shadowed, x, y) > 6.0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(darker, width * height / 50) << "shadows must be visible at the start pose";
+
+    // The reference's sun behind the camera showed almost none: the test can tell.
+    SceneDesc reference = SceneDesc().withReferenceLook();
+    const Image before = render(reference, camera);
+    reference.shadow.enabled = false;
+    const Image beforeUnshadowed = render(reference, camera);
+    int darkerBefore = 0;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            darkerBefore += luma(beforeUnshadowed, x, y) - luma(before, x, y) > 6.0 ? 1 : 0;
+        }
+    }
+    EXPECT_LT(darkerBefore, darker / 4);
+}
+
+// The clouds drift with time; without them the sky does not change.
+TEST_F(LookGLTest, CloudsDriftWithTime) {
+    SceneDesc desc;
+    const Camera upward = cameraAt({0.0f, 2.0f, 0.0f}, 30.0f, 35.0f);
+    const Image now = render(desc, upward, 0.0);
+    const Image later = render(desc, upward, 60.0);
+    EXPECT_GT(compareImages(now, later, 6).outlierFraction, 0.05);
+    desc.skybox.clouds = false;
+    EXPECT_LT(
+        compareImages(render(desc, upward, 0.0), render(desc, upward, 60.0), 2).outlierFraction,
+        0.001);
+}
+
+// Aerial perspective: far water fades into the sky's own colour at the horizon, so the frame has
+// no step there (the largest change between neighbouring rows around the horizon is small); the
+// reference look drew a bright line between its fogged water and its sky.
+TEST_F(LookGLTest, AerialPerspectiveClosesTheHorizonSeam) {
+    // Low over the open sea, looking away from the island, level: the horizon is mid-frame.
+    const Camera level = cameraAt({-6.0f, -0.5f, -6.0f}, 225.0f, 0.0f);
+    auto largestStep = [&](const Image& image) {
+        double worst = 0.0;
+        for (int y = height / 2 - 10; y < height / 2 + 10; ++y) {
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(rowsMean(image, y, y + 1, c) -
+                                                 rowsMean(image, y + 1, y + 2, c)));
+            }
+        }
+        return worst;
+    };
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    const double modern = largestStep(render(desc, level));
+    const double reference = largestStep(render(SceneDesc().withReferenceLook(), level));
+    EXPECT_LT(modern, 4.0);
+    EXPECT_GT(reference, 2.0 * modern);
+}
+
+TEST_F(LookGLTest, DefaultLookMatchesGolden) {
+    const SceneDesc desc;
+    EXPECT_TRUE(matchesGolden(render(desc, Camera(desc.cameraDesc())), "scene_default", tag()));
+}
+
+TEST_F(LookGLTest, SunAndCloudsMatchGolden) {
+    // Facing the default sun, a little above the horizon.
+    const Camera sunward = cameraAt({0.0f, 1.0f, 0.0f}, 135.0f, 14.0f);
+    EXPECT_TRUE(matchesGolden(render(SceneDesc(), sunward, 5.0), "sky_preetham_sun", tag(),
+                              {.meanDifference = 1.0, .outlierFraction = 0.01}));
+}
+
+} // namespace
+} // namespace terrain::test
