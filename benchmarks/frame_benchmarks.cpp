@@ -10,6 +10,8 @@
 #include <benchmark/benchmark.h>
 #include <glm/trigonometric.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -120,6 +122,64 @@ BENCHMARK(BM_FrameReferenceScene)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The modern look's cost against the reference look's, every other feature on: the two scenes
+// render alternately, frame by frame, on the same path, so a loaded machine slows both alike and
+// the ratio holds. range(0): 0 the island, 1 the reference engine's own scene (its photo sky
+// stays, so there the new look is the HDR target, tone mapping, FXAA and the sun). Counters:
+// each look's mean frame ms and modern / reference.
+void BM_FrameLookBudget(benchmark::State& state) {
+    SceneDesc modern;
+    if (state.range(0) == 1 && !referenceDesc(modern)) {
+        state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
+        return;
+    }
+    if (state.range(0) == 1) {
+        // referenceAssets brings the reference's look; the modern keys back to their defaults.
+        const SceneDesc defaults;
+        modern.post = defaults.post;
+        modern.light.position = defaults.light.position;
+        modern.skybox.model = defaults.skybox.model;
+        modern.skybox.clouds = defaults.skybox.clouds;
+        modern.skybox.aerialPerspective = defaults.skybox.aerialPerspective;
+    }
+    modern = allFeatures(modern);
+    Scene reference(context(), modern.withReferenceLook());
+    Scene current(context(), modern);
+    Camera camera;
+    poseOnPath(camera, 0);
+    for (Scene* scene : {&reference, &current}) {
+        scene->render(camera); // warm-up: shaders, first shadow map
+    }
+    context().finish();
+    using Clock = std::chrono::steady_clock;
+    double referenceMs = 0.0;
+    double modernMs = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        poseOnPath(camera, ++frame);
+        for (Scene* scene : {&reference, &current}) {
+            const Clock::time_point start = Clock::now();
+            scene->update(camera, 1.0f / 60.0f);
+            scene->render(camera);
+            context().finish();
+            const double ms =
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            (scene == &reference ? referenceMs : modernMs) += ms;
+        }
+    }
+    const double n = double(state.iterations());
+    state.counters["reference_ms"] = referenceMs / n;
+    state.counters["modern_ms"] = modernMs / n;
+    state.counters["modern_over_reference"] = modernMs / std::max(referenceMs, 1e-9);
+}
+BENCHMARK(BM_FrameLookBudget)
+    ->ArgName("referenceScene")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
 
 // The same island at growing sample counts, seen from the same camera: LOD keeps the frame cost
 // bounded by the screen. Field generation happens before timing starts.

@@ -21,10 +21,17 @@ shot wireframe --camera -2,6,-2,45,-35 --debug-view wireframe
 shot waves --camera -6,1,-6,45,-12 --set 'water.waves=[{"direction":[1,0],"amplitude":0.3},{"direction":[0,1],"amplitude":0.3}]' --time 2.5
 shot weather --frames 60 --set weather.enabled=true --set weather.fog.prewarm=true
 shot shallow-water --camera -3,2.5,4,10,-30
+# Before and after the modern look (docs/picture.md), at the same poses and times.
+for look in reference modern; do
+    shot look-$look-start --look $look
+    shot look-$look-sunward --look $look --camera 0,1,0,135,8 --time 5
+    shot look-$look-sea --look $look --camera -6,-0.5,-6,225,2
+done
 # Real terrain: a procedural DEM in metres with the sea as nodata, no camera or scale given.
 dem=$(mktemp -d)
 build/release/demo/terrain-make-dem "$dem/dem.tif" --size 2049 --pixel 30 --relief 1500 --nodata-below 0
 shot real-terrain --heightmap "$dem/dem.tif" --set water.enabled=false
+shot look-reference-real --look reference --heightmap "$dem/dem.tif" --set water.enabled=false
 rm -rf "$dem"
 seed=../shared/seed/assets
 if [[ -f $seed/heightmap.bmp ]]; then

@@ -4,6 +4,8 @@
 #include "fog.glsl"
 #include "shadow.glsl"
 #include "terrain_holes.glsl"
+#include "terrain_material.glsl"
+#include "terrain_normal.glsl"
 #include "atmosphere.glsl"
 
 in vec3 vWorld;
@@ -23,6 +25,8 @@ uniform float uDiffuse;
 uniform float uSpecular;
 uniform float uShininess;
 uniform bool uDebugLevels;      // tint by LOD level
+uniform bool uLayered;          // TerrainDesc::layeredMaterial (without a colour texture)
+uniform bool uFragmentNormals;  // TerrainDesc::fragmentNormals
 
 out vec4 fragColour;
 
@@ -47,7 +51,7 @@ void main() {
     if (inHole(vWorld)) {
         discard;
     }
-    vec3 n = normalize(vNormal);
+    vec3 n = uFragmentNormals ? fieldNormalAt(vWorld.xz) : normalize(vNormal);
     vec3 base;
     if (uTextured) {
         // The reference's colour + detail - 0.5, done on the encoded values as it was, then
@@ -55,6 +59,9 @@ void main() {
         vec3 colour = texture(uColour, vUv).rgb;
         vec3 detail = texture(uDetail, vUv * uDetailLevel).rgb;
         base = srgbToLinear(clamp(colour + detail - 0.5, 0.0, 1.0));
+    } else if (uLayered) {
+        base = srgbToLinear(layeredMaterial(vWorld, n, uCoastHeight, uSnowHeight,
+                                            2.0 * max(uSpacing.x, uSpacing.y)));
     } else {
         base = proceduralColour(vWorld.y, 1.0 - n.y);
     }

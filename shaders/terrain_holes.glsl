@@ -2,8 +2,7 @@
 // surface, whatever the LOD of the triangle over it, so the fragment is dropped by its cell.
 uniform bool uHasHoles;            // false: the field has no holes (no fetch)
 uniform usampler2D uCellHoles;     // R8UI, (width - 1) x (height - 1): 1 where a cell is a hole
-uniform vec2 uOrigin;              // world (x, z) of sample (0, 0), as in terrain_patch.glsl
-uniform vec2 uSpacing;             // world distance between samples along x and z
+#include "terrain_field.glsl"
 
 bool inHole(vec3 world) {
     if (!uHasHoles) {

@@ -3,10 +3,7 @@ layout(location = 0) in vec2 aLocal;       // patch grid vertex, 0..quads
 layout(location = 1) in vec4 aPatch;       // origin (column, row), step, level
 layout(location = 2) in vec2 aMorph;       // morphStart, morphEnd (world units)
 
-uniform sampler2D uHeights; // R32F world heights, row 0 first, GL_LINEAR, clamp to edge
-uniform vec2 uFieldMax;     // (width - 1, height - 1)
-uniform vec2 uOrigin;       // world (x, z) of sample (0, 0)
-uniform vec2 uSpacing;      // world distance between samples along x and z
+#include "terrain_field.glsl"
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
 uniform sampler2D uLodHeights; // R32F LodQuadtree::lodGrid(), read with texelFetch
 uniform float uLodSpacing;     // samples between LOD grid points

@@ -195,6 +195,46 @@ TEST_F(LookGLTest, AerialPerspectiveClosesTheHorizonSeam) {
     EXPECT_GT(reference, 2.0 * modern);
 }
 
+// Normals per fragment at sample resolution: a coarse LOD shades like the finest one, where
+// per-vertex normals smear the slopes across its large triangles.
+TEST_F(LookGLTest, FragmentNormalsShadeCoarseLodLikeTheFinest) {
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    desc.skybox.aerialPerspective = false;
+    const Camera camera(desc.cameraDesc());
+    desc.terrain.lod.vertexSpacingPixels = 1.0f; // every sample: the reference frame
+    const Image finest = render(desc, camera);
+    desc.terrain.lod.vertexSpacingPixels = 40.0f; // triangles 40 pixels across
+    const Image coarsePerFragment = render(desc, camera);
+    desc.terrain.fragmentNormals = false;
+    const Image coarsePerVertex = render(desc, camera);
+    const double perFragment = compareImages(finest, coarsePerFragment, 12).outlierFraction;
+    const double perVertex = compareImages(finest, coarsePerVertex, 12).outlierFraction;
+    EXPECT_GT(perVertex, 0.02) << "the coarse level must be coarse enough to show";
+    EXPECT_LT(perFragment, perVertex / 2.0);
+}
+
+// The layered material varies within each layer (noise, strata) where the bands were smooth:
+// neighbouring terrain pixels differ more.
+TEST_F(LookGLTest, LayeredMaterialHasDetailTheBandsLacked) {
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    const Camera camera = cameraAt({-1.0f, 2.5f, -1.0f}, 45.0f, -25.0f); // close over the slopes
+    const Image layered = render(desc, camera);
+    desc.terrain.layeredMaterial = false;
+    const Image bands = render(desc, camera);
+    auto roughness = [&](const Image& image) {
+        double sum = 0.0;
+        for (int y = height / 2; y < height; ++y) { // the lower half: terrain from this pose
+            for (int x = 1; x < width; ++x) {
+                sum += std::abs(luma(image, x, y) - luma(image, x - 1, y));
+            }
+        }
+        return sum / double((height - height / 2) * (width - 1));
+    };
+    EXPECT_GT(roughness(layered), 1.3 * roughness(bands));
+}
+
 TEST_F(LookGLTest, DefaultLookMatchesGolden) {
     const SceneDesc desc;
     EXPECT_TRUE(matchesGolden(render(desc, Camera(desc.cameraDesc())), "scene_default", tag()));

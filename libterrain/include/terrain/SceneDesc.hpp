@@ -38,7 +38,8 @@ struct SceneDesc {
     static SceneDesc referenceAssets(const std::filesystem::path& folder);
 
     // This desc with the reference's shading: no HDR, tone mapping or FXAA, the gradient sky
-    // without clouds or haze, and the reference's light (-10, 6, -10).
+    // without clouds or haze, the terrain's smooth colour bands with per-vertex normals, and the
+    // reference's light (-10, 6, -10).
     // Data, camera and every other key are kept, so the same scene compares before and after
     // the modern look (referenceAssets applies it).
     SceneDesc withReferenceLook() const;

@@ -36,6 +36,13 @@ struct TerrainDesc {
     // (island -0.8 and 1.9; fitted to the terrain's height range above the water, Fitted.hpp).
     Fitted<float> coastHeight = Fitted<float>::follow(-0.8f);
     Fitted<float> snowHeight = Fitted<float>::follow(1.9f);
+    // Without a colour texture: sand, grass, rock and snow as layers blended by height, slope and
+    // world-space noise, with height-based transitions and per-layer colour variation (the
+    // default); false: the reference look's smooth height/slope bands.
+    bool layeredMaterial = true;
+    // Normals from the heights at sample resolution in the fragment shader (four taps), so coarse
+    // LOD levels shade as finely as the finest; false: per vertex, interpolated.
+    bool fragmentNormals = true;
     LodQuadtreeDesc lodTree{};
     LodSettings lod{};
 

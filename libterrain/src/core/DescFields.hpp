@@ -192,6 +192,10 @@ void describe(V& v, TerrainDesc& d) {
     v.field("shininess", d.shininess, "Phong shininess exponent");
     v.field("coastHeight", d.coastHeight, "procedural colouring: sand below this height, units");
     v.field("snowHeight", d.snowHeight, "procedural colouring: snow above this height, units");
+    v.field("layeredMaterial", d.layeredMaterial,
+            "sand, grass, rock, snow as noise-blended layers (false: smooth bands)");
+    v.field("fragmentNormals", d.fragmentNormals,
+            "normals at sample resolution per fragment (false: per vertex)");
     v.object("lodTree", d.lodTree, "level-of-detail tree shape");
     v.object("lod", d.lod, "level-of-detail selection");
 }

@@ -25,6 +25,8 @@ SceneDesc SceneDesc::withReferenceLook() const {
     d.skybox.model = SkyModel::Gradient;
     d.skybox.clouds = false;
     d.skybox.aerialPerspective = false;
+    d.terrain.layeredMaterial = false;
+    d.terrain.fragmentNormals = false;
     d.light.position = Fitted<glm::vec3>::follow(LightDesc::kReferenceLightPosition);
     return d;
 }

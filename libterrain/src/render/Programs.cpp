@@ -72,7 +72,9 @@ TerrainProgram::TerrainProgram()
     , snowHeight(program["uSnowHeight"])
     , material(program)
     , debugLevels(program["uDebugLevels"])
-    , sky(program["uSky"]) {
+    , sky(program["uSky"])
+    , layered(program["uLayered"])
+    , fragmentNormals(program["uFragmentNormals"]) {
     checkComplete(program, true);
 }
 

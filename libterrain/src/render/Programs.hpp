@@ -69,6 +69,8 @@ struct TerrainProgram {
     PhongUniforms material;
     gl::Uniform<bool> debugLevels;
     gl::Sampler sky; // aerial perspective's colour
+    gl::Uniform<bool> layered;
+    gl::Uniform<bool> fragmentNormals;
 };
 
 // terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.

@@ -273,6 +273,8 @@ void Terrain::draw(const FrameInputs& frame) {
     p.snowHeight.set(d.snowHeight);
     p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
     p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
+    p.layered.set(d.layeredMaterial);
+    p.fragmentNormals.set(d.fragmentNormals);
     p.sky.set(detail::units::kSky);
     if (frame.sky != nullptr) {
         gl::bindTexture(GL_TEXTURE_CUBE_MAP, frame.sky->cubeMapName(), detail::units::kSky);
