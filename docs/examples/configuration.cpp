@@ -58,6 +58,17 @@ int main() {
                    "component descs survive the JSON round trip");
     example::check(scene.water.speed == terrain::WaterDesc{}.speed,
                    "unnamed members keep their defaults");
+    // [look-descs]
+    terrain::SceneDesc look; // the modern look is the default
+    look.post = {.exposure = 1.4f, .toneMapping = terrain::ToneMapping::Aces, .fxaa = true};
+    look.skybox.model = terrain::SkyModel::Preetham; // or SkyModel::Gradient
+    look.skybox.turbidity = 3.0f;                    // hazier air, paler sky
+    look.skybox.cloudCover = 0.6f;
+    const terrain::SceneDesc before = look.withReferenceLook(); // the reference's shading
+    // [look-descs]
+    example::check(!before.post.hdr && before.skybox.model == terrain::SkyModel::Gradient &&
+                       before.water.grid == look.water.grid,
+                   "the reference look turns the modern look off and keeps the rest");
     example::check(terrain::SceneDesc::configurationReference().find("water.grid") !=
                        std::string::npos,
                    "the configuration reference lists water.grid");
