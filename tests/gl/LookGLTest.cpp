@@ -214,25 +214,31 @@ TEST_F(LookGLTest, FragmentNormalsShadeCoarseLodLikeTheFinest) {
     EXPECT_LT(perFragment, perVertex / 2.0);
 }
 
-// The layered material varies within each layer (noise, strata) where the bands were smooth:
-// neighbouring terrain pixels differ more.
-TEST_F(LookGLTest, LayeredMaterialHasDetailTheBandsLacked) {
+// The layered material replaces the bands: close over the slopes it draws both grass (green
+// over red and blue) and rock (grey) in the same view, and the frame is another one than the
+// bands'.
+TEST_F(LookGLTest, LayeredMaterialDrawsGrassAndRockWhereTheBandsWere) {
     SceneDesc desc;
     desc.post.fxaa = false;
-    const Camera camera = cameraAt({-1.0f, 2.5f, -1.0f}, 45.0f, -25.0f); // close over the slopes
+    // Close over the island's slopes, near enough that the material's noise spans pixels.
+    const Camera camera = cameraAt({4.0f, 3.2f, 4.0f}, 45.0f, -50.0f);
     const Image layered = render(desc, camera);
     desc.terrain.layeredMaterial = false;
     const Image bands = render(desc, camera);
-    auto roughness = [&](const Image& image) {
-        double sum = 0.0;
-        for (int y = height / 2; y < height; ++y) { // the lower half: terrain from this pose
-            for (int x = 1; x < width; ++x) {
-                sum += std::abs(luma(image, x, y) - luma(image, x - 1, y));
-            }
+    int grass = 0;
+    int rock = 0;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const int r = channel(layered, x, y, 0);
+            const int g = channel(layered, x, y, 1);
+            const int b = channel(layered, x, y, 2);
+            grass += g > r + 20 && g > b + 20 ? 1 : 0;
+            rock += std::abs(r - g) < 12 && std::abs(g - b) < 16 && r > 60 && r < 200 ? 1 : 0;
         }
-        return sum / double((height - height / 2) * (width - 1));
-    };
-    EXPECT_GT(roughness(layered), 1.3 * roughness(bands));
+    }
+    EXPECT_GT(grass, width * height / 20) << writeTestOutput(layered, "layered." + tag() + ".png");
+    EXPECT_GT(rock, width * height / 20);
+    EXPECT_GT(compareImages(layered, bands, 12).outlierFraction, 0.2);
 }
 
 TEST_F(LookGLTest, DefaultLookMatchesGolden) {
