@@ -30,7 +30,7 @@ struct DemoOptions {
     std::optional<CameraPose> camera; // --camera X,Y,Z,YAW,PITCH
     std::filesystem::path screenshot; // --screenshot FILE.png (last frame)
     bool stats = false;               // --stats: one JSON object at the end
-    SceneArguments scene;             // --config, --heightmap, --set
+    SceneArguments scene;             // --config, --heightmap, --look, --set
     bool printConfig = false;         // --print-config
     std::filesystem::path path;       // --path FILE: camera path to play back
     std::filesystem::path record;     // --record FILE: window mode records a camera path

@@ -30,6 +30,12 @@ vec3 at(vec2 uv) {
     return toneMap(texture(uHdr, uv).rgb);
 }
 
+// Luma of the tone-mapped pixel `offset` from `pixel`, clamped to the frame.
+float lumaAt(ivec2 pixel, ivec2 offset) {
+    ivec2 p = clamp(pixel + offset, ivec2(0), textureSize(uHdr, 0) - 1);
+    return luma(toneMap(texelFetch(uHdr, p, 0).rgb));
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 centre = toneMap(texelFetch(uHdr, pixel, 0).rgb);
@@ -37,12 +43,11 @@ void main() {
         fragColour = vec4(centre, 1.0);
         return;
     }
-    ivec2 last = textureSize(uHdr, 0) - 1;
     float lM = luma(centre);
-    float lNW = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(-1, -1), ivec2(0), last), 0).rgb));
-    float lNE = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(1, -1), ivec2(0), last), 0).rgb));
-    float lSW = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(-1, 1), ivec2(0), last), 0).rgb));
-    float lSE = luma(toneMap(texelFetch(uHdr, clamp(pixel + ivec2(1, 1), ivec2(0), last), 0).rgb));
+    float lNW = lumaAt(pixel, ivec2(-1, -1));
+    float lNE = lumaAt(pixel, ivec2(1, -1));
+    float lSW = lumaAt(pixel, ivec2(-1, 1));
+    float lSE = lumaAt(pixel, ivec2(1, 1));
     float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
     float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
     // Flat areas (most of a frame) keep their pixel: the rest of the work is for edges only.

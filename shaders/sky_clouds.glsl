@@ -2,26 +2,14 @@
 // each sky direction, thinned toward the horizon (where the haze of the terrain meets the bare
 // sky, so that seam stays closed) and lit brighter toward the sun.
 
-float cloudHash(vec2 p) {
-    p = fract(p * vec2(0.1031, 0.1030));
-    p += dot(p, p.yx + 33.33);
-    return fract((p.x + p.y) * p.x);
-}
-
-float cloudNoise(vec2 p) {
-    vec2 i = floor(p);
-    vec2 f = fract(p);
-    vec2 w = f * f * (3.0 - 2.0 * f);
-    return mix(mix(cloudHash(i), cloudHash(i + vec2(1.0, 0.0)), w.x),
-               mix(cloudHash(i + vec2(0.0, 1.0)), cloudHash(i + vec2(1.0, 1.0)), w.x), w.y);
-}
+#include "value_noise.glsl"
 
 float cloudFbm(vec2 p) {
     float sum = 0.0;
     float amplitude = 0.5;
     const mat2 kTurn = mat2(1.6, 1.2, -1.2, 1.6); // x2 scale and a turn, so octaves do not align
     for (int i = 0; i < 5; ++i) {
-        sum += amplitude * cloudNoise(p);
+        sum += amplitude * valueNoise(p);
         p = kTurn * p;
         amplitude *= 0.5;
     }

@@ -5,22 +5,7 @@
 // in world space: cliffs are not stretched, with no triplanar projection needed, and no texture
 // is read.
 
-float materialHash(vec3 p) {
-    p = fract(p * vec3(0.1031, 0.1030, 0.0973));
-    p += dot(p, p.yzx + 33.33);
-    return fract((p.x + p.y) * p.z);
-}
-
-float materialNoise(vec3 p) {
-    vec3 i = floor(p);
-    vec3 f = fract(p);
-    vec3 w = f * f * (3.0 - 2.0 * f);
-    float x00 = mix(materialHash(i), materialHash(i + vec3(1, 0, 0)), w.x);
-    float x10 = mix(materialHash(i + vec3(0, 1, 0)), materialHash(i + vec3(1, 1, 0)), w.x);
-    float x01 = mix(materialHash(i + vec3(0, 0, 1)), materialHash(i + vec3(1, 0, 1)), w.x);
-    float x11 = mix(materialHash(i + vec3(0, 1, 1)), materialHash(i + vec3(1, 1, 1)), w.x);
-    return mix(mix(x00, x10, w.y), mix(x01, x11, w.y), w.z);
-}
+#include "value_noise.glsl"
 
 // Albedo in sRGB-encoded values (decoded by the caller). `coast` and `snow` are the band heights
 // (TerrainDesc, fitted to the terrain's range); `cell` a world length of a few samples, the
@@ -31,8 +16,8 @@ const mat3 kMaterialTurn = mat3(0.80, 0.36, -0.48, -0.60, 0.48, -0.64, 0.00, 0.8
 
 vec3 layeredMaterial(vec3 world, vec3 normal, float coast, float snow, float cell) {
     vec3 p = kMaterialTurn * world;
-    float coarse = materialNoise(p / (cell * 4.0));
-    float fine = materialNoise(kMaterialTurn * p / cell + 17.0);
+    float coarse = valueNoise(p / (cell * 4.0));
+    float fine = valueNoise(kMaterialTurn * p / cell + 17.0);
     float noise = coarse * 0.65 + fine * 0.35;
     float relief = max(snow - coast, 1e-3);
     float slope = 1.0 - normal.y; // 0 flat, 1 vertical

@@ -4,8 +4,10 @@
 
 #include "DemoOptions.hpp"
 #include "CliHelpSupport.hpp"
+#include "SceneArguments.hpp"
 
 #include <terrain/Error.hpp>
+#include <terrain/SceneDesc.hpp>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +120,19 @@ TEST(DemoOptionsTest, ValueAfterEqualsSignOrAsTheNextArgument) {
     EXPECT_EQ(o.screenshot, "x.png");
     // Given twice, the last value counts (every --set counts, in order).
     EXPECT_EQ(parseDemoOptions({"--frames", "2", "--frames=5"}).frames, 5);
+}
+
+// --look reference is SceneDesc::withReferenceLook, applied before every --set.
+TEST(DemoOptionsTest, LookReferenceGivesTheReferenceLookBeforeTheSets) {
+    EXPECT_EQ(demo::sceneDescFor(parseDemoOptions({}).scene), terrain::SceneDesc());
+    const terrain::SceneDesc reference =
+        demo::sceneDescFor(parseDemoOptions({"--look", "reference"}).scene);
+    EXPECT_EQ(reference, terrain::SceneDesc().withReferenceLook());
+    const terrain::SceneDesc overridden =
+        demo::sceneDescFor(parseDemoOptions({"--set", "post.hdr=true", "--look=reference"}).scene);
+    EXPECT_TRUE(overridden.post.hdr) << "--set applies after --look, wherever it is written";
+    EXPECT_FALSE(overridden.skybox.clouds);
+    EXPECT_NE(errorOf({"--look", "fancy"}).find("--look"), std::string::npos);
 }
 
 TEST(DemoOptionsTest, BadInputIsAnErrorNamingTheFlagAndTheText) {

@@ -183,6 +183,13 @@ TEST(SceneDescTest, LookKeysReadWriteAndCheck) {
               std::string::npos);
     EXPECT_NE(errorOf([&] { d.set("skybox.hazeDistance", "-3"); }).find("skybox.hazeDistance"),
               std::string::npos);
+    // An enum holding a value outside its names (cast from a number) is named too.
+    SceneDesc cast;
+    cast.skybox.model = static_cast<SkyModel>(7);
+    EXPECT_NE(errorOf([&] {
+                  cast.validate();
+              }).find("skybox.model must be \"gradient\" or \"preetham\", got 7"),
+              std::string::npos);
 }
 
 TEST(SceneDescTest, ReferenceLookTurnsTheModernLookOff) {

@@ -6,8 +6,11 @@
 #include <terrain/SpawnDistribution.hpp>
 #include <terrain/ToneMapping.hpp>
 
+#include "core/DescCheck.hpp"
+
 #include <array>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace terrain::detail {
@@ -61,6 +64,15 @@ std::string enumChoices() {
         text += std::string("\"") + names[i].second + "\"";
     }
     return text;
+}
+
+// Throws Error naming `field` unless `value` is one of the table's (an enum read from bytes, or
+// cast from a number, can hold any value).
+template <class E>
+void checkEnum(std::string_view field, E value) {
+    if (enumName(value)[0] == '\0') {
+        failField(field, enumChoices<E>(), static_cast<int>(value));
+    }
 }
 
 } // namespace terrain::detail

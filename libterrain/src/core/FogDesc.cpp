@@ -1,6 +1,7 @@
 #include <terrain/FogDesc.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/DescEnums.hpp"
 
 namespace terrain {
 
@@ -10,11 +11,7 @@ void FogDesc::validate() const {
     checkNonNegative("weather.fog.spawnRate", spawnRate);
     checkPositive("weather.fog.lifespan", lifespan);
     checkNonNegative("weather.fog.radius", radius);
-    if (distribution != SpawnDistribution::UniformDisc &&
-        distribution != SpawnDistribution::CentreBiased) {
-        failField("weather.fog.distribution", "UniformDisc or CentreBiased",
-                  static_cast<int>(distribution));
-    }
+    checkEnum("weather.fog.distribution", distribution);
     checkFinite("weather.fog.waterLevel", waterLevel);
     checkFinite("weather.fog.heightAboveWater", heightAboveWater);
     checkNonNegative("weather.fog.maxDriftSpeed", maxDriftSpeed);

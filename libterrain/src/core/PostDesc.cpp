@@ -1,6 +1,7 @@
 #include <terrain/PostDesc.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/DescEnums.hpp"
 
 namespace terrain {
 
@@ -9,9 +10,7 @@ void PostDesc::validate() const {
     if (!(exposure > 0.0f && exposure <= 1e4f)) {
         failField("post.exposure", "in (0, 10000]", exposure);
     }
-    if (toneMapping != ToneMapping::None && toneMapping != ToneMapping::Aces) {
-        failField("post.toneMapping", "\"none\" or \"aces\"", int(toneMapping));
-    }
+    checkEnum("post.toneMapping", toneMapping);
 }
 
 } // namespace terrain

@@ -1,6 +1,7 @@
 #include <terrain/RainDesc.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/DescEnums.hpp"
 
 namespace terrain {
 
@@ -10,11 +11,7 @@ void RainDesc::validate() const {
     checkFinite("weather.rain.spawnHeight", spawnHeight);
     checkNonNegative("weather.rain.spawnHeightJitter", spawnHeightJitter);
     checkNonNegative("weather.rain.radius", radius);
-    if (distribution != SpawnDistribution::UniformDisc &&
-        distribution != SpawnDistribution::CentreBiased) {
-        failField("weather.rain.distribution", "UniformDisc or CentreBiased",
-                  static_cast<int>(distribution));
-    }
+    checkEnum("weather.rain.distribution", distribution);
     checkPositive("weather.rain.speed", speed);
     checkFinite("weather.rain.direction", direction);
     // A drop that does not descend never dies, so its lifetime would be infinite.

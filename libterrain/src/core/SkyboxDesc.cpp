@@ -2,6 +2,7 @@
 #include <terrain/SkyboxDesc.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/DescEnums.hpp"
 
 #include <cmath>
 #include <string>
@@ -14,9 +15,7 @@ void SkyboxDesc::validate() const {
     if (!(sunAngularRadius > 0.0f && sunAngularRadius < 1.5f)) {
         failField("skybox.sunAngularRadius", "in (0, 1.5) radians", sunAngularRadius);
     }
-    if (model != SkyModel::Gradient && model != SkyModel::Preetham) {
-        failField("skybox.model", "\"gradient\" or \"preetham\"", int(model));
-    }
+    checkEnum("skybox.model", model);
     if (!(turbidity >= 1.7f && turbidity <= 10.0f)) {
         failField("skybox.turbidity", "in [1.7, 10]", turbidity);
     }

@@ -195,7 +195,7 @@ void Scene::render(const Camera& camera) {
     if (s.post.enabled()) {
         s.post.finish(s.context.defaultFramebuffer());
     }
-    mark(&t.post, start, "the post passes");
+    mark(&t.post, start, "the post pass");
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (s.timing) {

@@ -80,6 +80,10 @@ struct Skybox::Impl {
     bool procedural = false;
     bool preetham = false; // procedural, Preetham's model: sun disc and clouds drawn per pixel
     detail::PreethamSky model;
+    // What the Preetham draw needs of the model, made with it at each bake: the disc's radiance
+    // through the air, and a cloud's colour in full sun.
+    glm::vec3 sunRadiance{0.0f};
+    glm::vec3 cloudLight{0.0f};
     gl::Texture cube;
     gl::Texture panorama;
     std::optional<detail::SkyDrawProgram> drawProgram;
@@ -101,6 +105,14 @@ struct Skybox::Impl {
         const gl::Uniform<int>* faceUniform = nullptr;
         if (preetham) {
             model = detail::PreethamSky::make(toSun, desc.turbidity);
+            const glm::vec3 transmittance =
+                detail::sunTransmittance(model.sunZenith, desc.turbidity);
+            sunRadiance = desc.sunBrightness * transmittance;
+            // The sun's colour through the air, plus the sky's light from above.
+            const glm::vec3 sunTint =
+                transmittance / std::max({transmittance.r, transmittance.g, transmittance.b});
+            cloudLight =
+                0.7f * sunTint + 0.5f * desc.skyBrightness * model.linearRgb({0.0f, 1.0f, 0.0f});
             const detail::SkyPreethamBakeProgram& p = *preethamBake;
             p.program.use();
             p.scaleRatio.set(desc.scaleRatio);
@@ -238,21 +250,15 @@ void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogS
     p.sunDisc.set(s.preetham);
     p.clouds.set(s.preetham && s.desc.clouds);
     if (s.preetham) {
-        const glm::vec3 transmittance =
-            detail::sunTransmittance(s.model.sunZenith, s.desc.turbidity);
         p.toSun.set(s.model.toSun);
         p.sunCos.set(std::cos(s.desc.sunAngularRadius));
-        p.sunRadiance.set(s.desc.sunBrightness * transmittance);
+        p.sunRadiance.set(s.sunRadiance);
         p.cloudCover.set(s.desc.cloudCover);
         // The wind blows toward +x, a little toward +z; the phase wraps so float time stays
         // exact after hours.
         const double drift = std::fmod(double(s.desc.cloudSpeed) * time, 4096.0);
         p.cloudOffset.set(glm::vec2(float(drift), float(0.3 * drift)));
-        // A cloud in full sun: the sun's colour through the air, plus the sky's light from above.
-        const glm::vec3 sunTint =
-            transmittance / std::max({transmittance.r, transmittance.g, transmittance.b});
-        p.cloudLight.set(0.7f * sunTint +
-                         0.5f * s.desc.skyBrightness * s.model.linearRgb({0.0f, 1.0f, 0.0f}));
+        p.cloudLight.set(s.cloudLight);
     }
     s.cube.bind(detail::units::kSky);
     s.vao.bind();
