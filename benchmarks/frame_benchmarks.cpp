@@ -142,6 +142,8 @@ void BM_FrameLookBudget(benchmark::State& state) {
         modern.skybox.model = defaults.skybox.model;
         modern.skybox.clouds = defaults.skybox.clouds;
         modern.skybox.aerialPerspective = defaults.skybox.aerialPerspective;
+        modern.terrain.layeredMaterial = defaults.terrain.layeredMaterial; // (its texture wins)
+        modern.terrain.fragmentNormals = defaults.terrain.fragmentNormals;
     }
     modern = allFeatures(modern);
     Scene reference(context(), modern.withReferenceLook());
