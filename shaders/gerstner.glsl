@@ -15,7 +15,9 @@ uniform float uGerstnerPhase[GERSTNER_MAX_WAVES];      // phase - w t at this fr
 
 // xz: the vertex's rest-plane position (world x, z). position: the displaced point relative to
 // the rest plane y = 0 (add the water level). normal: the exact unit normal dP/dz x dP/dx.
-void gerstnerEvaluate(vec2 xz, out vec3 position, out vec3 normal) {
+// jacobian: the determinant of the horizontal displacement's Jacobian, 1 on still water and
+// falling toward 0 where sharp crests bunch the surface together (where foam gathers).
+void gerstnerEvaluate(vec2 xz, out vec3 position, out vec3 normal, out float jacobian) {
     vec3 displacement = vec3(0.0);
     float sumXX = 0.0; // sum Q A k Dx Dx sin
     float sumXZ = 0.0; // sum Q A k Dx Dz sin
@@ -41,4 +43,10 @@ void gerstnerEvaluate(vec2 xz, out vec3 position, out vec3 normal) {
     vec3 n = cross(tangentZ, tangentX);
     // A folded surface (sum Q k A > 1) can make n vanish; the floor keeps it finite, as on the CPU.
     normal = n * inversesqrt(max(dot(n, n), 1e-30));
+    jacobian = (1.0 - sumXX) * (1.0 - sumZZ) - sumXZ * sumXZ;
+}
+
+void gerstnerEvaluate(vec2 xz, out vec3 position, out vec3 normal) {
+    float jacobian;
+    gerstnerEvaluate(xz, position, normal, jacobian);
 }

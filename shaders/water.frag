@@ -4,12 +4,14 @@
 #include "fog.glsl"
 #include "shadow.glsl"
 #include "atmosphere.glsl"
+#include "water_surface.glsl"
 
 in vec3 vWorld;
 in vec4 vLightClip;
 in vec3 vNormal;
 in vec2 vUv;
 in vec4 vClip;
+in float vJacobian;
 
 uniform sampler2D uTexture;
 uniform sampler2D uReflection;
@@ -45,23 +47,42 @@ float depthBelow(vec2 xz) {
 out vec4 fragColour;
 
 void main() {
-    vec3 n = normalize(vNormal);
     vec3 toEye = uEye - vWorld;
+    vec3 n = rippledNormal(normalize(vNormal), vWorld.xz, length(toEye));
     vec3 v = normalize(toEye);
-    float depth = uDepthEffects ? depthBelow(vWorld.xz) : 1e4;
+    // Refraction sees the scene behind the surface; the ray's length under the water and the
+    // depth it reaches come from the scene's depth, or else from the terrain's heights.
+    Behind behind;
+    float depth = 1e4;
+    if (uRefraction) {
+        behind = sceneBehind(n, vClip.w, length(toEye));
+        depth = behind.path * max(v.y, 0.0);
+    } else if (uDepthEffects) {
+        depth = depthBelow(vWorld.xz);
+    }
     vec3 tint = mix(uShallowTint, uTint, 1.0 - exp(-depth * uDepthFalloff));
     vec3 base = texture(uTexture, vUv).rgb * tint;
     // Refraction without distortion: shallow water lets the terrain drawn before it show through.
     float opacity = 1.0 - exp(-depth * uClarity);
     vec3 lit = base;
+    vec3 toLight = toLightAt(vWorld);
+    float shadow = 0.0;
     if (uLit) {
-        vec3 toLight = toLightAt(vWorld);
-        float shadow = shadowAmount(vLightClip, n, toLight);
+        shadow = shadowAmount(vLightClip, n, toLight);
         lit = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
-        // The highlight is the light's colour, not the water's.
-        vec3 r = reflect(-toLight, n);
-        float highlight = pow(max(dot(v, r), 0.0), uShininess) * (1.0 - shadow);
-        lit += uLightColour * uSpecular * highlight;
+        if (!uMicrofacet) {
+            // The highlight is the light's colour, not the water's.
+            vec3 r = reflect(-toLight, n);
+            float highlight = pow(max(dot(v, r), 0.0), uShininess) * (1.0 - shadow);
+            lit += uLightColour * uSpecular * highlight;
+        }
+    }
+    vec3 body = lit;
+    if (uRefraction) {
+        // Beer-Lambert: the scene behind loses light per channel along the path, and the water's
+        // own lit colour scatters in as much as the path hides.
+        vec3 transmitted = exp(-uAbsorption * uClarity * behind.path);
+        body = behind.colour * transmitted + lit * opacity;
     }
 
     // Sky: the cube map along the reflected view vector. Terrain: the planar reflection, looked
@@ -79,8 +100,20 @@ void main() {
     float cosView = max(dot(n, v), 0.0);
     float fresnel = uFresnelF0 + (1.0 - uFresnelF0) * pow(1.0 - cosView, 5.0);
     float amount = uFresnel ? mix(uSkyReflection, 1.0, fresnel) : 0.5;
-    vec3 colour = mix(lit, reflected, amount);
-    // Reflected light is not see-through: the reflected share stays opaque.
-    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y),
-                      mix(opacity, 1.0, amount));
+    vec3 colour = mix(body, reflected, amount);
+    if (uLit && uMicrofacet) {
+        colour += uLightColour * uSpecular * (1.0 - shadow) *
+                  microfacetGlint(n, normalize(toLight), v, uFresnelF0);
+    }
+    float foam = foamAmount(depth, vJacobian, vWorld.xz);
+    if (foam > 0.0) {
+        float lambert = uLit ? max(dot(n, normalize(toLight)), 0.0) : 1.0;
+        vec3 foamLit = uLit ? uLightColour * (uAmbient + (1.0 - shadow) * uDiffuse * lambert)
+                            : vec3(1.0);
+        colour = mix(colour, 0.9 * foamLit, foam);
+    }
+    // Reflected light is not see-through: the reflected share stays opaque. Refracted water
+    // composes the scene behind itself, so it is opaque too.
+    float alpha = uRefraction ? 1.0 : mix(opacity, 1.0, amount);
+    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y), alpha);
 }

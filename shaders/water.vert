@@ -14,6 +14,7 @@ out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;
 out vec4 vClip;
+out float vJacobian; // gerstnerEvaluate's: below 1 where crests bunch up
 
 void main() {
     // The grid is unit-sized so its extent (water.horizontalScale, which follows the terrain) is
@@ -21,7 +22,7 @@ void main() {
     vec2 aRest = aUnit * (0.5 * uExtent);
     vec3 displaced;
     vec3 normal;
-    gerstnerEvaluate(aRest, displaced, normal);
+    gerstnerEvaluate(aRest, displaced, normal, vJacobian);
     vWorld = displaced + vec3(0.0, uLevel, 0.0);
     vNormal = normal;
     // The texture follows the rest position, so it scrolls but does not swim with the waves.

@@ -4,6 +4,8 @@
 #include <terrain/RenderView.hpp>
 #include <terrain/Skybox.hpp>
 
+#include <cstdint>
+
 namespace terrain {
 
 class ReflectionPass;
@@ -25,6 +27,12 @@ struct FrameInputs {
     // Aerial perspective: surfaces fade toward `sky`'s colour at the horizon behind them by
     // 1 - exp(-distance * hazeDensity) (0 or no sky: none). Scene sets 1 / skybox.hazeDistance.
     float hazeDensity = 0.0f;
+    // Native GL texture names of the frame drawn before this pass, which it may sample (0: none;
+    // Scene sets them in an HDR frame). sceneColour: the colour under the water, for refraction.
+    // sceneDepth: the depth, in view.projection's terms; when it is set for the particles the
+    // bound framebuffer has no depth of its own, so they test against it themselves.
+    std::uint32_t sceneColour = 0;
+    std::uint32_t sceneDepth = 0;
 };
 
 } // namespace terrain

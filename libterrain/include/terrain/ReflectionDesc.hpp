@@ -13,6 +13,9 @@ struct ReflectionDesc {
     // Height above the water plane kept by the clip plane, world units: a small positive value
     // hides the seam where terrain meets the water (default 0.02).
     float clipOffset = 0.02f;
+    // Store the reflection in linear RGBA16F, so reflected highlights keep their brightness in an
+    // HDR frame; false: sRGB8 (the reference look), where they clip at white.
+    bool hdr = true;
 
     // Throws Error naming the field when a value is out of range.
     void validate() const;

@@ -34,7 +34,8 @@ public:
     Extent targetSize(Extent windowSize) const;
     Extent size() const; // current target size (0x0 before the first render)
     const ReflectionDesc& desc() const;
-    // The target's colour, top row first (tests, debugging).
+    // The target's colour, top row first (tests, debugging): sRGB-encoded bytes of an sRGB8
+    // target, linear light clamped to 0..1 of an HDR one (ReflectionDesc::hdr).
     Image readColour() const;
     // GL name of the mirrored view's colour (GL_TEXTURE_2D), for interop.
     std::uint32_t colourTextureName() const;

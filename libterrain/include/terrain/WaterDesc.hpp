@@ -57,6 +57,33 @@ struct WaterDesc {
     // Per world unit of depth: how fast the water turns opaque (island 3, fitted likewise).
     Fitted<float> clarity = Fitted<float>::follow(3.0f);
 
+    // Ripples: two scrolling copies of a procedural normal map bend the wave normal, so the
+    // reflection, refraction, glint and foam move on a calm sea too. Off: the wave normal alone.
+    bool detailNormals = true;
+    // World units per tile of the larger copy (island 1.5; scaled with the terrain's extent).
+    Fitted<float> detailScale = Fitted<float>::follow(1.5f);
+    float detailStrength = 0.2f; // slope the ripples add (0: none, 2 at most)
+    // How fast the ripples drift, world units per second (island 0.06; scaled likewise).
+    Fitted<float> detailSpeed = Fitted<float>::follow(0.06f);
+    // Refraction, when the frame is HDR (post.hdr; the scene's colour and depth are copied before
+    // the water): the scene behind, bent by the surface's slope by refractionDistortion (screen
+    // fractions), loses light along the view ray under water at absorption times clarity per
+    // unit (red first, as water does), while the water's own lit colour scatters in by clarity.
+    // Off, or without HDR: depthEffects' blend.
+    bool refraction = true;
+    float refractionDistortion = 0.03f;
+    glm::vec3 absorption{1.0f, 0.42f, 0.28f};
+    // Foam along shores shallower than foamDepth (island 0.1 units; scaled with the relief) and
+    // on crests where the waves' horizontal Jacobian falls below foamCrest (1 is still water).
+    // It needs the water's depth: refraction or depthEffects.
+    bool foam = true;
+    Fitted<float> foamDepth = Fitted<float>::follow(0.1f);
+    float foamCrest = 0.55f;
+    // Sun glint from a GGX microfacet lobe of this roughness (times specular) instead of the
+    // Phong highlight: bright and tight, it sparkles on the ripples in the HDR frame.
+    bool microfacet = true;
+    float roughness = 0.12f;
+
     // Throws Error naming the field ("water.grid must be in 1..4096, got 0").
     void validate() const;
 };

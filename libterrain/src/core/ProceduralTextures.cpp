@@ -88,6 +88,70 @@ Image detailNoiseTexture(int size, std::uint32_t seed) {
     return image;
 }
 
+Image waterNormalTexture(int size, std::uint32_t seed) {
+    struct Wave {
+        float kx, ky, amplitude, phase;
+    };
+    // Short waves in every direction, amplitude falling with frequency as a sea's spectrum does.
+    constexpr int kWaves = 48;
+    std::vector<Wave> waves;
+    for (int i = 0; i < kWaves; ++i) {
+        const std::uint32_t h = hash(seed * 2654435761U + std::uint32_t(i) * 40503U);
+        const int kx = int(h % 17U) - 8;
+        const int ky = int((h >> 8) % 17U) - 8;
+        if (kx == 0 && ky == 0) {
+            continue;
+        }
+        const float k = std::sqrt(float(kx * kx + ky * ky));
+        const float phase = float((h >> 16) & 0xffffU) / 65535.0f * 6.2831853f;
+        waves.push_back({float(kx), float(ky), 1.0f / (k * std::sqrt(k)), phase});
+    }
+    const auto count = std::size_t(size) * std::size_t(size);
+    std::vector<float> height(count);
+    std::vector<float> slopeU(count);
+    std::vector<float> slopeV(count);
+    float steepest = 1e-6f;
+    float lo = 1e30f;
+    float hi = -1e30f;
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = float(x) / float(size);
+            const float v = float(y) / float(size);
+            float h = 0.0f;
+            float su = 0.0f;
+            float sv = 0.0f;
+            for (const Wave& w : waves) {
+                const float theta = 6.2831853f * (w.kx * u + w.ky * v) + w.phase;
+                h += w.amplitude * std::cos(theta);
+                const float d = -w.amplitude * 6.2831853f * std::sin(theta);
+                su += d * w.kx;
+                sv += d * w.ky;
+            }
+            const std::size_t i = std::size_t(y) * std::size_t(size) + std::size_t(x);
+            height[i] = h;
+            slopeU[i] = su;
+            slopeV[i] = sv;
+            steepest = std::max(steepest, std::hypot(su, sv));
+            lo = std::min(lo, h);
+            hi = std::max(hi, h);
+        }
+    }
+    // The steepest ripple gets a slope of 1 (45 degrees); the renderer scales them down.
+    Image image(size, size, 4, PixelType::U8);
+    auto p = image.u8();
+    for (std::size_t i = 0; i < count; ++i) {
+        const float sx = slopeU[i] / steepest;
+        const float sy = slopeV[i] / steepest;
+        const float inv = 1.0f / std::sqrt(sx * sx + sy * sy + 1.0f);
+        std::uint8_t* px = &p[i * 4];
+        px[0] = toByte(0.5f - 0.5f * sx * inv);
+        px[1] = toByte(0.5f - 0.5f * sy * inv);
+        px[2] = toByte(0.5f + 0.5f * inv);
+        px[3] = toByte((height[i] - lo) / std::max(hi - lo, 1e-6f));
+    }
+    return image;
+}
+
 Image rainSprite(int size) {
     Image image(size, size, 4, PixelType::U8);
     auto p = image.u8();

@@ -14,6 +14,11 @@ Image rippleTexture(int size, std::uint32_t seed);
 // Grey value noise around 0.5 (RGB8), seamless when repeated: a detail texture.
 Image detailNoiseTexture(int size, std::uint32_t seed);
 
+// Water ripples as a tangent-space normal map (RGBA8, linear): rgb the unit normal (z up) as
+// 0.5 + 0.5 n, alpha the ripples' height in 0..1. A sum of cosines whose wave vectors are whole
+// numbers of cycles per tile, so it is seamless; slopes are analytic, not differenced.
+Image waterNormalTexture(int size, std::uint32_t seed);
+
 // A rain streak: bright along the middle column, fading to the ends (RGBA8).
 Image rainSprite(int size);
 

@@ -27,6 +27,14 @@ void WaterDesc::validate() const {
     checkNonNegative("water.shallowTint", shallowTint);
     checkRange("water.reflectionDistortion", reflectionDistortion, 0.0f, 1.0f);
     checkNonNegative("water.tint", tint);
+    checkPositive("water.detailScale", detailScale);
+    checkRange("water.detailStrength", detailStrength, 0.0f, 2.0f);
+    checkFinite("water.detailSpeed", detailSpeed);
+    checkRange("water.refractionDistortion", refractionDistortion, 0.0f, 1.0f);
+    checkNonNegative("water.absorption", absorption);
+    checkNonNegative("water.foamDepth", foamDepth);
+    checkRange("water.foamCrest", foamCrest, 0.0f, 1.0f);
+    checkRange("water.roughness", roughness, 0.01f, 1.0f);
     try {
         waves.validate();
     } catch (const Error& e) {

@@ -23,6 +23,15 @@ public:
     bool enabled() const { return m_desc.hdr; }
     // Binds the HDR target, sized `size` (made or remade to fit), for the frame's passes.
     void begin(Extent size);
+    // Copies the frame drawn so far, colour and depth, into textures a pass may sample while it
+    // draws into the target (the water's refraction); sceneColour/sceneDepth name them.
+    void copyScene();
+    GLuint sceneColour() const { return m_copyColour.id(); }
+    GLuint sceneDepth() const { return m_copyDepth.id(); }
+    // Binds the HDR colour alone, without its depth, so a pass can read the frame's depth
+    // (frameDepth) as a texture with no feedback loop; it tests depth itself (the particles).
+    void bindColourOnly();
+    GLuint frameDepth() const { return m_depth.id(); }
     // Tone maps the HDR target into `output`, a framebuffer of the same size.
     void finish(GLuint output);
 
@@ -32,6 +41,11 @@ private:
     gl::Texture m_hdr;
     gl::Texture m_depth;
     gl::Framebuffer m_hdrTarget;
+    gl::Framebuffer m_colourOnly;
+    // The copy of the frame under the water, made when first asked for at this size.
+    gl::Texture m_copyColour;
+    gl::Texture m_copyDepth;
+    gl::Framebuffer m_copyTarget;
     std::optional<PostProgram> m_program;
     gl::VertexArray m_emptyVao; // the fullscreen triangle needs no buffers
 };

@@ -25,9 +25,13 @@ struct ReflectionPass::Impl {
         if (wanted == size && framebuffer) {
             return;
         }
-        colour = gl::Texture::createStorage2D(wanted.width, wanted.height, GL_SRGB8_ALPHA8, GL_RGBA,
-                                              GL_UNSIGNED_BYTE,
-                                              {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+        // Both store linear light for the water to sample: half floats as they are, sRGB8
+        // encoded (and clipped at 1).
+        colour = desc.hdr
+                     ? gl::Texture::createStorage2D(wanted.width, wanted.height, GL_RGBA16F,
+                                                    GL_RGBA, GL_HALF_FLOAT)
+                     : gl::Texture::createStorage2D(wanted.width, wanted.height, GL_SRGB8_ALPHA8,
+                                                    GL_RGBA, GL_UNSIGNED_BYTE);
         depth = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, wanted.width, wanted.height);
         colour.setLabel("reflection colour");
         framebuffer = gl::Framebuffer::create();

@@ -16,6 +16,9 @@ inline constexpr gl::TextureUnit kLodHeights{5}; // the LOD quadtree's grid
 inline constexpr gl::TextureUnit kCellHoles{6};  // the terrain's R8UI hole cells
 inline constexpr gl::TextureUnit kShadowMap{7};  // the shadow pass's depth map
 inline constexpr gl::TextureUnit kFrame{8};      // the post passes' input frame
+inline constexpr gl::TextureUnit kRipples{9};    // the water's detail normal map
+inline constexpr gl::TextureUnit kSceneColour{10}; // the frame behind the water (a copy)
+inline constexpr gl::TextureUnit kSceneDepth{11};  // the frame's depth (a copy, or detached)
 } // namespace units
 
 } // namespace terrain::detail

@@ -12,6 +12,7 @@
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -26,6 +27,7 @@ struct Water::Impl {
     gl::Buffer indices;
     gl::VertexArray vao;
     gl::Texture texture;
+    gl::Texture ripples; // WaterDesc::detailNormals' normal map
     GLsizei indexCount = 0;
 
     void buildGrid(int grid);
@@ -39,6 +41,36 @@ gl::Texture waterTexture(const WaterDesc& desc) {
                                  {.srgb = true});
 }
 
+// Where a tile-sized scroll is after `seconds`: wrapped in double precision, so a long run keeps
+// its texture coordinates small.
+glm::vec2 scrolled(glm::vec2 velocity, double seconds) {
+    return {float(std::fmod(double(velocity.x) * seconds, 1.0)),
+            float(std::fmod(double(velocity.y) * seconds, 1.0))};
+}
+
+void setSurface(const detail::WaterSurfaceUniforms& u, const WaterDesc& d, const FrameInputs& frame,
+                bool refraction) {
+    u.detailNormals.set(d.detailNormals);
+    u.detailNormalMap.set(detail::units::kRipples);
+    u.detailScale.set(d.detailScale);
+    u.detailStrength.set(d.detailStrength);
+    // The two copies drift in different directions, in tiles per second of each copy.
+    const float tilesPerSecond = d.detailSpeed / d.detailScale;
+    u.detailOffsetA.set(scrolled(glm::vec2(0.8f, 0.6f) * tilesPerSecond, frame.time));
+    u.detailOffsetB.set(scrolled(glm::vec2(-0.5f, 1.1f) * tilesPerSecond, frame.time));
+    u.refraction.set(refraction);
+    u.sceneColour.set(detail::units::kSceneColour);
+    u.sceneDepth.set(frame.view.projection);
+    u.refractionDistortion.set(d.refractionDistortion);
+    u.absorption.set(d.absorption);
+    // Foam needs the depth: the refraction's or the depth effects'.
+    u.foam.set(d.foam && (refraction || (d.depthEffects && frame.terrain != nullptr)));
+    u.foamDepth.set(std::max(float(d.foamDepth), 1e-6f));
+    u.foamCrest.set(d.foamCrest);
+    u.microfacet.set(d.microfacet);
+    u.roughness.set(d.roughness);
+}
+
 } // namespace
 
 Water::Water(GlContext& context, const WaterDesc& desc)
@@ -49,6 +81,8 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     s.desc = desc;
     s.texture = waterTexture(desc);
     s.texture.setLabel("water texture");
+    s.ripples = gl::Texture::create2D(detail::waterNormalTexture(256, 11));
+    s.ripples.setLabel("water ripple normals");
     s.program.emplace();
     s.buildGrid(desc.grid);
 }
@@ -129,6 +163,14 @@ void Water::draw(const FrameInputs& frame) const {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
+    const bool refraction = d.refraction && frame.sceneColour != 0 && frame.sceneDepth != 0;
+    setSurface(p.surface, d, frame, refraction);
+    if (refraction) {
+        gl::bindTexture(GL_TEXTURE_2D, frame.sceneColour, detail::units::kSceneColour);
+        gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
+        glDisable(GL_BLEND); // the water composes the scene behind it itself
+    }
+    s.ripples.bind(detail::units::kRipples);
     glDisable(GL_CULL_FACE); // steep waves show their back faces
     s.vao.bind();
     glDrawElements(GL_TRIANGLES, s.indexCount, GL_UNSIGNED_INT, nullptr);
