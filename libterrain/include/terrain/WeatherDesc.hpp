@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/Fitted.hpp>
 #include <terrain/FogDesc.hpp>
 #include <terrain/FogState.hpp>
 #include <terrain/RainDesc.hpp>
@@ -20,6 +21,20 @@ struct WeatherDesc {
     std::filesystem::path fogTexture{};
     // Rain billboards are this much narrower than tall (a streak).
     float rainAspect = 0.12f;
+    // Soft particles, in an HDR frame (post.hdr): each particle fades in over this distance in
+    // front of whatever is behind it, instead of cutting a hard line into the terrain or the
+    // water (island 0.1 units for rain, 1.5 for fog puffs; scaled with the terrain's extent).
+    bool softParticles = true;
+    Fitted<float> rainSoftDistance = Fitted<float>::follow(0.1f);
+    Fitted<float> fogSoftDistance = Fitted<float>::follow(1.5f);
+    // Rain as thin streaks along its fall direction: at most rainStreakWidth pixels wide (a
+    // thinner drop fades rather than shrinks) and rainStreakLength long, and drops nearer than
+    // rainNearFade (island 1 unit, scaled) fade out. Off: the reference's upright billboards,
+    // which near the camera become long bars.
+    bool rainStreaks = true;
+    float rainStreakWidth = 1.5f;
+    float rainStreakLength = 48.0f;
+    Fitted<float> rainNearFade = Fitted<float>::follow(1.0f);
 
     // Throws Error naming the field.
     void validate() const;

@@ -26,6 +26,11 @@ void WeatherDesc::validate() const {
     if (!(rainAspect > 0.0f && rainAspect <= 1.0f)) {
         failField("weather.rainAspect", "in (0, 1]", rainAspect);
     }
+    checkPositive("weather.rainSoftDistance", rainSoftDistance);
+    checkPositive("weather.fogSoftDistance", fogSoftDistance);
+    checkRange("weather.rainStreakWidth", rainStreakWidth, 1.0f, 64.0f);
+    checkRange("weather.rainStreakLength", rainStreakLength, 1.0f, 4096.0f);
+    checkNonNegative("weather.rainNearFade", rainNearFade);
 }
 
 } // namespace terrain

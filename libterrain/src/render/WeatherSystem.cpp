@@ -9,6 +9,8 @@
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <optional>
 
@@ -113,7 +115,17 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     p.sprite.set(detail::units::kColour);
     GLboolean depthMask = GL_TRUE;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
-    glEnable(GL_DEPTH_TEST);
+    // Soft particles test against the frame's depth texture themselves; the framebuffer they
+    // draw into then has no depth.
+    const bool soft = s.desc.softParticles && frame.sceneDepth != 0;
+    p.soft.set(soft);
+    p.sceneDepth.set(frame.view.projection);
+    if (soft) {
+        gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
+        glDisable(GL_DEPTH_TEST);
+    } else {
+        glEnable(GL_DEPTH_TEST);
+    }
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -129,6 +141,8 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     p.maxSize.set(fog.size);
     p.aspect.set(1.0f);
     p.colour.set(fog.colour);
+    p.streaks.set(false);
+    p.softDistance.set(s.desc.fogSoftDistance);
     s.drawLayer(s.fogLayer, s.fog.instances());
 
     const RainDesc& rain = s.desc.rain;
@@ -138,9 +152,16 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     p.maxSize.set(rain.maxPointSize);
     p.aspect.set(s.desc.rainAspect);
     p.colour.set(glm::vec4(rain.colour, 0.8f));
+    p.streaks.set(s.desc.rainStreaks);
+    p.streakDirection.set(glm::normalize(rain.direction));
+    p.streakWidth.set(s.desc.rainStreakWidth);
+    p.streakLength.set(s.desc.rainStreakLength);
+    p.nearFade.set(s.desc.rainNearFade);
+    p.softDistance.set(s.desc.rainSoftDistance);
     s.drawLayer(s.rainLayer, s.rain.instances());
 
     glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
     glDepthMask(depthMask);
 }
 

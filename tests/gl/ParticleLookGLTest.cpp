@@ -1,0 +1,126 @@
+// Rain streaks and soft particles through the public Scene API.
+#include "support/GoldenImage.hpp"
+#include "support/SceneFrameTest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace terrain::test {
+namespace {
+
+using ParticleLookGLTest = SceneFrameTest;
+
+const glm::vec3 kRainEye{-6.0f, 0.5f, -6.0f};
+
+// Rain without fog puffs around kRainEye (the scene's starting camera: the rain is spawned
+// around it): drops from the first frame (prewarmed), no puff ever spawns.
+SceneDesc rainOnly(int drops) {
+    SceneDesc desc;
+    desc.camera.position = kRainEye;
+    desc.weather.enabled = true;
+    desc.weather.rain.count = drops;
+    desc.weather.fog.spawnRate = 0.0f;
+    return desc;
+}
+
+// Low over the sea, looking up into the rain, downwind (it drifts toward +x as it falls).
+Camera rainPose() {
+    return SceneFrameTest::cameraAt(kRainEye, 20.0f, 25.0f);
+}
+
+// The rain's marks, as runs of changed pixels along rows (across) or columns (along the fall).
+std::vector<int> rainRuns(const SceneFrameTest& t, const Image& rain, const Image& dry, int width,
+                          int height, bool alongColumns) {
+    std::vector<int> runs;
+    const int lines = alongColumns ? width : height;
+    const int length = alongColumns ? height : width;
+    for (int line = 0; line < lines; ++line) {
+        int run = 0;
+        for (int i = 0; i <= length; ++i) {
+            const int x = alongColumns ? line : i;
+            const int y = alongColumns ? i : line;
+            if (i < length && std::abs(t.luma(rain, x, y) - t.luma(dry, x, y)) > 8.0) {
+                ++run;
+            } else if (run > 0) {
+                runs.push_back(run);
+                run = 0;
+            }
+        }
+    }
+    std::sort(runs.begin(), runs.end());
+    return runs;
+}
+
+// Streaks are thin: at most weather.rainStreakWidth pixels across (plus rasterisation) and
+// rainStreakLength long (up to half again where two streaks happen to meet end to end).
+TEST_F(ParticleLookGLTest, RainStreaksStayThin) {
+    SceneDesc desc = rainOnly(300);
+    desc.weather.rainStreakLength = 24.0f;
+    const Image dry = render(rainOnly(1), rainPose());
+    const Image wet = render(desc, rainPose());
+    const std::vector<int> along = rainRuns(*this, wet, dry, width, height, true);
+    const std::vector<int> across = rainRuns(*this, wet, dry, width, height, false);
+    ASSERT_FALSE(along.empty()) << "the rain must show";
+    EXPECT_LE(along.back(), 36);
+    // A percentile across, so streaks that happen to touch are not one wide one.
+    EXPECT_LE(across[across.size() * 95 / 100], 4);
+    EXPECT_LE(across[across.size() / 2], 2);
+}
+
+// Drops falling right past the eye: the reference's billboards become bars hundreds of pixels
+// long over the view; streaks fade out nearer than weather.rainNearFade instead.
+TEST_F(ParticleLookGLTest, RainPastTheEyeFadesInsteadOfCoveringTheView) {
+    SceneDesc desc = rainOnly(300);
+    desc.weather.rain.direction = {0.0f, -1.0f, 0.0f};
+    desc.weather.rain.radius = 0.6f;
+    SceneDesc dry = desc;
+    dry.weather.rain.count = 1;
+    const double streaks =
+        compareImages(render(desc, rainPose()), render(dry, rainPose()), 8).outlierFraction;
+    desc.weather.rainStreaks = false;
+    dry.weather.rainStreaks = false;
+    const double bars =
+        compareImages(render(desc, rainPose()), render(dry, rainPose()), 8).outlierFraction;
+    EXPECT_LT(streaks, 0.02);
+    EXPECT_GT(bars, 0.1) << "the reference's billboards, for contrast";
+}
+
+// Fog puffs sit on the water; soft particles fade each fragment by its distance in front of the
+// scene behind it. A fade distance far longer than the scene hides every puff (the frame without
+// puffs); a vanishing one is the hard-edged frame (soft particles off), up to the puffs' edges.
+TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
+    const Camera camera = cameraAt({-6.0f, 0.2f, -6.0f}, 45.0f, -2.0f);
+    SceneDesc desc;
+    desc.weather.enabled = true;
+    desc.weather.rain.count = 1;
+    desc.weather.fog.prewarm = true;
+    desc.weather.fog.colour.a = 0.3f;
+    SceneDesc noPuffs = desc;
+    noPuffs.weather.fog.spawnRate = 0.0f;
+    noPuffs.weather.fog.prewarm = false;
+    const Image without = render(noPuffs, camera);
+
+    desc.weather.softParticles = false;
+    const Image hard = render(desc, camera);
+    ASSERT_GT(compareImages(hard, without, 6).outlierFraction, 0.05) << "the puffs must show";
+
+    desc.weather.softParticles = true;
+    desc.weather.fogSoftDistance = 1e6f;
+    EXPECT_LT(compareImages(render(desc, camera), without, 3).outlierFraction, 0.002);
+    desc.weather.fogSoftDistance = 1e-4f;
+    EXPECT_LT(compareImages(render(desc, camera), hard, 6).outlierFraction, 0.01);
+    desc.weather.fogSoftDistance = SceneDesc().weather.fogSoftDistance;
+    const Image soft = render(desc, camera);
+    EXPECT_GT(compareImages(soft, hard, 3).outlierFraction, 0.01) << "the default fade shows";
+}
+
+TEST_F(ParticleLookGLTest, RainAndFogMatchGolden) {
+    SceneDesc desc;
+    desc.weather.enabled = true;
+    desc.weather.fog.prewarm = true;
+    EXPECT_TRUE(matchesGolden(render(desc, rainPose()), "weather_streaks_soft", tag()));
+}
+
+} // namespace
+} // namespace terrain::test
