@@ -36,13 +36,14 @@ SceneDesc allFeatures(SceneDesc desc) {
     return desc;
 }
 
-// The reference engine's scene from its own files, or nothing when they are not here.
-bool referenceDesc(SceneDesc& desc) {
+// The reference engine's scene from its own files (in its look, or in the modern one), or nothing
+// when they are not here.
+bool referenceDesc(SceneDesc& desc, bool modernLook = false) {
     const fs::path seed = TERRAIN_SEED_ASSETS_DIR;
     if (!fs::exists(seed / "heightmap.bmp")) {
         return false;
     }
-    desc = SceneDesc::referenceAssets(seed);
+    desc = modernLook ? SceneDesc::referenceData(seed) : SceneDesc::referenceAssets(seed);
     return true;
 }
 
@@ -130,20 +131,9 @@ BENCHMARK(BM_FrameReferenceScene)
 // each look's mean frame ms and modern / reference.
 void BM_FrameLookBudget(benchmark::State& state) {
     SceneDesc modern;
-    if (state.range(0) == 1 && !referenceDesc(modern)) {
+    if (state.range(0) == 1 && !referenceDesc(modern, /*modernLook=*/true)) {
         state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
         return;
-    }
-    if (state.range(0) == 1) {
-        // referenceAssets brings the reference's look; the modern keys back to their defaults.
-        const SceneDesc defaults;
-        modern.post = defaults.post;
-        modern.light.position = defaults.light.position;
-        modern.skybox.model = defaults.skybox.model;
-        modern.skybox.clouds = defaults.skybox.clouds;
-        modern.skybox.aerialPerspective = defaults.skybox.aerialPerspective;
-        modern.terrain.layeredMaterial = defaults.terrain.layeredMaterial; // (its texture wins)
-        modern.terrain.fragmentNormals = defaults.terrain.fragmentNormals;
     }
     modern = allFeatures(modern);
     Scene reference(context(), modern.withReferenceLook());

@@ -206,8 +206,21 @@ TEST(SceneDescTest, ReferenceLookTurnsTheModernLookOff) {
     EXPECT_FALSE(reference.skybox.clouds);
     EXPECT_FALSE(reference.skybox.aerialPerspective);
     EXPECT_EQ(reference.light.position.value(), LightDesc::kReferenceLightPosition);
+    EXPECT_TRUE(modern.water.detailNormals && modern.water.refraction && modern.water.foam &&
+                modern.water.microfacet && modern.reflection.hdr);
+    EXPECT_FALSE(reference.water.detailNormals || reference.water.refraction ||
+                 reference.water.foam || reference.water.microfacet || reference.reflection.hdr);
+    EXPECT_TRUE(modern.weather.softParticles && modern.weather.rainStreaks);
+    EXPECT_FALSE(reference.weather.softParticles || reference.weather.rainStreaks);
     EXPECT_EQ(reference.water.grid, modern.water.grid) << "data and other keys are kept";
     EXPECT_FALSE(SceneDesc::referenceAssets("/seed").post.hdr) << "the reference's data, its look";
+    // referenceData is the same data in the modern look; the reference look of it is
+    // referenceAssets exactly.
+    const SceneDesc data = SceneDesc::referenceData("/seed");
+    EXPECT_TRUE(data.post.hdr);
+    EXPECT_EQ(data.terrain.heightmap, SceneDesc::referenceAssets("/seed").terrain.heightmap);
+    EXPECT_EQ(data.withReferenceLook().pinned().toJson(),
+              SceneDesc::referenceAssets("/seed").toJson());
 }
 
 TEST(SceneDescTest, ConfigurationReferenceIsUpToDate) {

@@ -34,12 +34,17 @@ struct SceneDesc {
     glm::vec3 clearColour{0.0f, 0.0f, 0.0f}; // behind everything (the sky covers it)
 
     // The reference engine's scene from its data files in `folder` (heightmap.bmp, terrain.bmp,
-    // detail.bmp, water.bmp, skybox/SkyBox0..4.bmp, rain.png, fog.png), with its defaults.
+    // detail.bmp, water.bmp, skybox/SkyBox0..4.bmp, rain.png, fog.png), with its defaults:
+    // referenceData(folder) in the reference look.
     static SceneDesc referenceAssets(const std::filesystem::path& folder);
+    // The reference engine's data files and numbers (camera, speeds and distances kept as they
+    // are for its own map, not fitted), in this library's modern look.
+    static SceneDesc referenceData(const std::filesystem::path& folder);
 
     // This desc with the reference's shading: no HDR, tone mapping or FXAA, the gradient sky
-    // without clouds or haze, the terrain's smooth colour bands with per-vertex normals, and the
-    // reference's light (-10, 6, -10).
+    // without clouds or haze, the terrain's smooth colour bands with per-vertex normals, water
+    // without ripples, refraction, foam or microfacet glint, an sRGB8 reflection, particles
+    // neither soft nor streaked, and the reference's light (-10, 6, -10).
     // Data, camera and every other key are kept, so the same scene compares before and after
     // the modern look (referenceAssets applies it).
     SceneDesc withReferenceLook() const;

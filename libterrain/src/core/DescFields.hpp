@@ -112,6 +112,20 @@ void describe(V& v, WaterDesc& d) {
     v.field("shallowTint", d.shallowTint, "tint of shallow water, linear RGB");
     v.field("depthFalloff", d.depthFalloff, "per unit of depth: how fast the tint turns deep");
     v.field("clarity", d.clarity, "per unit of depth: how fast the water turns opaque");
+    v.field("detailNormals", d.detailNormals, "two scrolling ripple normal maps on the waves");
+    v.field("detailScale", d.detailScale, "world units per tile of the larger ripple map");
+    v.field("detailStrength", d.detailStrength, "slope the ripples add (0..2)");
+    v.field("detailSpeed", d.detailSpeed, "ripple drift, units per second");
+    v.field("refraction", d.refraction,
+            "the scene behind, bent and absorbed along the path under water (needs post.hdr)");
+    v.field("refractionDistortion", d.refractionDistortion,
+            "screen-space bend of the refraction by the surface slope");
+    v.field("absorption", d.absorption, "per-channel extinction under water, times clarity");
+    v.field("foam", d.foam, "foam in shallow water and on steep crests");
+    v.field("foamDepth", d.foamDepth, "shoreline foam shows in water shallower than this, units");
+    v.field("foamCrest", d.foamCrest, "crest foam where the waves' Jacobian falls below this");
+    v.field("microfacet", d.microfacet, "sun glint from a GGX lobe (false: Phong highlight)");
+    v.field("roughness", d.roughness, "the glint's GGX roughness (0.01..1)");
 }
 
 template <class V>
@@ -122,6 +136,7 @@ void describe(V& v, ReflectionDesc& d) {
     v.field("height", d.height, "fixed target height, pixels (0: use resolutionScale)");
     v.field("clipOffset", d.clipOffset,
             "how far below the water the clip plane lets geometry through, units");
+    v.field("hdr", d.hdr, "store the reflection in RGBA16F (false: sRGB8, bright parts clip)");
 }
 
 template <class V>
@@ -277,6 +292,14 @@ void describe(V& v, WeatherDesc& d) {
     v.field("rainTexture", d.rainTexture, "rain billboard image; \"\": procedural");
     v.field("fogTexture", d.fogTexture, "fog billboard image; \"\": procedural");
     v.field("rainAspect", d.rainAspect, "rain billboard width / height");
+    v.field("softParticles", d.softParticles,
+            "particles fade in front of the scene behind them (needs post.hdr)");
+    v.field("rainSoftDistance", d.rainSoftDistance, "rain's soft-particle fade distance, units");
+    v.field("fogSoftDistance", d.fogSoftDistance, "fog puffs' soft-particle fade distance, units");
+    v.field("rainStreaks", d.rainStreaks, "rain as thin streaks along the fall direction");
+    v.field("rainStreakWidth", d.rainStreakWidth, "widest a streak gets, pixels");
+    v.field("rainStreakLength", d.rainStreakLength, "longest a streak gets, pixels");
+    v.field("rainNearFade", d.rainNearFade, "drops nearer than this fade out, units");
 }
 
 template <class V>

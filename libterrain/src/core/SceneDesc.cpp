@@ -3,6 +3,10 @@
 namespace terrain {
 
 SceneDesc SceneDesc::referenceAssets(const std::filesystem::path& folder) {
+    return referenceData(folder).withReferenceLook().pinned();
+}
+
+SceneDesc SceneDesc::referenceData(const std::filesystem::path& folder) {
     SceneDesc desc;
     desc.terrain.heightmap = folder / "heightmap.bmp";
     desc.terrain.colourTexture = folder / "terrain.bmp";
@@ -13,7 +17,7 @@ SceneDesc SceneDesc::referenceAssets(const std::filesystem::path& folder) {
     desc.weather.fogTexture = folder / "fog.png";
     // The reference's camera, speeds and distances are for its own 12.75-unit map: kept as they
     // are rather than fitted to it.
-    return desc.withReferenceLook().pinned();
+    return desc.pinned();
 }
 
 SceneDesc SceneDesc::withReferenceLook() const {
@@ -27,6 +31,13 @@ SceneDesc SceneDesc::withReferenceLook() const {
     d.skybox.aerialPerspective = false;
     d.terrain.layeredMaterial = false;
     d.terrain.fragmentNormals = false;
+    d.water.detailNormals = false;
+    d.water.refraction = false;
+    d.water.foam = false;
+    d.water.microfacet = false;
+    d.reflection.hdr = false;
+    d.weather.softParticles = false;
+    d.weather.rainStreaks = false;
     d.light.position = Fitted<glm::vec3>::follow(LightDesc::kReferenceLightPosition);
     return d;
 }

@@ -208,6 +208,9 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
     scale(d.water.horizontalScale);
     d.water.depthFalloff.resolve(d.water.depthFalloff.value() / kv);
     d.water.clarity.resolve(d.water.clarity.value() / kv);
+    scale(d.water.detailScale);
+    scale(d.water.detailSpeed);
+    d.water.foamDepth.resolve(d.water.foamDepth.value() * kv);
 
     RainDesc& rain = d.weather.rain;
     rain.spawnHeight.resolve(waterLevel + (rain.spawnHeight.value() - kIslandWater) * k);
@@ -218,6 +221,10 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
     FogDesc& fog = d.weather.fog;
     for (Fitted<float>* f :
          {&fog.radius, &fog.heightAboveWater, &fog.maxDriftSpeed, &fog.worldSize}) {
+        scale(*f);
+    }
+    for (Fitted<float>* f :
+         {&d.weather.rainSoftDistance, &d.weather.fogSoftDistance, &d.weather.rainNearFade}) {
         scale(*f);
     }
     FogState& distance = d.weather.distanceFog;

@@ -60,6 +60,33 @@ void TerrainFieldUniforms::set(const Heightfield& field, const LodQuadtree& tree
     m_cellHoles.set(units::kCellHoles);
 }
 
+SceneDepthUniforms::SceneDepthUniforms(const gl::Program& p)
+    : m_depth(p["uSceneDepth"])
+    , m_params(p["uDepthParams"]) {}
+
+void SceneDepthUniforms::set(const glm::mat4& projection) const {
+    m_depth.set(units::kSceneDepth);
+    m_params.set(glm::vec2(projection[2][2], projection[3][2]));
+}
+
+WaterSurfaceUniforms::WaterSurfaceUniforms(const gl::Program& p)
+    : detailNormals(p["uDetailNormals"])
+    , detailNormalMap(p["uDetailNormalMap"])
+    , detailScale(p["uDetailScale"])
+    , detailStrength(p["uDetailStrength"])
+    , detailOffsetA(p["uDetailOffsetA"])
+    , detailOffsetB(p["uDetailOffsetB"])
+    , refraction(p["uRefraction"])
+    , sceneColour(p["uSceneColour"])
+    , sceneDepth(p)
+    , refractionDistortion(p["uRefractionDistortion"])
+    , absorption(p["uAbsorption"])
+    , foam(p["uFoam"])
+    , foamDepth(p["uFoamDepth"])
+    , foamCrest(p["uFoamCrest"])
+    , microfacet(p["uMicrofacet"])
+    , roughness(p["uRoughness"]) {}
+
 TerrainProgram::TerrainProgram()
     : program(gl::Program::fromFiles("terrain.vert", "terrain.frag"))
     , field(program)
@@ -111,7 +138,8 @@ WaterProgram::WaterProgram()
     , terrainHeights(program["uTerrainHeights"])
     , terrainFieldMax(program["uTerrainFieldMax"])
     , terrainOrigin(program["uTerrainOrigin"])
-    , terrainSpacing(program["uTerrainSpacing"]) {
+    , terrainSpacing(program["uTerrainSpacing"])
+    , surface(program) {
     checkComplete(program, true);
 }
 
@@ -125,7 +153,15 @@ ParticleProgram::ParticleProgram()
     , aspect(program["uAspect"])
     , worldSized(program["uWorldSized"])
     , worldSize(program["uWorldSize"])
-    , pixelsPerUnit(program["uPixelsPerUnit"]) {
+    , pixelsPerUnit(program["uPixelsPerUnit"])
+    , streaks(program["uStreaks"])
+    , streakDirection(program["uStreakDirection"])
+    , streakWidth(program["uStreakWidth"])
+    , streakLength(program["uStreakLength"])
+    , nearFade(program["uNearFade"])
+    , soft(program["uSoft"])
+    , softDistance(program["uSoftDistance"])
+    , sceneDepth(program) {
     checkComplete(program, true);
 }
 

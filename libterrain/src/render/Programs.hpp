@@ -54,6 +54,42 @@ private:
     gl::Sampler m_cellHoles;
 };
 
+// The frame's depth as a texture (water_surface.glsl, particle.frag): the sampler and what turns
+// a depth value back into distance along the view axis.
+class SceneDepthUniforms {
+public:
+    SceneDepthUniforms() = default;
+    explicit SceneDepthUniforms(const gl::Program& program);
+    // Points the sampler at units::kSceneDepth; `projection` is the view's (perspective).
+    void set(const glm::mat4& projection) const;
+
+private:
+    gl::Sampler m_depth;
+    gl::Uniform<glm::vec2> m_params;
+};
+
+// water_surface.glsl: the modern water's ripples, refraction, foam and glint.
+struct WaterSurfaceUniforms {
+    WaterSurfaceUniforms() = default;
+    explicit WaterSurfaceUniforms(const gl::Program& program);
+    gl::Uniform<bool> detailNormals;
+    gl::Sampler detailNormalMap;
+    gl::Uniform<float> detailScale;
+    gl::Uniform<float> detailStrength;
+    gl::Uniform<glm::vec2> detailOffsetA;
+    gl::Uniform<glm::vec2> detailOffsetB;
+    gl::Uniform<bool> refraction;
+    gl::Sampler sceneColour;
+    SceneDepthUniforms sceneDepth;
+    gl::Uniform<float> refractionDistortion;
+    gl::Uniform<glm::vec3> absorption;
+    gl::Uniform<bool> foam;
+    gl::Uniform<float> foamDepth;
+    gl::Uniform<float> foamCrest;
+    gl::Uniform<bool> microfacet;
+    gl::Uniform<float> roughness;
+};
+
 // terrain.vert + terrain.frag: the lit terrain.
 struct TerrainProgram {
     TerrainProgram();
@@ -110,6 +146,7 @@ struct WaterProgram {
     gl::Uniform<glm::vec2> terrainFieldMax;
     gl::Uniform<glm::vec2> terrainOrigin;
     gl::Uniform<glm::vec2> terrainSpacing;
+    WaterSurfaceUniforms surface;
 };
 
 // particle.vert + particle.frag: rain drops and fog puffs as billboards.
@@ -125,6 +162,14 @@ struct ParticleProgram {
     gl::Uniform<bool> worldSized;
     gl::Uniform<float> worldSize;
     gl::Uniform<float> pixelsPerUnit;
+    gl::Uniform<bool> streaks;
+    gl::Uniform<glm::vec3> streakDirection;
+    gl::Uniform<float> streakWidth;
+    gl::Uniform<float> streakLength;
+    gl::Uniform<float> nearFade;
+    gl::Uniform<bool> soft;
+    gl::Uniform<float> softDistance;
+    SceneDepthUniforms sceneDepth;
 };
 
 // skybox.vert + skybox.frag: the sky cube around the eye, with the Preetham sky's sun disc and

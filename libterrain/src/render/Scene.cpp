@@ -182,7 +182,14 @@ void Scene::render(const Camera& camera) {
     s.terrain.draw(frame);
     mark(&t.terrain, start, "the terrain");
     if (s.desc.water.enabled) {
-        s.water.draw(frame);
+        FrameInputs water = frame;
+        if (s.post.enabled() && s.desc.water.refraction) {
+            // The water refracts the frame drawn so far; it cannot sample the target it draws in.
+            s.post.copyScene();
+            water.sceneColour = s.post.sceneColour();
+            water.sceneDepth = s.post.sceneDepth();
+        }
+        s.water.draw(water);
     }
     mark(&t.water, start, "the water");
     if (s.lightMarker) {
@@ -190,7 +197,15 @@ void Scene::render(const Camera& camera) {
     }
     s.skybox.draw(view, projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky");
-    s.weather.draw(frame);
+    if (s.post.enabled() && s.desc.weather.softParticles && s.weather.enabled()) {
+        // The particles read the frame's depth, so they draw into its colour alone.
+        s.post.bindColourOnly();
+        FrameInputs particles = frame;
+        particles.sceneDepth = s.post.frameDepth();
+        s.weather.draw(particles);
+    } else {
+        s.weather.draw(frame);
+    }
     mark(&t.particles, start, "the particles");
     if (s.post.enabled()) {
         s.post.finish(s.context.defaultFramebuffer());
