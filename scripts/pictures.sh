@@ -26,6 +26,7 @@ for look in reference modern; do
     shot look-$look-start --look $look
     shot look-$look-sunward --look $look --camera 0,1,0,135,8 --time 5
     shot look-$look-sea --look $look --camera -6,-0.5,-6,225,2
+    shot look-$look-shore --look $look --camera -3,2.5,4,10,-30 --time 2
 done
 # Real terrain: a procedural DEM in metres with the sea as nodata, no camera or scale given.
 dem=$(mktemp -d)
