@@ -60,7 +60,7 @@ void main() {
         vec3 detail = texture(uDetail, vUv * uDetailLevel).rgb;
         base = srgbToLinear(clamp(colour + detail - 0.5, 0.0, 1.0));
     } else if (uLayered) {
-        base = srgbToLinear(layeredMaterial(vWorld, n, uCoastHeight, uSnowHeight,
+        base = srgbToLinear(layeredMaterial(vWorld, n, vUv, uCoastHeight, uSnowHeight,
                                             2.0 * max(uSpacing.x, uSpacing.y)));
     } else {
         base = proceduralColour(vWorld.y, 1.0 - n.y);

@@ -14,7 +14,11 @@
 // showing as blocks where a threshold cuts the noise.
 const mat3 kMaterialTurn = mat3(0.80, 0.36, -0.48, -0.60, 0.48, -0.64, 0.00, 0.80, 0.60);
 
-vec3 layeredMaterial(vec3 world, vec3 normal, float coast, float snow, float cell) {
+uniform bool uSplat;         // TerrainDesc::splatMap given
+uniform sampler2D uSplatMap; // rgba: weights of sand, grass, rock, snow
+
+// `fieldUv`: the terrain's own texture coordinates (0..1 across the field), for the splat map.
+vec3 layeredMaterial(vec3 world, vec3 normal, vec2 fieldUv, float coast, float snow, float cell) {
     vec3 p = kMaterialTurn * world;
     float coarse = valueNoise(p / (cell * 4.0));
     float fine = valueNoise(kMaterialTurn * p / cell + 17.0);
@@ -22,17 +26,23 @@ vec3 layeredMaterial(vec3 world, vec3 normal, float coast, float snow, float cel
     float relief = max(snow - coast, 1e-3);
     float slope = 1.0 - normal.y; // 0 flat, 1 vertical
 
-    // Each layer's presence before the height-based transition.
-    float sandW = 1.0 - smoothstep(coast - 0.02 * relief, coast + 0.05 * relief,
-                                   world.y + (noise - 0.5) * 0.08 * relief);
-    float snowW = smoothstep(snow - 0.06 * relief, snow + 0.04 * relief,
-                             world.y + (noise - 0.5) * 0.2 * relief) *
-                  (1.0 - smoothstep(0.3, 0.5, slope));
-    float rockW = smoothstep(0.34, 0.56, slope + (coarse - 0.5) * 0.2);
-    float grassW = max(1.0 - sandW - snowW - rockW, 0.0);
+    // Each layer's presence before the height-based transition: a splat map's, or the rules'.
+    vec4 w;
+    if (uSplat) {
+        w = texture(uSplatMap, fieldUv);
+        w /= max(w.x + w.y + w.z + w.w, 1e-4);
+    } else {
+        float sandW = 1.0 - smoothstep(coast - 0.02 * relief, coast + 0.05 * relief,
+                                       world.y + (noise - 0.5) * 0.08 * relief);
+        float snowW = smoothstep(snow - 0.06 * relief, snow + 0.04 * relief,
+                                 world.y + (noise - 0.5) * 0.2 * relief) *
+                      (1.0 - smoothstep(0.3, 0.5, slope));
+        float rockW = smoothstep(0.34, 0.56, slope + (coarse - 0.5) * 0.2);
+        float grassW = max(1.0 - sandW - snowW - rockW, 0.0);
+        w = vec4(sandW, grassW, rockW, snowW);
+    }
     // Height-based blending: weight plus the layer's own noise height, then only what lies
     // within a narrow band of the highest survives.
-    vec4 w = vec4(sandW, grassW, rockW, snowW);
     vec4 h = w + vec4(fine, coarse, 1.0 - fine, coarse) * 0.35;
     float top = max(max(h.x, h.y), max(h.z, h.w));
     vec4 k = max(h - (top - 0.2), 0.0) * step(0.001, w);

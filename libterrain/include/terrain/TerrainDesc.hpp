@@ -43,6 +43,11 @@ struct TerrainDesc {
     // Normals from the heights at sample resolution in the fragment shader (four taps), so coarse
     // LOD levels shade as finely as the finest; false: per vertex, interpolated.
     bool fragmentNormals = true;
+    // For the layered material, a splat map stretched once over the terrain (as colourTexture):
+    // its red, green, blue and alpha are the weights of sand, grass, rock and snow (an RGB map
+    // has no snow), replacing the height, slope and noise rules; the height-based transitions
+    // and each layer's colour variation stay. Empty: the rules.
+    std::filesystem::path splatMap{};
     LodQuadtreeDesc lodTree{};
     LodSettings lod{};
 

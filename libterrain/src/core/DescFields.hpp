@@ -211,6 +211,8 @@ void describe(V& v, TerrainDesc& d) {
             "sand, grass, rock, snow as noise-blended layers (false: smooth bands)");
     v.field("fragmentNormals", d.fragmentNormals,
             "normals at sample resolution per fragment (false: per vertex)");
+    v.field("splatMap", d.splatMap,
+            "RGBA weights of sand, grass, rock, snow stretched over the terrain; \"\": rules");
     v.object("lodTree", d.lodTree, "level-of-detail tree shape");
     v.object("lod", d.lod, "level-of-detail selection");
 }

@@ -101,7 +101,9 @@ TerrainProgram::TerrainProgram()
     , debugLevels(program["uDebugLevels"])
     , sky(program["uSky"])
     , layered(program["uLayered"])
-    , fragmentNormals(program["uFragmentNormals"]) {
+    , fragmentNormals(program["uFragmentNormals"])
+    , splat(program["uSplat"])
+    , splatMap(program["uSplatMap"]) {
     checkComplete(program, true);
 }
 

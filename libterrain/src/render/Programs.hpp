@@ -107,6 +107,8 @@ struct TerrainProgram {
     gl::Sampler sky; // aerial perspective's colour
     gl::Uniform<bool> layered;
     gl::Uniform<bool> fragmentNormals;
+    gl::Uniform<bool> splat;
+    gl::Sampler splatMap;
 };
 
 // terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.

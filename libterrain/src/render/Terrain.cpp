@@ -6,6 +6,7 @@
 
 #include "core/GridMesh.hpp"
 #include "core/ProceduralTextures.hpp"
+#include "core/SplatMap.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
@@ -124,6 +125,7 @@ struct Terrain::Impl {
     gl::Texture cellHoles;  // R8UI per cell, 1 where a corner is a hole; only with holes
     gl::Texture colour;
     gl::Texture detail;
+    gl::Texture splat; // TerrainDesc::splatMap's weights, RGBA8
     std::optional<detail::TerrainProgram> program;
     std::optional<detail::TerrainDepthProgram> depthProgram;
     detail::FrameBlock frameBlock;
@@ -224,6 +226,11 @@ struct Terrain::Impl {
                                                ? detail::detailNoiseTexture(256, 3)
                                                : Image::load(desc.detailTexture));
         }
+        if (!desc.splatMap.empty() && desc.layeredMaterial && desc.colourTexture.empty()) {
+            splat = gl::Texture::create2D(detail::loadSplatWeights(desc.splatMap),
+                                          {.srgb = false, .wrap = GL_CLAMP_TO_EDGE});
+            splat.setLabel("terrain splat map");
+        }
         program.emplace();
         depthProgram.emplace();
         instances = gl::Buffer::create();
@@ -275,6 +282,11 @@ void Terrain::draw(const FrameInputs& frame) {
     p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
     p.layered.set(d.layeredMaterial);
     p.fragmentNormals.set(d.fragmentNormals);
+    p.splat.set(bool(s.splat));
+    p.splatMap.set(detail::units::kSplat);
+    if (s.splat) {
+        s.splat.bind(detail::units::kSplat);
+    }
     p.sky.set(detail::units::kSky);
     if (frame.sky != nullptr) {
         gl::bindTexture(GL_TEXTURE_CUBE_MAP, frame.sky->cubeMapName(), detail::units::kSky);

@@ -19,6 +19,7 @@ inline constexpr gl::TextureUnit kFrame{8};      // the post passes' input frame
 inline constexpr gl::TextureUnit kRipples{9};    // the water's detail normal map
 inline constexpr gl::TextureUnit kSceneColour{10}; // the frame behind the water (a copy)
 inline constexpr gl::TextureUnit kSceneDepth{11};  // the frame's depth (a copy, or detached)
+inline constexpr gl::TextureUnit kSplat{12};       // the terrain's splat map
 } // namespace units
 
 } // namespace terrain::detail
