@@ -20,9 +20,8 @@ protected:
     void SetUp() override {
         SceneFrameTest::SetUp();
         folder = fs::temp_directory_path() /
-                 ("terrain-splat-test-" + std::to_string(::testing::UnitTest::GetInstance()
-                                                             ->current_test_info()
-                                                             ->line()));
+                 ("terrain-splat-test-" +
+                  std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->line()));
         fs::create_directories(folder);
     }
     void TearDown() override {
