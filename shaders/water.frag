@@ -62,10 +62,12 @@ void main() {
     }
     vec3 tint = mix(uShallowTint, uTint, 1.0 - exp(-depth * uDepthFalloff));
     vec3 base = texture(uTexture, vUv).rgb * tint;
-    // Refraction without distortion: shallow water lets the terrain drawn before it show through.
+    // How much of what lies behind the water its depth hides: the blend's alpha without
+    // refraction (the terrain drawn before shows through, undistorted), the in-scattered share
+    // with it.
     float opacity = 1.0 - exp(-depth * uClarity);
     vec3 lit = base;
-    vec3 toLight = toLightAt(vWorld);
+    vec3 toLight = toLightAt(vWorld); // unit length
     float shadow = 0.0;
     if (uLit) {
         shadow = shadowAmount(vLightClip, n, toLight);
@@ -103,11 +105,11 @@ void main() {
     vec3 colour = mix(body, reflected, amount);
     if (uLit && uMicrofacet) {
         colour += uLightColour * uSpecular * (1.0 - shadow) *
-                  microfacetGlint(n, normalize(toLight), v, uFresnelF0);
+                  microfacetGlint(n, toLight, v, uFresnelF0);
     }
     float foam = foamAmount(depth, vJacobian, vWorld.xz);
     if (foam > 0.0) {
-        float lambert = uLit ? max(dot(n, normalize(toLight)), 0.0) : 1.0;
+        float lambert = uLit ? max(dot(n, toLight), 0.0) : 1.0;
         vec3 foamLit = uLit ? uLightColour * (uAmbient + (1.0 - shadow) * uDiffuse * lambert)
                             : vec3(1.0);
         colour = mix(colour, 0.9 * foamLit, foam);

@@ -3,6 +3,8 @@
 #include "support/GoldenImage.hpp"
 #include "support/SceneFrameTest.hpp"
 
+#include <terrain/Scene.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,6 +39,24 @@ TEST_F(WaterLookGLTest, RefractionBendsTheSeabedByTheSurfaceSlope) {
     desc.water.refractionDistortion = 0.0f;
     const Image flatStraight = render(desc, shorePose());
     EXPECT_LT(compareImages(flatStraight, flatBent, 2).outlierFraction, 0.001);
+}
+
+// The water's own desc decides whether the scene copies the frame for it: refraction turned on
+// through Scene::water().setDesc refracts as a scene built with it does.
+TEST_F(WaterLookGLTest, RefractionFollowsTheWatersOwnDesc) {
+    SceneDesc desc;
+    const Image built = render(desc, shorePose());
+    desc.water.refraction = false;
+    Scene scene(*context, desc);
+    WaterDesc water = scene.water().desc();
+    scene.render(shorePose());
+    const Image without = context->readPixels();
+    water.refraction = true;
+    scene.water().setDesc(water);
+    scene.render(shorePose());
+    const Image turnedOn = context->readPixels();
+    EXPECT_GT(compareImages(without, built, 8).outlierFraction, 0.01);
+    EXPECT_LT(compareImages(turnedOn, built, 2).outlierFraction, 0.001);
 }
 
 // Under water red is absorbed first: against a grey absorption at the green channel's rate, the

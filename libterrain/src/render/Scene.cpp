@@ -183,7 +183,8 @@ void Scene::render(const Camera& camera) {
     mark(&t.terrain, start, "the terrain");
     if (s.desc.water.enabled) {
         FrameInputs water = frame;
-        if (s.post.enabled() && s.desc.water.refraction) {
+        // The water's own desc decides (Scene::water().setDesc may have changed it).
+        if (s.post.enabled() && s.water.desc().refraction) {
             // The water refracts the frame drawn so far; it cannot sample the target it draws in.
             s.post.copyScene();
             water.sceneColour = s.post.sceneColour();
@@ -197,7 +198,7 @@ void Scene::render(const Camera& camera) {
     }
     s.skybox.draw(view, projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky");
-    if (s.post.enabled() && s.desc.weather.softParticles && s.weather.enabled()) {
+    if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {
         // The particles read the frame's depth, so they draw into its colour alone.
         s.post.bindColourOnly();
         FrameInputs particles = frame;
