@@ -1,7 +1,9 @@
 // terrain-make-assets: writes the project's own default inputs into a folder (assets/ in the
-// repository): the procedural island as a 16-bit PNG heightmap, and the water ripple and detail
-// noise textures. The library needs none of them at run time (it generates the same data); they
-// are for users who want files to edit, and for the file-loading path of the demo and exporter.
+// repository): the procedural island as a 16-bit PNG heightmap, the water ripple and detail
+// noise textures, and the layered terrain material's four detail maps (layer-*.png, what
+// terrain.layerMapFolder reads). The library needs none of them at run time (it generates the same
+// data); they are for users who want files to edit, and for the file-loading path of the demo and
+// exporter.
 #include "CliApp.hpp"
 
 #include <terrain/Error.hpp>
@@ -9,6 +11,7 @@
 #include <terrain/IslandGenerator.hpp>
 
 #include "core/ProceduralTextures.hpp"
+#include "core/TerrainLayerMaps.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,7 +23,8 @@ int main(int argc, char** argv) {
     std::filesystem::path folder;
     bool help = false;
     CLI::App app(
-        "terrain-make-assets: write the island heightmap and the water and detail textures.\n",
+        "terrain-make-assets: write the island heightmap, the water and detail textures and the "
+        "terrain's layer maps.\n",
         "terrain-make-assets");
     demo::useToolConventions(app, help);
     app.add_option("FOLDER", folder, "an existing folder (assets/ in the repository)")
@@ -48,7 +52,14 @@ int main(int argc, char** argv) {
         heightmap.save(folder / "island-heightmap.png");
         terrain::detail::rippleTexture(128, 7).save(folder / "water.png");
         terrain::detail::detailNoiseTexture(256, 3).save(folder / "detail.png");
-        std::printf("wrote island-heightmap.png, water.png, detail.png to %s\n", folder.c_str());
+        const std::vector<terrain::Image> layers = terrain::detail::proceduralTerrainLayerMaps(256);
+        std::string names = "island-heightmap.png, water.png, detail.png";
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            const std::filesystem::path name = terrain::detail::terrainLayerFileName(int(i));
+            layers[i].save(folder / name);
+            names += ", " + name.string();
+        }
+        std::printf("wrote %s to %s\n", names.c_str(), folder.c_str());
         return 0;
     } catch (const terrain::Error& error) {
         std::fprintf(stderr, "terrain-make-assets: %s\n", error.what());

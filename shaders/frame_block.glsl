@@ -18,4 +18,6 @@ layout(std140) uniform FrameBlock {
     vec2 uViewport;         // target size, pixels
     vec3 uSkyStretch;       // the sky cube's stretch: its sample direction is world / it
     float uHazeDensity;     // aerial perspective's extinction per world unit (0 = none)
+    vec4 uAmbientAbove;     // rgb: ambient light on a surface facing up, per unit of ambient
+    vec4 uAmbientBelow;     // rgb: the same facing down (a is unused)
 };

@@ -20,7 +20,7 @@ out vec4 fragColour;
 
 void main() {
     vec4 base = texture(uTexture, vUv) * uTint;
-    vec3 light = uLit ? phong(vNormal, uToLight, uEye - vWorldPosition, uLightColour, uAmbient,
+    vec3 light = uLit ? phong(vNormal, uToLight, uEye - vWorldPosition, uLightColour, uLightColour * uAmbient,
                                    uDiffuse, uSpecular, uShininess, 0.0)
                            : vec3(1.0);
     fragColour = vec4(base.rgb * light, base.a);

@@ -7,6 +7,7 @@
 #include "terrain_material.glsl"
 #include "terrain_normal.glsl"
 #include "atmosphere.glsl"
+#include "sky_light.glsl"
 
 in vec3 vWorld;
 in vec4 vLightClip;
@@ -78,7 +79,8 @@ void main() {
     if (uLit) {
         vec3 toLight = toLightAt(vWorld);
         float shadow = shadowAmount(vLightClip, n, toLight);
-        colour = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, uSpecular, uShininess, shadow);
+        colour = base * phong(n, toLight, toEye, uLightColour, skyAmbient(n, uAmbient), uDiffuse,
+                              uSpecular, uShininess, shadow);
     }
     fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y), 1.0);
 }

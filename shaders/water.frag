@@ -4,6 +4,7 @@
 #include "fog.glsl"
 #include "shadow.glsl"
 #include "atmosphere.glsl"
+#include "sky_light.glsl"
 #include "water_surface.glsl"
 
 in vec3 vWorld;
@@ -71,7 +72,8 @@ void main() {
     float shadow = 0.0;
     if (uLit) {
         shadow = shadowAmount(vLightClip, n, toLight);
-        lit = base * phong(n, toLight, toEye, uLightColour, uAmbient, uDiffuse, 0.0, uShininess, shadow);
+        lit = base * phong(n, toLight, toEye, uLightColour, skyAmbient(n, uAmbient), uDiffuse, 0.0,
+                           uShininess, shadow);
         if (!uMicrofacet) {
             // The highlight is the light's colour, not the water's.
             vec3 r = reflect(-toLight, n);
@@ -110,7 +112,7 @@ void main() {
     float foam = foamAmount(depth, vJacobian, vWorld.xz);
     if (foam > 0.0) {
         float lambert = uLit ? max(dot(n, toLight), 0.0) : 1.0;
-        vec3 foamLit = uLit ? uLightColour * (uAmbient + (1.0 - shadow) * uDiffuse * lambert)
+        vec3 foamLit = uLit ? skyAmbient(n, uAmbient) + uLightColour * ((1.0 - shadow) * uDiffuse * lambert)
                             : vec3(1.0);
         colour = mix(colour, 0.9 * foamLit, foam);
     }

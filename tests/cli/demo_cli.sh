@@ -89,6 +89,17 @@ if [[ -x $assets_tool ]]; then
     mkdir -p "$work/assets"
     check "make assets" "$assets_tool" "$work/assets"
     check "render procedural" expect_exit 0 --headless --backend "$backend" --size 96x72 --screenshot "$work/p.png"
+    for layer in sand grass rock snow; do
+        check "layer map $layer written" test -s "$work/assets/layer-$layer.png"
+    done
+    check "render with the written layer maps" expect_exit 0 --headless --backend "$backend" \
+        --size 96x72 --set "terrain.layerMapFolder=$work/assets" --screenshot "$work/lm.png"
+    check "the written layer maps are the procedural ones" python3 -c "
+import subprocess
+out = subprocess.run(['compare', '-metric', 'AE', '$work/p.png', '$work/lm.png', 'null:'],
+                     capture_output=True, text=True).stderr
+assert float(out.split()[0]) == 0, out
+"
     check "render from assets" expect_exit 0 --headless --backend "$backend" --size 96x72 \
         --heightmap "$work/assets/island-heightmap.png" --camera -3,3,-3,45,-10 \
         --screenshot "$work/f.png"

@@ -74,5 +74,48 @@ TEST(PreethamSky, TheSunReddensAndDimsAsItSets) {
     EXPECT_LT(sunTransmittance(0.0f, 8.0f).g, high.g) << "hazier air lets less through";
 }
 
+// The sky's light on the ground against a fine integration of the same radiance, and its shape:
+// blue from above, a larger share of the sun's as the sun sinks, the ground's bounce from below.
+TEST(PreethamSky, SkyIrradianceIsTheHemispheresIntegral) {
+    for (const float elevationDegrees : {10.0f, 19.0f, 45.0f, 80.0f}) {
+        const float e = elevationDegrees * float(kPi) / 180.0f;
+        const PreethamSky sky = PreethamSky::make({std::cos(e), std::sin(e), 0.2f}, 2.0f);
+        const SkyIrradiance light = skyIrradiance(sky, 2.0f, 0.2f);
+        constexpr int kN = 256;
+        glm::dvec3 sum(0.0);
+        for (int i = 0; i < kN; ++i) {
+            const double theta = (i + 0.5) * 0.5 * kPi / kN;
+            for (int j = 0; j < 2 * kN; ++j) {
+                const double phi = (j + 0.5) * kPi / kN;
+                const glm::vec3 direction(float(std::sin(theta) * std::cos(phi)),
+                                          float(std::cos(theta)),
+                                          float(std::sin(theta) * std::sin(phi)));
+                sum += glm::dvec3(glm::max(sky.linearRgb(direction), glm::vec3(0.0f))) *
+                       (std::cos(theta) * std::sin(theta) * (0.5 * kPi / kN) * (kPi / kN));
+            }
+        }
+        const glm::vec3 t = sunTransmittance(sky.sunZenith, 2.0f);
+        const double sunKlx = 128.0 * glm::dot(t, glm::vec3(0.2126f, 0.7152f, 0.0722f));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(light.fromAbove[c], sum[c] / sunKlx, 0.01 * sum[c] / sunKlx)
+                << elevationDegrees << " degrees, channel " << c;
+        }
+        EXPECT_GT(light.fromAbove.b, 1.5f * light.fromAbove.r) << "a clear sky's light is blue";
+        EXPECT_GT(light.fromAbove.g, 0.1f);
+        EXPECT_LT(light.fromAbove.g, 1.5f);
+    }
+    auto share = [](float elevationDegrees) {
+        const float e = elevationDegrees * float(kPi) / 180.0f;
+        return skyIrradiance(PreethamSky::make({std::cos(e), std::sin(e), 0.0f}, 2.0f), 2.0f, 0.2f)
+            .fromAbove.g;
+    };
+    EXPECT_GT(share(10.0f), share(60.0f)) << "the sky's share grows as the sun sinks";
+    const PreethamSky sky = PreethamSky::make({1.0f, 1.0f, 0.0f}, 2.0f);
+    EXPECT_EQ(skyIrradiance(sky, 2.0f, 0.0f).fromBelow, glm::vec3(0.0f)) << "a black ground";
+    const SkyIrradiance grey = skyIrradiance(sky, 2.0f, 0.2f);
+    EXPECT_GT(grey.fromBelow.g, 0.0f);
+    EXPECT_LT(grey.fromBelow.b, grey.fromAbove.b) << "the ground is dimmer than the sky";
+}
+
 } // namespace
 } // namespace terrain::detail

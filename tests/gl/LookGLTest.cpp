@@ -119,6 +119,35 @@ TEST_F(LookGLTest, ShadowsShowFromTheStartPose) {
     EXPECT_LT(darkerBefore, darker / 3);
 }
 
+// The sky's light: ground in shade turns bluer and brighter (the sky's colour, stronger than the
+// flat ambient under the low default sun); with a sky that has no light of its own, nothing
+// changes.
+TEST_F(LookGLTest, SkyLightTintsAndLiftsTheShade) {
+    SceneDesc desc;
+    const Camera camera(desc.cameraDesc());
+    const Image sky = render(desc, camera);
+    desc.light.skyLight = false;
+    const Image flat = render(desc, camera);
+    // Over the island (the middle of the frame): bluer against red, and brighter.
+    auto over = [&](const Image& image, int c) {
+        double sum = 0.0;
+        int n = 0;
+        for (int y = height * 2 / 5; y < height * 3 / 4; ++y) {
+            for (int x = width / 4; x < width * 3 / 4; ++x) {
+                sum += channel(image, x, y, c);
+                ++n;
+            }
+        }
+        return sum / n;
+    };
+    EXPECT_GT(over(sky, 2) - over(sky, 0), over(flat, 2) - over(flat, 0) + 3.0);
+    EXPECT_GT(over(sky, 1), over(flat, 1) + 3.0);
+    desc.skybox.model = SkyModel::Gradient;
+    const Image gradientFlat = render(desc, camera);
+    desc.light.skyLight = true;
+    EXPECT_EQ(compareImages(render(desc, camera), gradientFlat, 1).maxDifference, 0);
+}
+
 // The clouds drift with time; without them the sky does not change.
 TEST_F(LookGLTest, CloudsDriftWithTime) {
     SceneDesc desc;

@@ -117,7 +117,7 @@ TEST_F(ProgramGLTest, AFrameBlockThatDiffersFromItsMirrorIsAnError) {
                          "  vec3 uToLight; float uFogEnd; vec4 uLightPosition; vec3 uLightColour;\n"
                          "  float uFogHeightDensity; vec3 uFogColour; float uFogHeightFalloff;\n"
                          "  bool uLit; bool uFogEnabled; vec2 uViewport; vec3 uSkyStretch;\n"
-                         "  float uHazeDensity;\n"
+                         "  float uHazeDensity; vec4 uAmbientAbove; vec4 uAmbientBelow;\n"
                          "};\n"
                          "void main() { gl_Position = uViewProjection * uClipPlane; }\n";
     const gl::Program program = gl::Program::create({{"block.vert", vertex},

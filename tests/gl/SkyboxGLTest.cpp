@@ -213,5 +213,21 @@ TEST_F(SkyboxGLTest, PreethamSkyIsBlueOverheadAndBrightAtTheSun) {
     EXPECT_GT(atSun[0], 250) << "the disc is drawn at the light";
 }
 
+// The Preetham sky gives its light to the ground and follows the sun; other skies have none.
+TEST_F(SkyboxGLTest, PreethamSkyLightFollowsTheSun) {
+    Skybox sky(*context, {}, glm::normalize(glm::vec3(1.0f, 2.0f, 0.0f)));
+    ASSERT_TRUE(sky.hasSkyLight());
+    const glm::vec3 high = sky.skyLightFromAbove();
+    EXPECT_GT(high.b, high.r);
+    EXPECT_GT(sky.skyLightFromBelow().g, 0.0f);
+    sky.setSunDirection(glm::normalize(glm::vec3(1.0f, 0.15f, 0.0f)));
+    EXPECT_GT(sky.skyLightFromAbove().g, high.g) << "a low sun: the sky's share is larger";
+    SkyboxDesc gradient;
+    gradient.model = SkyModel::Gradient;
+    const Skybox flat(*context, gradient, {0.0f, 1.0f, 0.0f});
+    EXPECT_FALSE(flat.hasSkyLight());
+    EXPECT_EQ(flat.skyLightFromAbove(), glm::vec3(0.0f));
+}
+
 } // namespace
 } // namespace terrain::test

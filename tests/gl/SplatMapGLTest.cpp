@@ -56,6 +56,7 @@ Camera slopes() {
 
 TEST_F(SplatMapGLTest, WeightsChooseTheLayers) {
     SceneDesc desc;
+    desc.light.skyLight = false; // the sky's blue in the shade would tint the snow's grey
     desc.terrain.splatMap = uniformSplat("snow.png", 4, {0, 0, 0, 255});
     const Image snow = render(desc, slopes());
     desc.terrain.splatMap = uniformSplat("grass.png", 3, {0, 255, 0, 0});

@@ -20,6 +20,11 @@ struct LightDesc {
     bool directional = true;            // true: sun along normalize(-position); false: point light
     glm::vec3 colour{1.0f, 1.0f, 1.0f}; // linear RGB (default white)
     float intensity = 1.0f;             // multiplies colour (default 1)
+    // Ambient light from the Preetham sky (Skybox::skyLightFromAbove): its colour and strength
+    // from the sun's height, bluish from above and the ground's warmer bounce from below, blended
+    // by the surface's normal; materials' ambient 0.2 takes it as it is. False, or another sky:
+    // the light's colour evenly (the reference).
+    bool skyLight = true;
     // Edge of the light marker cube, world units (island 0.5).
     Fitted<float> markerSize = Fitted<float>::follow(0.5f);
 

@@ -32,6 +32,13 @@ public:
 
     bool isProcedural() const;
     const SkyboxDesc& desc() const;
+    // The Preetham sky's light (LightDesc::skyLight): on a surface facing straight up and one
+    // facing straight down (the ground's bounce), per linear RGB channel as a fraction of the
+    // sun's illuminance square to it. Only the procedural Preetham sky has one (hasSkyLight);
+    // the others return zero.
+    bool hasSkyLight() const;
+    glm::vec3 skyLightFromAbove() const;
+    glm::vec3 skyLightFromBelow() const;
     // GL name of the sky's cube map (GL_TEXTURE_CUBE_MAP; reflections in water, interop).
     std::uint32_t cubeMapName() const;
 

@@ -48,6 +48,19 @@ struct TerrainDesc {
     // has no snow), replacing the height, slope and noise rules; the height-based transitions
     // and each layer's colour variation stay. Empty: the rules.
     std::filesystem::path splatMap{};
+    // For the layered material, a detail map per layer, tiled every layerMapScale world units:
+    // its normal bends the lighting, its shade varies the layer's colour and its height decides
+    // where two layers meet. Read for the two strongest layers at each point, with the strongest
+    // also projected from the side on steep ground (triplanar) so cliffs do not stretch. False:
+    // the layers' colours and noise alone.
+    bool layerMaps = true;
+    // World size of one tile of the layer maps (island 0.4; fitted to the terrain's extent).
+    Fitted<float> layerMapScale = Fitted<float>::follow(0.4f);
+    // A folder with the user's own maps, layer-sand.png, layer-grass.png, layer-rock.png and
+    // layer-snow.png (terrain-make-assets writes the library's as a start): RGBA, red and green
+    // the tangent-space normal's x and y as 0.5 + 0.5 n, blue the shade (0.5 unchanged), alpha
+    // the height. Empty: the library's procedural maps.
+    std::filesystem::path layerMapFolder{};
     LodQuadtreeDesc lodTree{};
     LodSettings lod{};
 

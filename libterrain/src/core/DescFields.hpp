@@ -33,6 +33,8 @@ void describe(V& v, LightDesc& d) {
     v.field("directional", d.directional, "true: a sun (directional); false: a point light");
     v.field("colour", d.colour, "linear RGB");
     v.field("intensity", d.intensity, "multiplies the colour");
+    v.field("skyLight", d.skyLight,
+            "ambient light from the Preetham sky, by normal (false: the light's colour evenly)");
     v.field("markerSize", d.markerSize, "edge of the light marker cube (M key), units");
 }
 
@@ -213,6 +215,11 @@ void describe(V& v, TerrainDesc& d) {
             "normals at sample resolution per fragment (false: per vertex)");
     v.field("splatMap", d.splatMap,
             "RGBA weights of sand, grass, rock, snow stretched over the terrain; \"\": rules");
+    v.field("layerMaps", d.layerMaps,
+            "per-layer normal, shade and height maps on the layered material, triplanar on cliffs");
+    v.field("layerMapScale", d.layerMapScale, "world size of one tile of the layer maps, units");
+    v.field("layerMapFolder", d.layerMapFolder,
+            "folder of layer-{sand,grass,rock,snow}.png maps; \"\": procedural ones");
     v.object("lodTree", d.lodTree, "level-of-detail tree shape");
     v.object("lod", d.lod, "level-of-detail selection");
 }

@@ -105,4 +105,33 @@ glm::vec3 sunTransmittance(float sunZenith, float turbidity) {
     return glm::exp(-airMass * (rayleigh + aerosol));
 }
 
+SkyIrradiance skyIrradiance(const PreethamSky& sky, float turbidity, float groundAlbedo) {
+    // Midpoint rule over the upper hemisphere: 16 zenith by 32 azimuth cells, within 1% of a
+    // 256 x 512 integration for every sun the model covers.
+    constexpr int kZenith = 16;
+    constexpr int kAzimuth = 32;
+    const float dTheta = 0.5f * glm::pi<float>() / float(kZenith);
+    const float dPhi = 2.0f * glm::pi<float>() / float(kAzimuth);
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < kZenith; ++i) {
+        const float theta = (float(i) + 0.5f) * dTheta;
+        const float weight = std::cos(theta) * std::sin(theta) * dTheta * dPhi;
+        for (int j = 0; j < kAzimuth; ++j) {
+            const float phi = (float(j) + 0.5f) * dPhi;
+            const glm::vec3 direction(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                      std::sin(theta) * std::sin(phi));
+            sum += glm::max(sky.linearRgb(direction), glm::vec3(0.0f)) * weight;
+        }
+    }
+    constexpr float kExtraterrestrialKlx = 128.0f;
+    const glm::vec3 transmittance = sunTransmittance(sky.sunZenith, turbidity);
+    const float sunLuminance = glm::dot(transmittance, glm::vec3(0.2126f, 0.7152f, 0.0722f));
+    const float sunKlx = kExtraterrestrialKlx * std::max(sunLuminance, 1e-4f);
+    SkyIrradiance result;
+    result.fromAbove = sum / sunKlx;
+    const glm::vec3 sunTint = transmittance / std::max(sunLuminance, 1e-4f);
+    result.fromBelow = groundAlbedo * (sunTint * std::cos(sky.sunZenith) + result.fromAbove);
+    return result;
+}
+
 } // namespace terrain::detail

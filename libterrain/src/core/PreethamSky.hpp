@@ -43,4 +43,15 @@ glm::vec3 yxyToLinearRgb(glm::vec3 yxy);
 // sun as it sets.
 glm::vec3 sunTransmittance(float sunZenith, float turbidity);
 
+// The sky's light on a surface facing straight up, and on one facing straight down (the light the
+// ground throws back up), per linear sRGB channel as a fraction of the sun's illuminance on a
+// surface square to it. The sky's part is Preetham's radiance integrated over the hemisphere
+// against the cosine (kcd/m^2 times steradians: klx); the sun's is the extraterrestrial 128 klx
+// times sunTransmittance's luminance. The ground reflects `groundAlbedo` of the sun and sky on it.
+struct SkyIrradiance {
+    glm::vec3 fromAbove{0.0f};
+    glm::vec3 fromBelow{0.0f};
+};
+SkyIrradiance skyIrradiance(const PreethamSky& sky, float turbidity, float groundAlbedo);
+
 } // namespace terrain::detail

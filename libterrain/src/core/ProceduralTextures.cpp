@@ -48,6 +48,36 @@ float fbm(float u, float v, int octaves, std::uint32_t seed) {
     return sum;
 }
 
+// Periodic cellular noise (Worley): the distances to the nearest and second-nearest of one
+// random point per cell, cells repeating every `period`; their difference is 0 on the borders
+// between cells, which read as cracks.
+struct Cells {
+    float nearest;
+    float second;
+};
+Cells periodicCells(float x, float y, int period, std::uint32_t seed) {
+    const int cx = int(std::floor(x));
+    const int cy = int(std::floor(y));
+    Cells c{1e9f, 1e9f};
+    for (int j = cy - 1; j <= cy + 1; ++j) {
+        for (int i = cx - 1; i <= cx + 1; ++i) {
+            const auto pi = std::uint32_t(((i % period) + period) % period);
+            const auto pj = std::uint32_t(((j % period) + period) % period);
+            const std::uint32_t h = hash(pi * 2246822519U ^ pj * 3266489917U ^ seed);
+            const float px = float(i) + float(h & 0xffffU) / 65535.0f;
+            const float py = float(j) + float(h >> 16) / 65535.0f;
+            const float d = std::hypot(px - x, py - y);
+            if (d < c.nearest) {
+                c.second = c.nearest;
+                c.nearest = d;
+            } else if (d < c.second) {
+                c.second = d;
+            }
+        }
+    }
+    return c;
+}
+
 std::uint8_t toByte(float v) {
     return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
@@ -148,6 +178,131 @@ Image waterNormalTexture(int size, std::uint32_t seed) {
         px[1] = toByte(0.5f - 0.5f * sy * inv);
         px[2] = toByte(0.5f + 0.5f * inv);
         px[3] = toByte((height[i] - lo) / std::max(hi - lo, 1e-6f));
+    }
+    return image;
+}
+
+const char* terrainLayerName(TerrainLayer layer) {
+    switch (layer) {
+    case TerrainLayer::Sand:
+        return "sand";
+    case TerrainLayer::Grass:
+        return "grass";
+    case TerrainLayer::Rock:
+        return "rock";
+    case TerrainLayer::Snow:
+        return "snow";
+    }
+    return "?";
+}
+
+namespace {
+
+// A layer's surface: its height in 0..1 and how much darker or brighter than its colour it is
+// (-0.5..0.5), at tile coordinates u, v in 0..1.
+struct LayerSample {
+    float height;
+    float shade;
+};
+
+LayerSample layerSample(TerrainLayer layer, float u, float v) {
+    switch (layer) {
+    case TerrainLayer::Sand: {
+        // Wind ripples (a whole number of crests per tile, their phase bent by noise so they
+        // meander) over fine grain.
+        const float bend = fbm(u, v, 3, 101);
+        const float ripple =
+            0.5f + 0.5f * std::sin(6.2831853f * (2.0f * u + 7.0f * v) + 5.0f * bend);
+        const float grain = periodicNoise(u * 128.0f, v * 128.0f, 128, 103);
+        const float h = 0.6f * ripple * ripple + 0.4f * grain;
+        return {h, 0.08f * (ripple - 0.5f) + 0.25f * (grain - 0.5f)};
+    }
+    case TerrainLayer::Grass: {
+        // Clumps at a few scales; the gaps between them darker (soil and shade).
+        const float clumps = fbm(u * 4.0f, v * 4.0f, 4, 201);
+        const float blades = periodicNoise(u * 96.0f, v * 96.0f, 96, 203);
+        const float h = 0.6f * clumps + 0.4f * blades;
+        return {h, 0.9f * (h - 0.5f)};
+    }
+    case TerrainLayer::Rock: {
+        // Weathered stone: ridged noise (sharp crests, rounded hollows) over rough fbm, split
+        // here and there by faint cracks along cell borders whose lines are bent by the noise.
+        float ridged = 0.0f;
+        float amplitude = 0.5f;
+        int period = 4;
+        for (int o = 0; o < 4; ++o) {
+            const float n =
+                periodicNoise(u * float(period), v * float(period), period, std::uint32_t(305 + o));
+            ridged += amplitude * (1.0f - std::abs(2.0f * n - 1.0f));
+            amplitude *= 0.5f;
+            period *= 2;
+        }
+        const float rough = fbm(u * 2.0f, v * 2.0f, 5, 303);
+        const float warp = fbm(u, v, 2, 307) - 0.5f;
+        const Cells c = periodicCells(u * 3.0f + warp, v * 3.0f - warp, 3, 301);
+        const float crack = std::min((c.second - c.nearest) / 0.06f, 1.0f);
+        const float grit = periodicNoise(u * 128.0f, v * 128.0f, 128, 309);
+        const float h = (0.45f * ridged + 0.3f * rough + 0.25f * grit) * (0.7f + 0.3f * crack);
+        return {h, 0.8f * (h - 0.4f)};
+    }
+    case TerrainLayer::Snow: {
+        // Soft drifts with a faint crust.
+        const float drift = fbm(u, v, 3, 401);
+        const float crust = periodicNoise(u * 64.0f, v * 64.0f, 64, 403);
+        const float h = 0.85f * drift + 0.15f * crust;
+        return {h, 0.2f * (h - 0.5f)};
+    }
+    }
+    return {0.5f, 0.0f};
+}
+
+// How steep each layer's bumps are: height 0..1 spans this many tile widths.
+float layerBump(TerrainLayer layer) {
+    switch (layer) {
+    case TerrainLayer::Sand:
+        return 0.008f;
+    case TerrainLayer::Grass:
+        return 0.02f;
+    case TerrainLayer::Rock:
+        return 0.03f;
+    case TerrainLayer::Snow:
+        return 0.01f;
+    }
+    return 0.0f;
+}
+
+} // namespace
+
+Image terrainLayerTexture(TerrainLayer layer, int size) {
+    const auto count = std::size_t(size) * std::size_t(size);
+    std::vector<LayerSample> samples(count);
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            samples[std::size_t(y) * std::size_t(size) + std::size_t(x)] =
+                layerSample(layer, float(x) / float(size), float(y) / float(size));
+        }
+    }
+    auto heightAt = [&](int x, int y) {
+        x = (x + size) % size;
+        y = (y + size) % size;
+        return samples[std::size_t(y) * std::size_t(size) + std::size_t(x)].height;
+    };
+    // Height per texel step to slope: height 0..1 is `bump` tile widths, one step 1/size of one.
+    const float toSlope = layerBump(layer) * float(size) * 0.5f;
+    Image image(size, size, 4, PixelType::U8);
+    auto p = image.u8();
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float su = (heightAt(x + 1, y) - heightAt(x - 1, y)) * toSlope;
+            const float sv = (heightAt(x, y + 1) - heightAt(x, y - 1)) * toSlope;
+            const float inv = 1.0f / std::sqrt(su * su + sv * sv + 1.0f);
+            const std::size_t i = std::size_t(y) * std::size_t(size) + std::size_t(x);
+            std::uint8_t* px = &p[i * 4];
+            px[0] = toByte(0.5f - 0.5f * su * inv);
+            px[1] = toByte(0.5f - 0.5f * sv * inv);
+            px[2] = toByte(0.5f + samples[i].shade);
+            px[3] = toByte(samples[i].height);
+        }
     }
     return image;
 }

@@ -30,6 +30,7 @@ SceneDesc SceneDesc::withReferenceLook() const {
     d.skybox.clouds = false;
     d.skybox.aerialPerspective = false;
     d.terrain.layeredMaterial = false;
+    d.terrain.layerMaps = false;
     d.terrain.fragmentNormals = false;
     d.water.detailNormals = false;
     d.water.refraction = false;
@@ -39,6 +40,7 @@ SceneDesc SceneDesc::withReferenceLook() const {
     d.weather.softParticles = false;
     d.weather.rainStreaks = false;
     d.light.position = Fitted<glm::vec3>::follow(LightDesc::kReferenceLightPosition);
+    d.light.skyLight = false;
     return d;
 }
 

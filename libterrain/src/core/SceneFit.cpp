@@ -232,6 +232,7 @@ SceneDesc SceneDesc::fittedTo(const Heightfield& field) const {
     scale(distance.end);
     distance.heightFalloff.resolve(distance.heightFalloff.value() / k);
 
+    scale(d.terrain.layerMapScale);
     aboveWater(d.terrain.coastHeight);
     aboveWater(d.terrain.snowHeight);
     return d;

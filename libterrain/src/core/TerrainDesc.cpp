@@ -21,6 +21,7 @@ void TerrainDesc::validate() const {
     checkRange("terrain.shininess", shininess, 1.0f, 4096.0f);
     checkFinite("terrain.coastHeight", coastHeight);
     checkFinite("terrain.snowHeight", snowHeight);
+    checkPositive("terrain.layerMapScale", layerMapScale);
     lodTree.validate();
     lod.validate();
 }

@@ -2,6 +2,8 @@
 
 #include <terrain/Error.hpp>
 
+#include <string>
+
 namespace terrain::gl {
 
 TextureFormat textureFormatFor(const Image& image, bool srgb) {
@@ -65,6 +67,39 @@ Texture Texture::create2D(const Image& image, const TextureOptions& options) {
     applyOptions(GL_TEXTURE_2D, options);
     if (options.mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
+    }
+    return texture;
+}
+
+Texture Texture::create2DArray(std::span<const Image> layers, const TextureOptions& options) {
+    if (layers.empty() || layers[0].empty()) {
+        throw Error(ErrorCode::InvalidValue, "texture: a 2D array needs at least one image");
+    }
+    const Image& first = layers[0];
+    for (std::size_t i = 1; i < layers.size(); ++i) {
+        const Image& layer = layers[i];
+        if (layer.width() != first.width() || layer.height() != first.height() ||
+            layer.channels() != first.channels() || layer.pixelType() != first.pixelType()) {
+            throw Error(ErrorCode::BadData,
+                        "texture array layer " + std::to_string(i) + ": " +
+                            std::to_string(layer.width()) + "x" + std::to_string(layer.height()) +
+                            " differs from layer 0 (" + std::to_string(first.width()) + "x" +
+                            std::to_string(first.height()) + ") in size or format");
+        }
+    }
+    const TextureFormat f = textureFormatFor(first, options.srgb);
+    Texture texture(generate(GL_TEXTURE_2D_ARRAY), GL_TEXTURE_2D_ARRAY, first.width(),
+                    first.height());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(f.internalFormat), first.width(), first.height(),
+                 GLsizei(layers.size()), 0, f.format, f.type, nullptr);
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, GLint(i), first.width(), first.height(), 1,
+                        f.format, f.type, layers[i].bytes().data());
+    }
+    applyOptions(GL_TEXTURE_2D_ARRAY, options);
+    if (options.mipmaps) {
+        glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
     }
     return texture;
 }

@@ -6,6 +6,7 @@
 #include <terrain/Image.hpp>
 
 #include <array>
+#include <span>
 
 namespace terrain::gl {
 
@@ -29,6 +30,9 @@ public:
     Texture() = default;
     // 2D texture from an image of 1-4 channels at its pixel type (8-bit, 16-bit or float).
     static Texture create2D(const Image& image, const TextureOptions& options = {});
+    // 2D array texture (sampler2DArray), one layer per image; all images the same size, channel
+    // count and pixel type.
+    static Texture create2DArray(std::span<const Image> layers, const TextureOptions& options = {});
     // Uninitialised 2D storage, e.g. a colour render target.
     static Texture
     createStorage2D(int width, int height, GLenum internalFormat, GLenum format, GLenum type,

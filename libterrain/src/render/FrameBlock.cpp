@@ -16,7 +16,16 @@ namespace terrain::detail {
 static_assert(offsetof(FrameBlockData, fogStart) == 92);
 static_assert(offsetof(FrameBlockData, viewport) == 168);
 static_assert(offsetof(FrameBlockData, skyStretch) == 176);
-static_assert(sizeof(FrameBlockData) == 192);
+static_assert(offsetof(FrameBlockData, ambientAbove) == 192);
+static_assert(sizeof(FrameBlockData) == 224);
+
+namespace {
+
+// The materials' default ambient, the reference's 0.2, stands for the sky's light as it is: a
+// material's ambient of 0.2 takes the sky's irradiance unscaled, 0.4 twice it.
+constexpr float kAmbientForSkyLight = 0.2f;
+
+} // namespace
 
 FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
     FrameBlockData b;
@@ -27,6 +36,13 @@ FrameBlockData FrameBlockData::from(const FrameInputs& frame) {
     b.lightPosition =
         glm::vec4(frame.light.position.value(), frame.light.directional ? 0.0f : 1.0f);
     b.lightColour = frame.light.colour * frame.light.intensity;
+    b.ambientAbove = b.ambientBelow = glm::vec4(b.lightColour, 0.0f);
+    if (frame.light.skyLight && frame.sky != nullptr && frame.sky->hasSkyLight()) {
+        b.ambientAbove =
+            glm::vec4(b.lightColour * frame.sky->skyLightFromAbove(), 0.0f) / kAmbientForSkyLight;
+        b.ambientBelow =
+            glm::vec4(b.lightColour * frame.sky->skyLightFromBelow(), 0.0f) / kAmbientForSkyLight;
+    }
     b.lit = frame.lighting ? 1 : 0;
     b.fogEnabled = frame.fog.enabled ? 1 : 0;
     b.fogColour = frame.fog.colour;
@@ -65,6 +81,8 @@ void FrameBlock::attach(const gl::Program& program) {
         TERRAIN_MEMBER("uViewport", viewport),
         TERRAIN_MEMBER("uSkyStretch", skyStretch),
         TERRAIN_MEMBER("uHazeDensity", hazeDensity),
+        TERRAIN_MEMBER("uAmbientAbove", ambientAbove),
+        TERRAIN_MEMBER("uAmbientBelow", ambientBelow),
     };
 #undef TERRAIN_MEMBER
     program.bindUniformBlock("FrameBlock", kBinding, sizeof(FrameBlockData), kMembers);

@@ -31,8 +31,10 @@ struct FrameBlockData {
     std::uint32_t lit = 1; // GLSL bool: four bytes, 0 or 1
     std::uint32_t fogEnabled = 0;
     glm::vec2 viewport{1.0f};
-    glm::vec3 skyStretch{1.0f}; // the sky cube's scaleRatio: sample direction = world / it
-    float hazeDensity = 0.0f;   // aerial perspective, per world unit (0: none)
+    glm::vec3 skyStretch{1.0f};   // the sky cube's scaleRatio: sample direction = world / it
+    float hazeDensity = 0.0f;     // aerial perspective, per world unit (0: none)
+    glm::vec4 ambientAbove{1.0f}; // rgb: ambient light facing up, per unit of material ambient
+    glm::vec4 ambientBelow{1.0f}; // rgb: facing down
 
     static FrameBlockData from(const FrameInputs& frame);
     bool operator==(const FrameBlockData&) const = default;

@@ -103,7 +103,10 @@ TerrainProgram::TerrainProgram()
     , layered(program["uLayered"])
     , fragmentNormals(program["uFragmentNormals"])
     , splat(program["uSplat"])
-    , splatMap(program["uSplatMap"]) {
+    , splatMap(program["uSplatMap"])
+    , layerMaps(program["uLayerMaps"])
+    , layerMap(program["uLayerMap"])
+    , layerMapScale(program["uLayerMapScale"]) {
     checkComplete(program, true);
 }
 

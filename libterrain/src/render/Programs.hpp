@@ -109,6 +109,9 @@ struct TerrainProgram {
     gl::Uniform<bool> fragmentNormals;
     gl::Uniform<bool> splat;
     gl::Sampler splatMap;
+    gl::Uniform<bool> layerMaps;
+    gl::Sampler layerMap;
+    gl::Uniform<float> layerMapScale;
 };
 
 // terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.

@@ -84,6 +84,7 @@ struct Skybox::Impl {
     // through the air, and a cloud's colour in full sun.
     glm::vec3 sunRadiance{0.0f};
     glm::vec3 cloudLight{0.0f};
+    detail::SkyIrradiance irradiance; // the sky's light on the ground, made at each bake
     gl::Texture cube;
     gl::Texture panorama;
     std::optional<detail::SkyDrawProgram> drawProgram;
@@ -105,6 +106,8 @@ struct Skybox::Impl {
         const gl::Uniform<int>* faceUniform = nullptr;
         if (preetham) {
             model = detail::PreethamSky::make(toSun, desc.turbidity);
+            // A ground of 0.2 albedo (grass and rock, a little sand) throws light back up.
+            irradiance = detail::skyIrradiance(model, desc.turbidity, 0.2f);
             const glm::vec3 transmittance =
                 detail::sunTransmittance(model.sunZenith, desc.turbidity);
             sunRadiance = desc.sunBrightness * transmittance;
@@ -265,6 +268,18 @@ void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogS
     glDrawArrays(GL_TRIANGLES, 0, 36);
     glDepthMask(GL_TRUE);
     glDepthFunc(GLenum(depthFunc));
+}
+
+bool Skybox::hasSkyLight() const {
+    return m_impl->preetham;
+}
+
+glm::vec3 Skybox::skyLightFromAbove() const {
+    return m_impl->preetham ? m_impl->irradiance.fromAbove : glm::vec3(0.0f);
+}
+
+glm::vec3 Skybox::skyLightFromBelow() const {
+    return m_impl->preetham ? m_impl->irradiance.fromBelow : glm::vec3(0.0f);
 }
 
 bool Skybox::isProcedural() const {

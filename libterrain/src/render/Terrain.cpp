@@ -7,6 +7,7 @@
 #include "core/GridMesh.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "core/SplatMap.hpp"
+#include "core/TerrainLayerMaps.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
@@ -125,7 +126,8 @@ struct Terrain::Impl {
     gl::Texture cellHoles;  // R8UI per cell, 1 where a corner is a hole; only with holes
     gl::Texture colour;
     gl::Texture detail;
-    gl::Texture splat; // TerrainDesc::splatMap's weights, RGBA8
+    gl::Texture splat;     // TerrainDesc::splatMap's weights, RGBA8
+    gl::Texture layerMaps; // TerrainDesc::layerMaps: a 2D array, one RGBA8 layer per material layer
     std::optional<detail::TerrainProgram> program;
     std::optional<detail::TerrainDepthProgram> depthProgram;
     detail::FrameBlock frameBlock;
@@ -231,6 +233,15 @@ struct Terrain::Impl {
                                           {.srgb = false, .wrap = GL_CLAMP_TO_EDGE});
             splat.setLabel("terrain splat map");
         }
+        if (desc.layerMaps && desc.layeredMaterial && desc.colourTexture.empty()) {
+            // 256^2 texels a tile: finer than the eye resolves at the tile sizes that suit the
+            // layers, and 1 MiB with its mipmaps for all four.
+            const std::vector<Image> maps = desc.layerMapFolder.empty()
+                                                ? detail::proceduralTerrainLayerMaps(256)
+                                                : detail::loadTerrainLayerMaps(desc.layerMapFolder);
+            layerMaps = gl::Texture::create2DArray(maps);
+            layerMaps.setLabel("terrain layer maps");
+        }
         program.emplace();
         depthProgram.emplace();
         instances = gl::Buffer::create();
@@ -286,6 +297,12 @@ void Terrain::draw(const FrameInputs& frame) {
     p.splatMap.set(detail::units::kSplat);
     if (s.splat) {
         s.splat.bind(detail::units::kSplat);
+    }
+    p.layerMaps.set(bool(s.layerMaps));
+    p.layerMap.set(detail::units::kLayerMaps);
+    p.layerMapScale.set(d.layerMapScale);
+    if (s.layerMaps) {
+        s.layerMaps.bind(detail::units::kLayerMaps);
     }
     p.sky.set(detail::units::kSky);
     if (frame.sky != nullptr) {

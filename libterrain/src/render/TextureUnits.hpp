@@ -20,6 +20,7 @@ inline constexpr gl::TextureUnit kRipples{9};    // the water's detail normal ma
 inline constexpr gl::TextureUnit kSceneColour{10}; // the frame behind the water (a copy)
 inline constexpr gl::TextureUnit kSceneDepth{11};  // the frame's depth (a copy, or detached)
 inline constexpr gl::TextureUnit kSplat{12};       // the terrain's splat map
+inline constexpr gl::TextureUnit kLayerMaps{13};   // the terrain's per-layer detail maps (array)
 } // namespace units
 
 } // namespace terrain::detail
