@@ -28,6 +28,9 @@ for look in reference modern; do
     shot look-$look-sea --look $look --camera -6,-0.5,-6,225,2
     shot look-$look-shore --look $look --camera -3,2.5,4,10,-30 --time 2
 done
+# The layer maps close up on the island's flank (docs/picture.md).
+shot layer-maps-on --camera -1,1.4,2.8,25,-12
+shot layer-maps-off --camera -1,1.4,2.8,25,-12 --set terrain.layerMaps=false
 # Real terrain: a procedural DEM in metres with the sea as nodata, no camera or scale given.
 dem=$(mktemp -d)
 build/release/demo/terrain-make-dem "$dem/dem.tif" --size 2049 --pixel 30 --relief 1500 --nodata-below 0
