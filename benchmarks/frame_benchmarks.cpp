@@ -1,5 +1,9 @@
 // Headless frame time of whole scenes at 800x600 with every feature on, along a fixed camera path.
 // Each iteration renders one frame and waits for it (glFinish), so the time is the frame's.
+// TERRAIN_BENCHMARK_SIZE=WxH renders at another size (scripts/gpu-benchmarks.sh: 1920x1080);
+// TERRAIN_GL_BACKEND, TERRAIN_EGL_PLATFORM and TERRAIN_EGL_DEVICE choose where. Each frame
+// benchmark's label names the renderer, the EGL device and the size.
+#include <terrain/EglContext.hpp>
 #include <terrain/Error.hpp>
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/IslandGenerator.hpp>
@@ -13,17 +17,48 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace terrain;
 
+// TERRAIN_BENCHMARK_SIZE, or 800x600.
+Extent benchmarkSize() {
+    Extent size{800, 600};
+    if (const char* text = std::getenv("TERRAIN_BENCHMARK_SIZE"); text != nullptr && *text) {
+        if (std::sscanf(text, "%dx%d", &size.width, &size.height) != 2 || size.width <= 0 ||
+            size.height <= 0) {
+            throw Error(ErrorCode::InvalidValue,
+                        std::string("TERRAIN_BENCHMARK_SIZE='") + text + "' is not WxH");
+        }
+    }
+    return size;
+}
+
 GlContext& context() {
-    static std::unique_ptr<GlContext> ctx = createHeadlessContext({.width = 800, .height = 600});
+    static std::unique_ptr<GlContext> ctx = [] {
+        const Extent size = benchmarkSize();
+        return createHeadlessContext({.width = size.width, .height = size.height});
+    }();
     return *ctx;
+}
+
+// "llvmpipe (LLVM 15.0.6, 256 bits), egl surfaceless, 800x600".
+std::string contextLabel() {
+    GlContext& c = context();
+    std::string label = c.rendererName() + ", " + toString(c.backend());
+    if (const auto* egl = dynamic_cast<const EglContext*>(&c)) {
+        label += " " + egl->deviceDescription();
+    }
+    const Extent size = c.framebufferSize();
+    return label + ", " + std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
 // Every feature on: shadows, reflection, waves, weather (rain, fog particles, distance fog).
@@ -61,6 +96,11 @@ void poseOnPath(Camera& camera, int frame) {
 void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
     Camera camera;
     scene.setTimingEnabled(perPass);
+    // Per pass, the GPU's own times too (timer queries, read without waiting).
+    const bool gpuTiming = perPass && scene.setGpuTimingEnabled(true);
+    FrameTimings::Gpu gpuSum;
+    int gpuFrames = 0;
+    std::uint64_t lastGpuFrame = 0;
     int frame = 0;
     FrameTimings sum;
     int shadowRenders = 0;
@@ -81,7 +121,31 @@ void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
             sum.sky += t.sky;
             sum.particles += t.particles;
             shadowRenders += t.shadowRendered ? 1 : 0;
+            if (t.gpu.valid && t.gpu.frame != lastGpuFrame) {
+                lastGpuFrame = t.gpu.frame;
+                gpuSum.shadow += t.gpu.shadow;
+                gpuSum.reflection += t.gpu.reflection;
+                gpuSum.terrain += t.gpu.terrain;
+                gpuSum.water += t.gpu.water;
+                gpuSum.sky += t.gpu.sky;
+                gpuSum.particles += t.gpu.particles;
+                gpuSum.post += t.gpu.post;
+                gpuSum.total += t.gpu.total;
+                ++gpuFrames;
+            }
         }
+    }
+    state.SetLabel(contextLabel());
+    if (gpuTiming && gpuFrames > 0) {
+        const double n = double(gpuFrames);
+        state.counters["gpu_shadow_ms"] = gpuSum.shadow / n;
+        state.counters["gpu_reflection_ms"] = gpuSum.reflection / n;
+        state.counters["gpu_terrain_ms"] = gpuSum.terrain / n;
+        state.counters["gpu_water_ms"] = gpuSum.water / n;
+        state.counters["gpu_sky_ms"] = gpuSum.sky / n;
+        state.counters["gpu_particles_ms"] = gpuSum.particles / n;
+        state.counters["gpu_post_ms"] = gpuSum.post / n;
+        state.counters["gpu_total_ms"] = gpuSum.total / n;
     }
     if (perPass) {
         const double n = double(state.iterations());

@@ -1,5 +1,7 @@
 #include "FrameStats.hpp"
 
+#include <terrain/EglContext.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -52,20 +54,63 @@ void FrameStats::frameDone(Clock::time_point start) {
     m_frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
 }
 
-std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& scene) const {
+void FrameStats::gpuTimesIn(const terrain::Scene& scene) {
+    const terrain::FrameTimings::Gpu& gpu = scene.lastTimings().gpu;
+    if (gpu.valid && (m_gpu.empty() || gpu.frame > m_gpu.back().frame)) {
+        m_gpu.push_back(gpu);
+    }
+}
+
+namespace {
+
+// {"shadow": 1.234, ...}: each pass's median over the recorded frames.
+std::string gpuJson(const std::vector<terrain::FrameTimings::Gpu>& frames) {
+    using Gpu = terrain::FrameTimings::Gpu;
+    static constexpr std::pair<const char*, double Gpu::*> kPasses[] = {
+        {"shadow", &Gpu::shadow},   {"reflection", &Gpu::reflection},
+        {"terrain", &Gpu::terrain}, {"water", &Gpu::water},
+        {"sky", &Gpu::sky},         {"particles", &Gpu::particles},
+        {"post", &Gpu::post},       {"total", &Gpu::total}};
+    std::string out = "{";
+    for (const auto& [name, member] : kPasses) {
+        std::vector<double> values;
+        for (const Gpu& g : frames) {
+            values.push_back(g.*member);
+        }
+        char entry[64];
+        std::snprintf(entry, sizeof entry, "%s\"%s\": %.3f", out.size() > 1 ? ", " : "", name,
+                      percentile(values, 0.5));
+        out += entry;
+    }
+    return out + "}";
+}
+
+} // namespace
+
+std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& scene) {
+    scene.collectGpuTimings();
+    gpuTimesIn(scene);
     const std::size_t triangles =
         scene.terrain().lastSelection().triangleCount() + scene.water().triangleCount();
     const terrain::Extent size = context.framebufferSize();
     const std::string renderer = jsonEscaped(context.rendererName());
     const std::string terrainJson = terrainStatsJson(scene.terrain().heightfield());
+    // Which EGL device rendered (ContextDesc::eglDevice, TERRAIN_EGL_DEVICE).
+    std::string extras;
+    if (const auto* egl = dynamic_cast<const terrain::EglContext*>(&context)) {
+        extras += ", \"egl_device\": \"" + jsonEscaped(egl->deviceDescription()) + "\"";
+    }
+    if (!m_gpu.empty()) {
+        extras += ", \"gpu_ms\": " + gpuJson(m_gpu);
+    }
     auto print = [&](char* buffer, std::size_t capacity) {
         return std::snprintf(buffer, capacity,
                              "{\"frames\": %d, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
                              "\"backend\": \"%s\", \"renderer\": \"%s\", \"width\": %d, "
-                             "\"height\": %d, \"triangles\": %zu, \"terrain\": %s}",
+                             "\"height\": %d, \"triangles\": %zu%s, \"terrain\": %s}",
                              frames(), percentile(m_frameMs, 0.5), percentile(m_frameMs, 0.95),
                              terrain::toString(context.backend()), renderer.c_str(), size.width,
-                             size.height, triangles, terrainJson.c_str());
+                             size.height, triangles, extras.c_str(), terrainJson.c_str());
     };
     std::string out(std::size_t(print(nullptr, 0)), '\0');
     print(out.data(), out.size() + 1);

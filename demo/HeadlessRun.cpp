@@ -66,6 +66,9 @@ int runHeadless(const DemoOptions& options) {
     constexpr float kDt = 1.0f / 60.0f;
     const int frames = options.frames.value_or(1);
     FrameStats stats;
+    if (options.stats) {
+        scene.setGpuTimingEnabled(true); // timer queries; no wait added to the frames
+    }
     for (int frame = 0; frame < frames; ++frame) {
         const auto start = FrameStats::Clock::now();
         if (frame > 0) {
@@ -79,6 +82,7 @@ int runHeadless(const DemoOptions& options) {
         context->swapBuffers();
         context->finish();
         stats.frameDone(start);
+        stats.gpuTimesIn(scene);
     }
     context->readPixels().save(screenshot);
     std::fprintf(stderr, "terrain-demo: wrote %s\n", std::filesystem::absolute(screenshot).c_str());

@@ -86,6 +86,9 @@ int runWindow(const DemoOptions& options) {
     // --frames N closes the window after N frames, so that --stats times the window path. Frame
     // times are kept only for --stats: an interactive session may run for hours.
     FrameStats stats;
+    if (options.stats) {
+        scene->setGpuTimingEnabled(true); // timer queries; no wait added to the frames
+    }
     int frames = 0;
     auto last = FrameStats::Clock::now();
     while (!window.shouldClose() && !(options.frames && frames >= *options.frames)) {
@@ -108,6 +111,7 @@ int runWindow(const DemoOptions& options) {
         ++frames;
         if (options.stats) {
             stats.frameDone(now);
+            stats.gpuTimesIn(*scene);
         }
     }
     if (!options.record.empty()) {

@@ -42,7 +42,18 @@ import json, sys
 s = json.loads(open('$work/out.txt').read())
 assert s['frames'] == 3 and s['backend'] == '$backend' and s['median_ms'] > 0 and s['triangles'] > 0, s
 assert 'renderer' in s and s['width'] == 160
+gpu = s['gpu_ms']  # Mesa has timer queries
+assert set(gpu) == {'shadow', 'reflection', 'terrain', 'water', 'sky', 'particles', 'post', 'total'}, gpu
+assert gpu['terrain'] > 0 and abs(gpu['total'] - s['median_ms']) < s['median_ms'] * 10, gpu
+assert ('egl_device' in s) == ('$backend' == 'egl'), s
 "
+if [[ $backend == egl ]]; then
+    TERRAIN_EGL_DEVICE=99 "$demo" --headless --size 32x24 --screenshot "$work/nodev.png" \
+        2>"$work/nodev.txt"
+    check "a missing EGL device exits 2 naming it" test $? -eq 2
+    check "  and names it" grep -q "device 99" "$work/nodev.txt"
+    check "  no partial output" test ! -e "$work/nodev.png"
+fi
 # The PNG is not trivial: many distinct colours.
 check "png not trivial" python3 -c "
 import subprocess

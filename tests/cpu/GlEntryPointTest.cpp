@@ -56,6 +56,10 @@ TEST(GlEntryPoint, RequiredAreExactlyTheOnesTheLibraryCalls) {
             fn == "glObjectLabel" || fn == "glGetObjectLabel") {
             continue; // KHR_debug: used when present
         }
+        if (fn == "glGenQueries" || fn == "glDeleteQueries" || fn == "glBeginQuery" ||
+            fn == "glEndQuery" || fn == "glGetQueryObjectiv" || fn == "glGetQueryObjectui64v") {
+            continue; // timer queries: used when present (gl::TimerQuery::available)
+        }
         EXPECT_FALSE(called(fn)) << fn << " is called by the library but optional: make it "
                                  << "TERRAIN_GL_FN (or check it is loaded before calling)";
     }

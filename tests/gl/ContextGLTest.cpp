@@ -7,6 +7,8 @@
 #include <terrain/OsMesaContext.hpp>
 
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace terrain::test {
 namespace {
@@ -147,6 +149,87 @@ TEST(HeadlessContextTest, ForcedUnknownBackendIsAnErrorNamingIt) {
     } else {
         ::setenv("TERRAIN_GL_BACKEND", saved.c_str(), 1);
     }
+}
+
+// Sets an environment variable for one scope, restoring what was there.
+class ScopedEnvironment {
+public:
+    ScopedEnvironment(const char* name, const char* value)
+        : m_name(name) {
+        const char* previous = std::getenv(name);
+        m_had = previous != nullptr;
+        m_saved = m_had ? previous : "";
+        ::setenv(name, value, 1);
+    }
+    ~ScopedEnvironment() {
+        if (m_had) {
+            ::setenv(m_name, m_saved.c_str(), 1);
+        } else {
+            ::unsetenv(m_name);
+        }
+    }
+    ScopedEnvironment(const ScopedEnvironment&) = delete;
+    ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+private:
+    const char* m_name;
+    bool m_had = false;
+    std::string m_saved;
+};
+
+// ContextDesc::eglDevice renders on the device it names and says which; Mesa offers its software
+// device on the device platform, so this machine has at least one.
+TEST(EglDeviceTest, ADeviceChosenByIndexRendersAndSaysWhich) {
+    const std::vector<std::string> devices = EglContext::devices();
+    ASSERT_FALSE(devices.empty()) << "Mesa's EGL lists its software device";
+    EglContext context(ContextDesc{.width = 8, .height = 8, .eglDevice = 0});
+    EXPECT_EQ(context.platform(), EglPlatform::Device);
+    EXPECT_EQ(context.deviceIndex(), 0);
+    EXPECT_EQ(context.deviceDescription(), devices[0]);
+    EXPECT_EQ(devices[0].rfind("device 0 (", 0), 0u) << devices[0];
+    glBindFramebuffer(GL_FRAMEBUFFER, context.defaultFramebuffer());
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    EXPECT_EQ(context.readPixels().u8()[1], 255);
+    // Chosen automatically, the context says where it landed too.
+    const EglContext automatic(ContextDesc{.width = 8, .height = 8});
+    EXPECT_FALSE(automatic.deviceDescription().empty());
+    EXPECT_EQ(automatic.deviceIndex() >= 0, automatic.platform() == EglPlatform::Device);
+}
+
+// A device that is not there is an error naming how many there are, never a quiet fall-back to
+// another device or back-end.
+TEST(EglDeviceTest, AMissingDeviceIsAnErrorNotAFallBack) {
+    const int count = int(EglContext::devices().size());
+    const ContextDesc desc{.width = 8, .height = 8, .eglDevice = count};
+    try {
+        const EglContext context(desc);
+        ADD_FAILURE() << "device " << count << " does not exist";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::InvalidValue);
+        EXPECT_NE(std::string(e.what()).find("has " + std::to_string(count)), std::string::npos)
+            << e.what();
+    }
+    const char* backend = std::getenv("TERRAIN_GL_BACKEND");
+    if (backend == nullptr || std::string(backend) != "osmesa") {
+        EXPECT_THROW(createHeadlessContext(desc), Error) << "no fall-back to OSMesa";
+    }
+    const ScopedEnvironment environment("TERRAIN_EGL_DEVICE", "first");
+    try {
+        const EglContext context(ContextDesc{.width = 8, .height = 8});
+        ADD_FAILURE() << "TERRAIN_EGL_DEVICE=first is not an index";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::InvalidValue);
+        EXPECT_NE(std::string(e.what()).find("TERRAIN_EGL_DEVICE='first'"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(EglDeviceTest, TheEnvironmentOverridesTheDesc) {
+    const ScopedEnvironment environment("TERRAIN_EGL_DEVICE", "0");
+    const EglContext context(ContextDesc{.width = 8, .height = 8, .eglDevice = -1});
+    EXPECT_EQ(context.deviceIndex(), 0);
+    EXPECT_EQ(context.platform(), EglPlatform::Device);
 }
 
 TEST(HeadlessContextTest, EglAndOsMesaLiveInOneProcess) {

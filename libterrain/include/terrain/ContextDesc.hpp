@@ -14,6 +14,10 @@ struct ContextDesc {
 #else
     bool debug = true;
 #endif
+    // EGL only: which EGL device to render on, by its index in eglQueryDevicesEXT's list
+    // (EglContext::devices() lists them); -1 chooses (a hardware device first, then Mesa's
+    // surfaceless platform). The environment variable TERRAIN_EGL_DEVICE=N overrides it.
+    int eglDevice = -1;
     // Window-only settings (GlfwContext).
     std::string title = "libterrain";
     bool vsync = true;

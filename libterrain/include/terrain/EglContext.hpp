@@ -4,6 +4,8 @@
 #include <terrain/OffscreenContext.hpp>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace terrain {
 
@@ -22,6 +24,15 @@ public:
     ProcAddress getProcAddress(const char* name) const override;
     // The platform actually opened (Device or Surfaceless).
     EglPlatform platform() const;
+    // On the device platform, the index of the device opened (ContextDesc::eglDevice); -1 on the
+    // surfaceless platform.
+    int deviceIndex() const;
+    // What rendered: "device 0 (/dev/dri/renderD128)", "device 1 (software)" or "surfaceless".
+    std::string deviceDescription() const;
+
+    // The EGL devices this machine offers, in eglQueryDevicesEXT's order, each described as
+    // deviceDescription() would (empty when the EGL library cannot enumerate devices).
+    static std::vector<std::string> devices();
 
 private:
     void makeCurrentImpl() override;

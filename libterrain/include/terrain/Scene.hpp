@@ -35,6 +35,11 @@ public:
 
     // Per-pass timing of render() (glFinish between passes; off by default).
     void setTimingEnabled(bool on);
+    // Per-pass GPU time from timer queries (FrameTimings::gpu), never stalling the frame: each
+    // render() reads the results that are in. Returns whether the driver has timer queries.
+    bool setGpuTimingEnabled(bool on);
+    // Waits for the GPU times still outstanding (at the end of a run) into lastTimings().gpu.
+    void collectGpuTimings();
     const FrameTimings& lastTimings() const;
 
     double time() const; // seconds of simulated time (sum of update dts)

@@ -73,7 +73,72 @@ void releaseDisplay(EGLDisplay display) {
 struct OpenedDisplay {
     EGLDisplay display = EGL_NO_DISPLAY;
     EglPlatform platform = EglPlatform::Surfaceless;
+    int device = -1;         // index in eglQueryDevicesEXT's list, on the device platform
+    std::string description; // EglContext::deviceDescription
 };
+
+// The machine's EGL devices, or none (with the reason) when the library cannot list them.
+struct DeviceList {
+    std::vector<EGLDeviceEXT> devices;
+    PFNEGLQUERYDEVICESTRINGEXTPROC queryString = nullptr;
+    std::string why;
+};
+
+DeviceList listDevices() {
+    DeviceList list;
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (!hasExtension(client, "EGL_EXT_platform_device") ||
+        (!hasExtension(client, "EGL_EXT_device_enumeration") &&
+         !hasExtension(client, "EGL_EXT_device_base"))) {
+        list.why = "the EGL library has no device platform (EGL_EXT_platform_device)";
+        return list;
+    }
+    auto queryDevices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    list.queryString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+        eglGetProcAddress("eglQueryDeviceStringEXT"));
+    if (queryDevices == nullptr || list.queryString == nullptr) {
+        list.why = "eglQueryDevicesEXT is missing";
+        return list;
+    }
+    EGLint count = 0;
+    if (queryDevices(0, nullptr, &count) != EGL_TRUE || count <= 0) {
+        list.why = "no EGL devices found";
+        return list;
+    }
+    list.devices.resize(std::size_t(count));
+    if (queryDevices(count, list.devices.data(), &count) != EGL_TRUE) {
+        list.devices.clear();
+        list.why = "eglQueryDevicesEXT failed (" + eglErrorName(eglGetError()) + ")";
+        return list;
+    }
+    list.devices.resize(std::size_t(count));
+    return list;
+}
+
+bool isSoftware(const DeviceList& list, std::size_t i) {
+    return hasExtension(list.queryString(list.devices[i], EGL_EXTENSIONS),
+                        "EGL_MESA_device_software");
+}
+
+// "device 0 (/dev/dri/renderD128)": the DRM render node where the device has one
+// (EGL_EXT_device_drm_render_node), else its DRM node, else whether it is software.
+std::string describeDevice(const DeviceList& list, std::size_t i) {
+    const char* extensions = list.queryString(list.devices[i], EGL_EXTENSIONS);
+    const char* node = nullptr;
+#ifdef EGL_DRM_RENDER_NODE_FILE_EXT
+    if (hasExtension(extensions, "EGL_EXT_device_drm_render_node")) {
+        node = list.queryString(list.devices[i], EGL_DRM_RENDER_NODE_FILE_EXT);
+    }
+#endif
+    if (node == nullptr && hasExtension(extensions, "EGL_EXT_device_drm")) {
+        node = list.queryString(list.devices[i], EGL_DRM_DEVICE_FILE_EXT);
+    }
+    const std::string what = node != nullptr       ? std::string(node)
+                             : isSoftware(list, i) ? std::string("software")
+                                                   : std::string("no DRM node");
+    return "device " + std::to_string(i) + " (" + what + ")";
+}
 
 bool initialise(EGLDisplay display, std::string& why) {
     if (display == EGL_NO_DISPLAY) {
@@ -89,45 +154,41 @@ bool initialise(EGLDisplay display, std::string& why) {
     return true;
 }
 
-// A GPU device when one is there (requireHardware), else any device.
-bool openDevice(bool requireHardware, OpenedDisplay& out, std::string& why) {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (!hasExtension(client, "EGL_EXT_platform_device") ||
-        (!hasExtension(client, "EGL_EXT_device_enumeration") &&
-         !hasExtension(client, "EGL_EXT_device_base"))) {
-        why = "the EGL library has no device platform (EGL_EXT_platform_device)";
+// Device `index` of the list, or (index -1) a GPU device when one is there (requireHardware),
+// else any device.
+bool openDevice(int index, bool requireHardware, OpenedDisplay& out, std::string& why) {
+    const DeviceList list = listDevices();
+    if (list.devices.empty()) {
+        why = list.why;
         return false;
     }
-    auto queryDevices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-        eglGetProcAddress("eglQueryDeviceStringEXT"));
-    if (queryDevices == nullptr || queryDeviceString == nullptr) {
-        why = "eglQueryDevicesEXT is missing";
-        return false;
-    }
-    EGLDeviceEXT devices[16];
-    EGLint count = 0;
-    if (queryDevices(16, devices, &count) != EGL_TRUE || count == 0) {
-        why = "no EGL devices found";
-        return false;
+    if (index >= int(list.devices.size())) {
+        throw Error(ErrorCode::InvalidValue, "EGL: device " + std::to_string(index) +
+                                                 " asked for (ContextDesc::eglDevice or "
+                                                 "TERRAIN_EGL_DEVICE), but this machine has " +
+                                                 std::to_string(list.devices.size()) + " (0-" +
+                                                 std::to_string(list.devices.size() - 1) + ")");
     }
     std::string reasons;
-    for (EGLint i = 0; i < count; ++i) {
-        const char* extensions = queryDeviceString(devices[i], EGL_EXTENSIONS);
-        if (requireHardware && hasExtension(extensions, "EGL_MESA_device_software")) {
+    for (std::size_t i = 0; i < list.devices.size(); ++i) {
+        if (index >= 0 && i != std::size_t(index)) {
+            continue;
+        }
+        if (index < 0 && requireHardware && isSoftware(list, i)) {
             reasons += " device " + std::to_string(i) + " is software;";
             continue;
         }
-        EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        EGLDisplay display =
+            eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, list.devices[i], nullptr);
         std::string failure;
         if (initialise(display, failure)) {
-            out = {display, EglPlatform::Device};
+            out = {display, EglPlatform::Device, int(i), describeDevice(list, i)};
             return true;
         }
         reasons += " device " + std::to_string(i) + ": " + failure + ";";
     }
-    why = "no usable " + std::string(requireHardware ? "hardware " : "") + "EGL device:" + reasons;
+    why = "no usable " + std::string(requireHardware && index < 0 ? "hardware " : "") +
+          "EGL device:" + reasons;
     return false;
 }
 
@@ -143,7 +204,7 @@ bool openSurfaceless(OpenedDisplay& out, std::string& why) {
         why = "surfaceless platform: " + why;
         return false;
     }
-    out = {display, EglPlatform::Surfaceless};
+    out = {display, EglPlatform::Surfaceless, -1, "surfaceless"};
     return true;
 }
 
@@ -162,17 +223,52 @@ EglPlatform platformFromEnvironment(EglPlatform requested) {
     if (text == "surfaceless") {
         return EglPlatform::Surfaceless;
     }
-    throw Error(ErrorCode::Gl,
+    throw Error(ErrorCode::InvalidValue,
                 "TERRAIN_EGL_PLATFORM='" + text + "' is unknown; use device or surfaceless");
 }
 
-OpenedDisplay openDisplay(EglPlatform requested) {
+// ContextDesc::eglDevice, or TERRAIN_EGL_DEVICE when set.
+int deviceFromEnvironment(int requested) {
+    const char* value = std::getenv("TERRAIN_EGL_DEVICE");
+    if (value == nullptr || *value == '\0') {
+        return requested;
+    }
+    const std::string text(value);
+    char* end = nullptr;
+    const long index = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || index < 0 || index > 1000) {
+        throw Error(ErrorCode::InvalidValue,
+                    "TERRAIN_EGL_DEVICE='" + text + "' is not a device index (0, 1, ...)");
+    }
+    return int(index);
+}
+
+OpenedDisplay openDisplay(EglPlatform requested, int requestedDevice) {
     OpenedDisplay opened;
     std::string deviceWhy;
     std::string surfacelessWhy;
-    switch (platformFromEnvironment(requested)) {
+    const int device = deviceFromEnvironment(requestedDevice);
+    if (device < -1) {
+        throw Error(ErrorCode::InvalidValue, "ContextDesc::eglDevice must be -1 (choose) or a "
+                                             "device index, got " +
+                                                 std::to_string(device));
+    }
+    const EglPlatform platform = platformFromEnvironment(requested);
+    if (device >= 0) {
+        // A device named by index is on the device platform, whatever Auto would choose.
+        if (platform == EglPlatform::Surfaceless) {
+            throw Error(ErrorCode::InvalidValue,
+                        "EGL: device " + std::to_string(device) +
+                            " asked for on the surfaceless platform, which has no devices");
+        }
+        if (openDevice(device, false, opened, deviceWhy)) {
+            return opened;
+        }
+        throw Error(ErrorCode::Gl, "EGL: " + deviceWhy);
+    }
+    switch (platform) {
     case EglPlatform::Device:
-        if (openDevice(false, opened, deviceWhy)) {
+        if (openDevice(-1, false, opened, deviceWhy)) {
             return opened;
         }
         throw Error(ErrorCode::Gl, "EGL: " + deviceWhy);
@@ -183,8 +279,8 @@ OpenedDisplay openDisplay(EglPlatform requested) {
         throw Error(ErrorCode::Gl, "EGL: " + surfacelessWhy);
     case EglPlatform::Auto:
         // A GPU device first (the NVIDIA path), then Mesa's surfaceless platform, then any device.
-        if (openDevice(true, opened, deviceWhy) || openSurfaceless(opened, surfacelessWhy) ||
-            openDevice(false, opened, deviceWhy)) {
+        if (openDevice(-1, true, opened, deviceWhy) || openSurfaceless(opened, surfacelessWhy) ||
+            openDevice(-1, false, opened, deviceWhy)) {
             return opened;
         }
         throw Error(ErrorCode::Gl, "EGL: " + deviceWhy + "; " + surfacelessWhy);
@@ -198,14 +294,18 @@ struct EglContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     EglPlatform platform = EglPlatform::Surfaceless;
+    int device = -1;
+    std::string description;
 };
 
 EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
     : m_impl(std::make_unique<Impl>()) {
     gl::checkTargetSize({desc.width, desc.height}, "EGL context");
-    const OpenedDisplay opened = openDisplay(platform);
+    const OpenedDisplay opened = openDisplay(platform, desc.eglDevice);
     m_impl->display = opened.display;
     m_impl->platform = opened.platform;
+    m_impl->device = opened.device;
+    m_impl->description = opened.description;
     retainDisplay(m_impl->display);
     try {
         const char* extensions = eglQueryString(m_impl->display, EGL_EXTENSIONS);
@@ -307,6 +407,23 @@ EglPlatform EglContext::platform() const {
     return m_impl->platform;
 }
 
+int EglContext::deviceIndex() const {
+    return m_impl->device;
+}
+
+std::string EglContext::deviceDescription() const {
+    return m_impl->description;
+}
+
+std::vector<std::string> EglContext::devices() {
+    const DeviceList list = listDevices();
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < list.devices.size(); ++i) {
+        out.push_back(describeDevice(list, i));
+    }
+    return out;
+}
+
 } // namespace terrain
 
 #else // !TERRAIN_HAVE_EGL
@@ -326,6 +443,15 @@ GlContext::ProcAddress EglContext::getProcAddress(const char*) const {
 }
 EglPlatform EglContext::platform() const {
     return EglPlatform::Auto;
+}
+int EglContext::deviceIndex() const {
+    return -1;
+}
+std::string EglContext::deviceDescription() const {
+    return {};
+}
+std::vector<std::string> EglContext::devices() {
+    return {};
 }
 
 } // namespace terrain

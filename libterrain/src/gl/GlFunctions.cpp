@@ -21,6 +21,10 @@ std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const ch
 #undef TERRAIN_GL_FN
 #undef TERRAIN_GL_FN_OPTIONAL
     table.hasObjectLabel = table.glObjectLabel != nullptr;
+    table.hasTimerQueries = table.glGenQueries != nullptr && table.glDeleteQueries != nullptr &&
+                            table.glBeginQuery != nullptr && table.glEndQuery != nullptr &&
+                            table.glGetQueryObjectiv != nullptr &&
+                            table.glGetQueryObjectui64v != nullptr;
     table.hasDebugOutput =
         table.glDebugMessageCallback != nullptr && table.glDebugMessageControl != nullptr;
     return missing;

@@ -21,6 +21,7 @@ struct Functions {
     int minorVersion = 0;
     bool hasDebugOutput = false; // KHR_debug / GL 4.3 entry points resolved
     bool hasObjectLabel = false; // glObjectLabel resolved
+    bool hasTimerQueries = false; // the query entry points GL_TIME_ELAPSED needs resolved
 };
 
 // Fills `table` through `load`; returns the names of required entry points that did not resolve.

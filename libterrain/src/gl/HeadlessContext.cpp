@@ -37,6 +37,11 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc) {
         try {
             return createContext(backend, desc);
         } catch (const Error& error) {
+            // A request that cannot be met as asked (an EGL device that is not there) is the
+            // caller's to fix, not a reason to render elsewhere.
+            if (error.code() == ErrorCode::InvalidValue) {
+                throw;
+            }
             failures += std::string("\n  ") + toString(backend) + ": " + error.what();
         }
     }

@@ -5,6 +5,8 @@
 #include <terrain/WeatherSystem.hpp>
 
 #include "gl/Gl.hpp"
+#include "gl/Query.hpp"
+#include "render/GpuPassTimer.hpp"
 #include "render/LightMarker.hpp"
 #include "render/PostProcess.hpp"
 
@@ -51,6 +53,7 @@ struct Scene::Impl {
     bool lighting = true;
     bool timing = false;
     FrameTimings timings;
+    std::optional<detail::GpuPassTimer> gpuTimer; // with GPU timing on
     bool lightMarker = false;
 
     Impl(GlContext& c, const SceneDesc& d)
@@ -123,8 +126,17 @@ void Scene::render(const Camera& camera) {
     // After each pass: GL errors are looked for (only where the driver has no KHR_debug to report
     // them as they happen), and with timing on the pass is fenced by glFinish so its time is its
     // own.
-    auto mark = [&s](double* into, Clock::time_point& since, const char* pass) {
+    // `next`: the pass that follows, whose GPU time query begins here.
+    auto mark = [&s](double* into, Clock::time_point& since, const char* pass,
+                     std::optional<detail::Pass> next) {
         s.context.checkGlErrors(pass);
+        if (s.gpuTimer) {
+            if (next) {
+                s.gpuTimer->startPass(*next);
+            } else {
+                s.gpuTimer->endFrame();
+            }
+        }
         if (!s.timing) {
             return;
         }
@@ -137,7 +149,11 @@ void Scene::render(const Camera& camera) {
     };
     FrameTimings t;
     Clock::time_point start = Clock::now();
-    mark(nullptr, start, "the work before the frame");
+    if (s.gpuTimer) {
+        s.gpuTimer->beginFrame();
+    }
+    using detail::Pass;
+    mark(nullptr, start, "the work before the frame", Pass::Shadow);
     const Clock::time_point frameStart = start;
 
     const Extent size = s.context.framebufferSize();
@@ -153,14 +169,14 @@ void Scene::render(const Camera& camera) {
     if (s.desc.shadow.enabled) {
         t.shadowRendered = s.shadow.update(s.terrain, s.desc.light);
     }
-    mark(&t.shadow, start, "the shadow pass");
+    mark(&t.shadow, start, "the shadow pass", Pass::Reflection);
     // The planar reflection is the water's: no water, no reflection pass.
     const bool reflecting = s.desc.reflection.enabled && s.desc.water.enabled;
     if (reflecting) {
         s.reflection.render(camera, s.desc.water.level, size,
                             [&](const RenderView& mirrored) { s.drawReflected(mirrored); });
     }
-    mark(&t.reflection, start, "the reflection pass");
+    mark(&t.reflection, start, "the reflection pass", Pass::Terrain);
 
     // Shading is in linear light, into the HDR target or straight into the output, which stores
     // sRGB.
@@ -180,7 +196,7 @@ void Scene::render(const Camera& camera) {
     FrameInputs frame = s.frameFor(mainView);
     frame.reflection = reflecting ? &s.reflection : nullptr;
     s.terrain.draw(frame);
-    mark(&t.terrain, start, "the terrain");
+    mark(&t.terrain, start, "the terrain", Pass::Water);
     if (s.desc.water.enabled) {
         FrameInputs water = frame;
         // The water's own desc decides (Scene::water().setDesc may have changed it).
@@ -192,12 +208,12 @@ void Scene::render(const Camera& camera) {
         }
         s.water.draw(water);
     }
-    mark(&t.water, start, "the water");
+    mark(&t.water, start, "the water", Pass::Sky);
     if (s.lightMarker) {
         s.marker.draw(projection * view);
     }
     s.skybox.draw(view, projection, frame.fog, s.time);
-    mark(&t.sky, start, "the sky");
+    mark(&t.sky, start, "the sky", Pass::Particles);
     if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {
         // The particles read the frame's depth, so they draw into its colour alone.
         s.post.bindColourOnly();
@@ -207,21 +223,48 @@ void Scene::render(const Camera& camera) {
     } else {
         s.weather.draw(frame);
     }
-    mark(&t.particles, start, "the particles");
+    mark(&t.particles, start, "the particles", Pass::Post);
     if (s.post.enabled()) {
         s.post.finish(s.context.defaultFramebuffer());
     }
-    mark(&t.post, start, "the post pass");
+    mark(&t.post, start, "the post pass", std::nullopt);
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.
     glDisable(GL_FRAMEBUFFER_SRGB);
     if (s.timing) {
         t.total = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
+        t.gpu = s.timings.gpu;
         s.timings = t;
+    }
+    if (s.gpuTimer) {
+        s.gpuTimer->poll(false);
+        s.timings.gpu = s.gpuTimer->latest();
     }
 }
 
 void Scene::setTimingEnabled(bool on) {
     m_impl->timing = on;
+}
+
+bool Scene::setGpuTimingEnabled(bool on) {
+    Impl& s = *m_impl;
+    s.context.makeCurrent();
+    if (!on || !gl::TimerQuery::available()) {
+        s.gpuTimer.reset();
+        return !on;
+    }
+    if (!s.gpuTimer) {
+        s.gpuTimer.emplace();
+    }
+    return true;
+}
+
+void Scene::collectGpuTimings() {
+    Impl& s = *m_impl;
+    if (s.gpuTimer) {
+        s.context.makeCurrent();
+        s.gpuTimer->poll(true);
+        s.timings.gpu = s.gpuTimer->latest();
+    }
 }
 
 const FrameTimings& Scene::lastTimings() const {
