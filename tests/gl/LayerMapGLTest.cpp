@@ -7,6 +7,7 @@
 
 #include <terrain/Error.hpp>
 #include <terrain/ErrorCode.hpp>
+#include <terrain/GlObjectCount.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/Scene.hpp>
@@ -116,6 +117,7 @@ TEST_F(LayerMapGLTest, BadFoldersNameTheKeyAndTheFile) {
     std::vector<Image> maps = detail::proceduralTerrainLayerMaps(32);
     maps.pop_back(); // no layer-snow.png
     saveMaps(maps);
+    const std::int64_t objectsBefore = liveGlObjectCount();
     auto expectError = [&](ErrorCode code, const std::string& file) {
         try {
             Scene scene(*context, desc);
@@ -133,6 +135,8 @@ TEST_F(LayerMapGLTest, BadFoldersNameTheKeyAndTheFile) {
     Image grey(32, 32, 1, PixelType::U8);
     grey.save(folder / "layer-rock.png");
     expectError(ErrorCode::BadData, "layer-rock.png"); // one channel
+    // The scenes that failed part-way through their terrain left no GL object behind.
+    EXPECT_EQ(liveGlObjectCount(), objectsBefore);
 }
 
 } // namespace
