@@ -11,3 +11,15 @@ if(TERRAIN_SANITIZE)
     # with sanitizers for this reason. The ci preset keeps the warning, as an error, for our code.
     target_compile_options(terrain_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
+
+# TERRAIN_SANITIZE_THREAD: ThreadSanitizer instead, for the tests whose code runs threads
+# (scripts/tsan.sh). It cannot be combined with AddressSanitizer.
+option(TERRAIN_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/tsan.sh)" OFF)
+if(TERRAIN_SANITIZE_THREAD)
+    if(TERRAIN_SANITIZE)
+        message(FATAL_ERROR "TERRAIN_SANITIZE_THREAD and TERRAIN_SANITIZE cannot be combined")
+    endif()
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
+    target_compile_options(terrain_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()

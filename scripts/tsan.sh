@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds the tsan preset (ThreadSanitizer, warnings as errors) and runs the CPU tests whose code
+# runs threads: heightfield loading and the island generator's rows (HeightfieldTest,
+# GdalHeightfield), the terrain mesh's parallel build (TerrainMesh*), the glTF export's chunk
+# workers (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
+# pyramids left out: under TSan they take minutes and run the same workers as the others; and
+# its two forking tests, below). Any
+# report fails the run. Extra arguments go to the test binary (e.g. --gtest_filter=TileExport.*).
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ensure_packages
+configure_and_build tsan terrain_cpu_tests
+cd "$ROOT"
+filter='HeightfieldTest.*:GdalHeightfield.*:TerrainMesh*:GltfExportTest.*:TileExport.*'
+slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
+slow+=':TileExport.ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableContent'
+slow+=':TileExport.ShardsTogetherWriteExactlyWhatOneRunWrites'
+# The tiled export's two full-disk tests fork a child under a file-size limit whose export starts
+# worker threads: TSan's runtime cannot follow threads started after a fork of a threaded
+# process (it dies, or loses track of thread ids). The same workers are checked by the other
+# TileExport tests.
+slow+=':TileExport.AFullDiskPartWayLeavesNoIndex:TileExport.AFailedExportIntoAnExistingFolderLeavesWhatWasThere'
+# halt_on_error: the first race ends the test program with a failure. Suppressions, each
+# explained, are in tests/sanitizers/tsan.supp.
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tests/sanitizers/tsan.supp"
+build/tsan/tests/terrain_cpu_tests --gtest_filter="$filter-$slow" "$@"
