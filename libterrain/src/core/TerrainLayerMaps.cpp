@@ -1,10 +1,12 @@
 #include "core/TerrainLayerMaps.hpp"
 
 #include "core/ProceduralTextures.hpp"
+#include "core/Rgba8.hpp"
 
 #include <terrain/Error.hpp>
 
 #include <string>
+#include <utility>
 
 namespace terrain::detail {
 
@@ -22,7 +24,7 @@ std::vector<Image> proceduralTerrainLayerMaps(int size) {
 
 namespace {
 
-// RGBA8 from any 8- or 16-bit image of 3 or 4 channels; an RGB map gets a flat height.
+// RGBA8 from any 8- or 16-bit image of 3 or 4 channels.
 Image asLayerMap(Image image, const std::filesystem::path& path) {
     if (image.channels() < 3) {
         throw Error(ErrorCode::BadData,
@@ -30,23 +32,7 @@ Image asLayerMap(Image image, const std::filesystem::path& path) {
                         "' needs 3 or 4 channels (normal x, normal y, shade[, height]), got " +
                         std::to_string(image.channels()));
     }
-    if (image.pixelType() != PixelType::U8) {
-        image = image.converted(PixelType::U8);
-    }
-    if (image.channels() == 4) {
-        return image;
-    }
-    Image rgba(image.width(), image.height(), 4, PixelType::U8);
-    auto in = image.u8();
-    auto out = rgba.u8();
-    const std::size_t pixels = std::size_t(image.width()) * std::size_t(image.height());
-    for (std::size_t i = 0; i < pixels; ++i) {
-        out[i * 4 + 0] = in[i * 3 + 0];
-        out[i * 4 + 1] = in[i * 3 + 1];
-        out[i * 4 + 2] = in[i * 3 + 2];
-        out[i * 4 + 3] = 128;
-    }
-    return rgba;
+    return rgba8(std::move(image), 128); // an RGB map's height is flat
 }
 
 } // namespace
