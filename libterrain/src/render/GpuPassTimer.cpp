@@ -18,10 +18,15 @@ void GpuPassTimer::beginFrame() {
     set.frame = m_frame;
 }
 
-void GpuPassTimer::startPass(Pass next) {
+void GpuPassTimer::endPass() {
     if (m_running) {
         gl::TimerQuery::end();
+        m_running = false;
     }
+}
+
+void GpuPassTimer::beginPass(Pass next) {
+    endPass();
     FrameSet& set = m_sets[std::size_t(m_current)];
     set.queries[std::size_t(next)].begin();
     set.used[std::size_t(next)] = true;
@@ -29,10 +34,7 @@ void GpuPassTimer::startPass(Pass next) {
 }
 
 void GpuPassTimer::endFrame() {
-    if (m_running) {
-        gl::TimerQuery::end();
-        m_running = false;
-    }
+    endPass();
     m_sets[std::size_t(m_current)].pending = true;
 }
 

@@ -22,9 +22,11 @@ public:
     // Starts a frame (the first pass's query begins at the first mark()). The context must be
     // current and have timer queries (gl::TimerQuery::available).
     void beginFrame();
-    // Ends the running pass's query, if any, and begins `next`'s.
-    void startPass(Pass next);
-    // Ends the last pass of the frame.
+    // Ends the running pass's query, if any.
+    void endPass();
+    // Begins `next`'s query (after endPass: GL_TIME_ELAPSED queries do not nest).
+    void beginPass(Pass next);
+    // Ends the frame (and its last pass's query, if still running).
     void endFrame();
     // Reads every finished set into latest(); waits for outstanding ones when `wait`.
     void poll(bool wait);

@@ -126,26 +126,29 @@ void Scene::render(const Camera& camera) {
     // After each pass: GL errors are looked for (only where the driver has no KHR_debug to report
     // them as they happen), and with timing on the pass is fenced by glFinish so its time is its
     // own.
-    // `next`: the pass that follows, whose GPU time query begins here.
+    // `next`: the pass that follows, whose GPU time query begins here, after the fence, so that
+    // with both timings on each query holds its own pass's work and no wait for the one before.
     auto mark = [&s](double* into, Clock::time_point& since, const char* pass,
                      std::optional<detail::Pass> next) {
         s.context.checkGlErrors(pass);
         if (s.gpuTimer) {
+            s.gpuTimer->endPass();
+        }
+        if (s.timing) {
+            glFinish();
+            const Clock::time_point now = Clock::now();
+            if (into != nullptr) {
+                *into = std::chrono::duration<double, std::milli>(now - since).count();
+            }
+            since = now;
+        }
+        if (s.gpuTimer) {
             if (next) {
-                s.gpuTimer->startPass(*next);
+                s.gpuTimer->beginPass(*next);
             } else {
                 s.gpuTimer->endFrame();
             }
         }
-        if (!s.timing) {
-            return;
-        }
-        glFinish();
-        const Clock::time_point now = Clock::now();
-        if (into != nullptr) {
-            *into = std::chrono::duration<double, std::milli>(now - since).count();
-        }
-        since = now;
     };
     FrameTimings t;
     Clock::time_point start = Clock::now();
