@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the tsan preset (ThreadSanitizer, warnings as errors) and runs the CPU tests whose code
 # runs threads: heightfield loading and the island generator's rows (HeightfieldTest,
-# GdalHeightfield), the terrain mesh's parallel build (TerrainMesh*), the glTF export's chunk
-# workers (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
+# GdalHeightfield), the terrain mesh's parallel build (TerrainMesh*), the layer maps, one thread
+# a layer (TerrainLayerMaps*), the glTF export's chunk workers
+# (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
 # pyramids left out: under TSan they take minutes and run the same workers as the others; and
 # its two forking tests, below). Any
 # report fails the run. Extra arguments go to the test binary (e.g. --gtest_filter=TileExport.*).
@@ -10,7 +11,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
 configure_and_build tsan terrain_cpu_tests
 cd "$ROOT"
-filter='HeightfieldTest.*:GdalHeightfield.*:TerrainMesh*:GltfExportTest.*:TileExport.*'
+filter='HeightfieldTest.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
 slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
 slow+=':TileExport.ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableContent'
 slow+=':TileExport.ShardsTogetherWriteExactlyWhatOneRunWrites'

@@ -29,8 +29,9 @@ const char* terrainLayerName(TerrainLayer layer);
 // One layer's detail map (RGBA8, linear), seamless when repeated: red and green the tangent-space
 // normal's x and y (0.5 + 0.5 n; z is implied, positive), blue the albedo's variation (0.5 = the
 // layer's colour as it is, 0 darkest, 1 brightest), alpha the surface's height in 0..1 (what
-// height-based blending compares). Sand has wind ripples and grain, grass clumps, rock cracked
-// plates, snow soft drifts; slopes are differenced from the height with wrap-around.
+// height-based blending compares). Sand has wind ripples and grain, grass clumps, rock ridged,
+// weathered stone with faint cracks, snow soft drifts; slopes are differenced from the height with
+// wrap-around.
 Image terrainLayerTexture(TerrainLayer layer, int size);
 
 // A rain streak: bright along the middle column, fading to the ends (RGBA8).

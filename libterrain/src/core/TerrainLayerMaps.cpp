@@ -5,6 +5,7 @@
 
 #include <terrain/Error.hpp>
 
+#include <future>
 #include <string>
 #include <utility>
 
@@ -15,9 +16,16 @@ std::filesystem::path terrainLayerFileName(int layer) {
 }
 
 std::vector<Image> proceduralTerrainLayerMaps(int size) {
-    std::vector<Image> maps;
+    // One thread a layer: the four 256^2 maps take about 200 ms on one core of a 2 GHz Xeon,
+    // time every Terrain's creation (and so the first frame) waits for.
+    std::vector<std::future<Image>> pending;
     for (int layer = 0; layer < kTerrainLayerCount; ++layer) {
-        maps.push_back(terrainLayerTexture(TerrainLayer(layer), size));
+        pending.push_back(
+            std::async(std::launch::async, terrainLayerTexture, TerrainLayer(layer), size));
+    }
+    std::vector<Image> maps;
+    for (std::future<Image>& map : pending) {
+        maps.push_back(map.get());
     }
     return maps;
 }

@@ -10,7 +10,8 @@ namespace terrain::detail {
 // The layered material's four detail maps (sand, grass, rock, snow; ProceduralTextures.hpp says
 // what their channels hold), RGBA8, one square size.
 
-// The library's own, as terrain-make-assets writes them: `size` texels a side.
+// The library's own, as terrain-make-assets writes them: `size` texels a side, made on one
+// thread per layer.
 std::vector<Image> proceduralTerrainLayerMaps(int size);
 
 // TerrainDesc::layerMapFolder's: layer-sand.png, layer-grass.png, layer-rock.png and

@@ -19,8 +19,8 @@ struct Functions {
 
     int majorVersion = 0;
     int minorVersion = 0;
-    bool hasDebugOutput = false; // KHR_debug / GL 4.3 entry points resolved
-    bool hasObjectLabel = false; // glObjectLabel resolved
+    bool hasDebugOutput = false;  // KHR_debug / GL 4.3 entry points resolved
+    bool hasObjectLabel = false;  // glObjectLabel resolved
     bool hasTimerQueries = false; // the query entry points GL_TIME_ELAPSED needs resolved
 };
 
