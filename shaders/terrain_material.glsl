@@ -35,7 +35,7 @@ vec4 pick(float i) {
 }
 
 // A detail map's normal as a world-space bend for a surface seen from above (the map's u, v along
-// world x, z) or from the side (`side`: its u along z or x, v up).
+// world x, z) or from the side (its u along z when `alongZ`, else along x; v up).
 vec3 topBend(vec4 map) {
     vec2 t = map.xy * 2.0 - 1.0;
     return vec3(t.x, 0.0, t.y);
