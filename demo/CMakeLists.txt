@@ -45,6 +45,6 @@ target_include_directories(terrain-make-assets PRIVATE ${PROJECT_SOURCE_DIR}/lib
 target_link_libraries(terrain-make-assets PRIVATE terrain terrain_cli_parse terrain_warnings)
 
 # terrain-make-dem: a procedural DEM as a georeferenced GeoTIFF (real-shaped test data).
-add_executable(terrain-make-dem make_dem_main.cpp)
+add_executable(terrain-make-dem make_dem_main.cpp ProgressBar.cpp)
 target_include_directories(terrain-make-dem PRIVATE ${PROJECT_SOURCE_DIR}/libterrain/src)
 target_link_libraries(terrain-make-dem PRIVATE terrain terrain_cli_parse terrain_warnings GDAL::GDAL)

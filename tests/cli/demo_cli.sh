@@ -144,6 +144,24 @@ assert c['water']['level'] == 0 and c['camera']['farPlane'] > 1000, c['camera']
 "
     check "make dem refuses a bad pixel" test "$("$dem_tool" "$work/bad.tif" --pixel -1 2>/dev/null; echo $?)" = 2
     check "no partial dem" test ! -e "$work/bad.tif"
+    check "make dem refuses a bad type" test "$("$dem_tool" "$work/bad.tif" --type int8 2>/dev/null; echo $?)" = 2
+    check "make dem refuses a relief int16 cannot hold" \
+        test "$("$dem_tool" "$work/bad.tif" --type int16 --relief 40000 2>/dev/null; echo $?)" = 2
+    check "no partial int16 dem" test ! -e "$work/bad.tif"
+    # Whole metres in Int16 (SRTM's type), 256^2 tiles and an overview, with the progress bar.
+    "$dem_tool" "$work/dem16.tif" --size 600 --relief 900 --type int16 --nodata-below 0 \
+        --progress >/dev/null 2>"$work/progress.txt"
+    check "make int16 dem" test $? -eq 0
+    check "make dem draws its progress" grep -q "100% overviews" "$work/progress.txt"
+    check "int16 dem is tiled with overviews" python3 -c "
+import json, subprocess
+info = json.loads(subprocess.run(['gdalinfo', '-json', '-stats', '$work/dem16.tif'],
+                                 capture_output=True, text=True, check=True).stdout)
+band = info['bands'][0]
+assert band['type'] == 'Int16' and band['block'] == [256, 256], band
+assert band['noDataValue'] == -32768 and len(band['overviews']) == 1, band
+assert band['maximum'] == 900 and band['minimum'] >= 0, band
+"
 fi
 
 # A window under a virtual X server, as the gl-glfw tests run: --frames N --stats renders N
