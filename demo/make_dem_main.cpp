@@ -41,7 +41,7 @@ struct Options {
     double northing = 5000000.0;
     std::optional<double> nodataBelow; // heights below this become nodata (the sea, say)
     std::uint32_t seed = 1;
-    bool int16 = false; // whole metres in Int16, as SRTM stores them, instead of Float32
+    bool int16 = false;           // whole metres in Int16, as SRTM stores them, instead of Float32
     std::optional<bool> progress; // default: when stderr is a terminal
     bool help = false;
 };
@@ -126,7 +126,8 @@ void declareOptions(CLI::App& app, Options& o) {
     app.add_flag_callback(
         "--progress", [&o] { o.progress = true; },
         "draw a progress bar on stderr (default: when it is a terminal)");
-    app.add_flag_callback("--quiet", [&o] { o.progress = false; }, "no progress bar");
+    app.add_flag_callback(
+        "--quiet", [&o] { o.progress = false; }, "no progress bar");
 }
 
 // Throws terrain::Error on a bad argument or a missing output file (not with --help).

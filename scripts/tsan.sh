@@ -11,7 +11,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
 configure_and_build tsan terrain_cpu_tests
 cd "$ROOT"
-filter='HeightfieldTest.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
+filter='HeightfieldTest.*:HeightTileSource.*:HeightTileCache.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
 slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
 slow+=':TileExport.ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableContent'
 slow+=':TileExport.ShardsTogetherWriteExactlyWhatOneRunWrites'

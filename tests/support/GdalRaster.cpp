@@ -55,7 +55,27 @@ void writeRaster(const std::filesystem::path& path, const RasterSpec& spec) {
                                         nullptr, nullptr);
     GDALClose(ds);
     ASSERT_NE(file, nullptr) << path << ": " << CPLGetLastErrorMsg();
+    if (!spec.overviews.empty()) {
+        std::vector<int> factors = spec.overviews;
+        const CPLErr built =
+            file->BuildOverviews(spec.overviewResampling.c_str(), int(factors.size()),
+                                 factors.data(), 0, nullptr, nullptr, nullptr);
+        EXPECT_EQ(built, CE_None) << path << ": " << CPLGetLastErrorMsg();
+    }
     GDALClose(file);
+}
+
+void fillOverview(const std::filesystem::path& path, int index, float value) {
+    GDALDataset* ds = GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_UPDATE);
+    ASSERT_NE(ds, nullptr) << path;
+    GDALRasterBand* overview = ds->GetRasterBand(1)->GetOverview(index);
+    ASSERT_NE(overview, nullptr) << path << " has no overview " << index;
+    std::vector<float> values(std::size_t(overview->GetXSize()) * overview->GetYSize(), value);
+    EXPECT_EQ(overview->RasterIO(GF_Write, 0, 0, overview->GetXSize(), overview->GetYSize(),
+                                 values.data(), overview->GetXSize(), overview->GetYSize(),
+                                 GDT_Float32, 0, 0, nullptr),
+              CE_None);
+    GDALClose(ds);
 }
 
 std::vector<float> hillSamples(int width, int height, float low, float high) {

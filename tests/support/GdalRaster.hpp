@@ -31,11 +31,18 @@ struct RasterSpec {
     double bandScale = 1.0;
     double bandOffset = 0.0;
     std::string unit; // band unit type ("ft"); empty: none
+    // Overview factors GDAL builds after writing (e.g. 2, 4, 8), with this resampling.
+    std::vector<int> overviews;
+    std::string overviewResampling = "AVERAGE";
 };
 
 // Writes `spec` to `path` (through a MEM dataset and CreateCopy, so drivers that cannot Create,
 // such as SRTMHGT, work too). Fails the test with GDAL's message on error.
 void writeRaster(const std::filesystem::path& path, const RasterSpec& spec);
+
+// Fills overview `index` of band 1 of the raster at `path` with `value`: a test can then tell
+// whether a read came from that overview.
+void fillOverview(const std::filesystem::path& path, int index, float value);
 
 // A smooth real-shaped hill: heights in metres from `low` to `high` over a width x height grid.
 std::vector<float> hillSamples(int width, int height, float low, float high);

@@ -52,6 +52,18 @@ public:
     // where the source has no data. Throws Error naming the source when the read fails.
     virtual void readRows(int firstRow, int rowCount, std::span<float> out) = 0;
 
+    // Reads a decimated window: out[b * columns + a] (columns * rows floats) is the height at grid
+    // point (column0 + a * step, row0 + b * step), each clamped into the grid, raw as readRows
+    // gives them, NaN at holes. Steps of 1 read the samples themselves. For a larger step a
+    // source with overviews (a COG, a tiled GeoTIFF with overviews) interpolates the finest
+    // overview whose pixels are at most `step` samples apart, bilinearly between pixel centres,
+    // so a coarse window costs about as much as a fine one; a source without them reads the
+    // rows it needs. A hole in the overview is a hole where the nearer pixels are holes.
+    // Throws Error naming the source when the read fails. Not thread-safe: one source per
+    // thread (open() is cheap).
+    virtual void readGridPoints(int column0, int row0, int step, int columns, int rows,
+                                std::span<float> out);
+
 protected:
     HeightfieldSourceInfo m_info;
 };

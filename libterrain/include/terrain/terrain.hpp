@@ -31,6 +31,10 @@
 #include <terrain/GltfExportStats.hpp>
 #include <terrain/GroundHeightQuery.hpp>
 #include <terrain/HeadlessContext.hpp>
+#include <terrain/HeightTile.hpp>
+#include <terrain/HeightTileKey.hpp>
+#include <terrain/HeightTileSource.hpp>
+#include <terrain/HeightTileSourceInfo.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/HeightfieldDesc.hpp>
 #include <terrain/HeightfieldSource.hpp>

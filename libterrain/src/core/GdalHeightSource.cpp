@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -312,18 +313,9 @@ public:
                                   std::to_string(firstRow + rowCount - 1) + " failed: " +
                                   GdalErrorScope::lastMessage() + " (is the file truncated?)");
         }
-        const auto nodata = float(m_nodata);
-        const auto scale = float(m_scale);
-        const auto offset = float(m_offset);
-        const bool identity = scale == 1.0f && offset == 0.0f;
         const std::size_t count = std::size_t(rowCount) * std::size_t(w);
         for (std::size_t k = 0; k < count; ++k) {
-            float& v = out[k];
-            if (m_hasNodata && v == nodata) {
-                v = std::numeric_limits<float>::quiet_NaN();
-            } else if (!identity) {
-                v = v * scale + offset;
-            }
+            out[k] = rawValue(out[k]);
         }
         if (m_flipColumns) {
             for (int r = 0; r < rowCount; ++r) {
@@ -340,7 +332,159 @@ public:
         }
     }
 
+    void readGridPoints(int column0, int row0, int step, int columns, int rows,
+                        std::span<float> out) override {
+        GDALRasterBand* band = bandFor(step);
+        const Taps across =
+            taps(column0, step, columns, m_info.width, band->GetXSize(), m_flipColumns);
+        const Taps down = taps(row0, step, rows, m_info.height, band->GetYSize(), m_flipRows);
+        const int windowWidth = across.last - across.first + 1;
+        const int windowHeight = down.last - down.first + 1;
+        std::vector<float> window(std::size_t(windowWidth) * std::size_t(windowHeight));
+        GdalErrorScope errors;
+        // One read of the window when it is about the points' size (an overview that matches the
+        // step); a row at a time when it is much bigger (no overview that coarse), so memory
+        // stays that of the points and GDAL's block cache serves the rows of one block.
+        const bool whole =
+            double(windowWidth) * double(windowHeight) <= 16.0 * double(columns) * double(rows);
+        if (whole) {
+            readWindow(band, across.first, down.first, windowWidth, windowHeight, window.data());
+        } else {
+            std::vector<char> needed(std::size_t(windowHeight), 0);
+            for (const Tap& t : down.taps) {
+                needed[std::size_t(t.i0 - down.first)] = 1;
+                needed[std::size_t(t.i1 - down.first)] = 1;
+            }
+            for (int r = 0; r < windowHeight; ++r) {
+                if (needed[std::size_t(r)] != 0) {
+                    readWindow(band, across.first, down.first + r, windowWidth, 1,
+                               window.data() + std::size_t(r) * std::size_t(windowWidth));
+                }
+            }
+        }
+        for (float& v : window) {
+            v = rawValue(v);
+        }
+        for (int b = 0; b < rows; ++b) {
+            const Tap& y = down.taps[std::size_t(b)];
+            const float* top = window.data() + std::size_t(y.i0 - down.first) * windowWidth;
+            const float* bottom = window.data() + std::size_t(y.i1 - down.first) * windowWidth;
+            float* to = out.data() + std::size_t(b) * std::size_t(columns);
+            for (int a = 0; a < columns; ++a) {
+                const Tap& x = across.taps[std::size_t(a)];
+                to[a] = bilinear(top + (x.i0 - across.first), top + (x.i1 - across.first),
+                                 bottom + (x.i0 - across.first), bottom + (x.i1 - across.first),
+                                 x.t, y.t);
+            }
+        }
+    }
+
 private:
+    // Where a grid point falls in a band's pixels: between pixel centres i0 and i1 (equal at
+    // the border), t of the way to i1.
+    struct Tap {
+        int i0 = 0;
+        int i1 = 0;
+        float t = 0.0f;
+    };
+    struct Taps {
+        std::vector<Tap> taps;
+        int first = 0; // the band pixels the taps span
+        int last = 0;
+    };
+
+    // The taps of `count` grid points first, first + step, ... along an axis of `size` samples,
+    // in a band of `bandSize` pixels over the same extent (an overview is coarser); `flip` when
+    // the file's pixels run the other way.
+    static Taps taps(int first, int step, int count, int size, int bandSize, bool flip) {
+        Taps t;
+        t.taps.resize(std::size_t(count));
+        t.first = bandSize - 1;
+        t.last = 0;
+        const double scale = double(bandSize) / double(size);
+        for (int k = 0; k < count; ++k) {
+            int p = std::clamp(first + k * step, 0, size - 1);
+            p = flip ? size - 1 - p : p;
+            // Pixel centres: sample p covers [p, p + 1) of the extent.
+            const double u = std::clamp((double(p) + 0.5) * scale - 0.5, 0.0, double(bandSize - 1));
+            Tap& tap = t.taps[std::size_t(k)];
+            tap.i0 = int(std::floor(u));
+            tap.i1 = std::min(tap.i0 + 1, bandSize - 1);
+            tap.t = float(u - double(tap.i0));
+            if (flip) {
+                // Read the other way round, so that t runs with the grid.
+                std::swap(tap.i0, tap.i1);
+                tap.t = tap.i0 == tap.i1 ? 0.0f : 1.0f - tap.t;
+            }
+            t.first = std::min({t.first, tap.i0, tap.i1});
+            t.last = std::max({t.last, tap.i0, tap.i1});
+        }
+        return t;
+    }
+
+    // Bilinear between four raw values (NaN at holes) by weights along x (tx) and y (ty): the
+    // valid ones, renormalised; a hole when the nearest of the four is one, so that a step of 1
+    // (every t 0) reads exactly the sample.
+    static float bilinear(const float* v00, const float* v10, const float* v01, const float* v11,
+                          float tx, float ty) {
+        const float nearest = tx <= 0.5f ? (ty <= 0.5f ? *v00 : *v01) : (ty <= 0.5f ? *v10 : *v11);
+        if (std::isnan(nearest)) {
+            return nearest;
+        }
+        const float w[4] = {(1.0f - tx) * (1.0f - ty), tx * (1.0f - ty), (1.0f - tx) * ty, tx * ty};
+        const float v[4] = {*v00, *v10, *v01, *v11};
+        float sum = 0.0f;
+        float weight = 0.0f;
+        for (int k = 0; k < 4; ++k) {
+            if (w[k] > 0.0f && !std::isnan(v[k])) {
+                sum += w[k] * v[k];
+                weight += w[k];
+            }
+        }
+        return sum / weight;
+    }
+
+    // The band a step reads: the coarsest overview whose pixels are at most `step` samples
+    // apart (GDAL's rounding up of overview sizes makes factors a little under their nominal
+    // 2, 4, ...), or the full-resolution band.
+    GDALRasterBand* bandFor(int step) const {
+        GDALRasterBand* best = m_band;
+        double bestFactor = 1.0;
+        for (int k = 0; k < m_band->GetOverviewCount(); ++k) {
+            GDALRasterBand* o = m_band->GetOverview(k);
+            if (o == nullptr || o->GetXSize() < 2 || o->GetYSize() < 2) {
+                continue;
+            }
+            const double fx = double(m_info.width) / double(o->GetXSize());
+            const double fy = double(m_info.height) / double(o->GetYSize());
+            const double factor = std::max(fx, fy);
+            if (factor <= double(step) * 1.01 && factor > bestFactor) {
+                best = o;
+                bestFactor = factor;
+            }
+        }
+        return best;
+    }
+
+    void readWindow(GDALRasterBand* band, int x, int y, int width, int height, float* to) const {
+        if (band->RasterIO(GF_Read, x, y, width, height, to, width, height, GDT_Float32, 0, 0,
+                           nullptr) != CE_None) {
+            fail(m_info.name,
+                 "reading pixels " + std::to_string(x) + ".." + std::to_string(x + width - 1) +
+                     " of rows " + std::to_string(y) + ".." + std::to_string(y + height - 1) +
+                     (band == m_band ? std::string() : " of an overview") +
+                     " failed: " + GdalErrorScope::lastMessage() + " (is the file truncated?)");
+        }
+    }
+
+    // A file value as readRows returns it: NaN for nodata, the band's scale and offset applied.
+    float rawValue(float v) const {
+        if (m_hasNodata && v == float(m_nodata)) {
+            return std::numeric_limits<float>::quiet_NaN();
+        }
+        return m_scale == 1.0 && m_offset == 0.0 ? v : v * float(m_scale) + float(m_offset);
+    }
+
     void chooseBand(GDALDataset& ds, const HeightfieldDesc& desc, const std::string& name) {
         const int bands = ds.GetRasterCount();
         if (bands == 0) {

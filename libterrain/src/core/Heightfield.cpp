@@ -4,6 +4,7 @@
 #include <terrain/Image.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/HeightMapping.hpp"
 #include "core/HoleFill.hpp"
 #include "core/ImageHeightSource.hpp"
 
@@ -59,69 +60,6 @@ void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view 
                                         "; heights must be finite numbers");
 }
 
-struct Mapping {
-    float scale;
-    float offset;
-};
-
-// Heights are finite when the extremes are: the mapping is linear with a scale >= 0, and its
-// float arithmetic (the same expression as Heightfield::build's) is monotonic. A large user
-// verticalScale on a float source could otherwise give infinite heights without a word.
-Mapping checkedMapping(Mapping m, const HeightfieldDesc& desc, float rawMin, float rawMax,
-                       std::string_view name) {
-    const float low = (rawMin * m.scale + m.offset) * desc.verticalExaggeration;
-    const float high = (rawMax * m.scale + m.offset) * desc.verticalExaggeration;
-    if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
-        using detail::formatValue;
-        const std::string setting =
-            desc.normalize
-                ? "normalizedLow " + formatValue(desc.normalizedLow) + " and normalizedHigh " +
-                      formatValue(desc.normalizedHigh)
-                : "verticalScale " + formatValue(m.scale) + " and offset " + formatValue(m.offset);
-        const std::string exaggeration =
-            desc.verticalExaggeration == 1.0f
-                ? std::string()
-                : " with verticalExaggeration " + formatValue(desc.verticalExaggeration);
-        throw Error(ErrorCode::InvalidValue, "heightfield " + inQuotes(name) + ": " + setting +
-                                                 exaggeration + " map the samples " +
-                                                 formatValue(rawMin) + ".." + formatValue(rawMax) +
-                                                 " beyond the float range; use a smaller scale");
-    }
-    return m;
-}
-
-// The desc resolved against the source type and, for normalize, the source's raw range.
-Mapping mappingFor(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax) {
-    if (desc.normalize) {
-        const float span = rawMax - rawMin;
-        float scale = span > 0.0f ? (desc.normalizedHigh - desc.normalizedLow) / span : 0.0f;
-        // A span so small (a few denormals) or a target range so wide that the scale overflows
-        // counts as flat: an infinite scale would make every height inf or NaN (0 * inf).
-        if (!std::isfinite(scale)) {
-            scale = 0.0f;
-        }
-        return {scale, desc.normalizedLow - rawMin * scale};
-    }
-    float defaultScale = 1.0f;
-    float defaultOffset = 0.0f;
-    if (type == PixelType::U8) {
-        defaultScale = 5.0f / 255.0f;
-        defaultOffset = HeightfieldDesc::kDefaultIntegerOffset;
-    } else if (type == PixelType::U16) {
-        defaultScale = 5.0f / 65535.0f;
-        defaultOffset = HeightfieldDesc::kDefaultIntegerOffset;
-    }
-    return {desc.verticalScale == 0.0f ? defaultScale : desc.verticalScale,
-            desc.offset.value_or(defaultOffset)};
-}
-
-// The mapping of the source named `name`, whose samples span rawMin..rawMax; throws when it
-// would give heights beyond the float range.
-Mapping resolveMapping(const HeightfieldDesc& desc, PixelType type, float rawMin, float rawMax,
-                       std::string_view name) {
-    return checkedMapping(mappingFor(desc, type, rawMin, rawMax), desc, rawMin, rawMax, name);
-}
-
 // The raw samples' range over finite values and their holes; an infinite sample is an error.
 struct RawScan {
     float min = std::numeric_limits<float>::max();
@@ -152,30 +90,6 @@ void checkSomeValid(const RawScan& scan, std::size_t count, std::string_view nam
                         std::to_string(count) +
                         " samples is nodata or NaN; there is no terrain to draw");
     }
-}
-
-// Spacing and origin: a georeferenced source's from its metres, centred on its extent; a plain
-// image's from horizontalScale, with sample (0, 0) at the origin (the reference's mapping).
-void placement(const HeightfieldSourceInfo& info, const HeightfieldDesc& desc, glm::vec2& spacing,
-               glm::vec2& origin) {
-    if (!info.georeference) {
-        const float s = desc.horizontalScale == 0.0f ? HeightfieldDesc::kDefaultHorizontalScale
-                                                     : desc.horizontalScale;
-        spacing = {s, s};
-        origin = {0.0f, 0.0f};
-        return;
-    }
-    if (desc.horizontalScale != 0.0f) {
-        throw Error(ErrorCode::InvalidValue,
-                    "terrain.heightfield.horizontalScale: " + inQuotes(info.name) +
-                        " is georeferenced, so its spacing comes from its geotransform (" +
-                        detail::formatValue(info.spacing.x) + " x " +
-                        detail::formatValue(info.spacing.y) +
-                        " m); leave horizontalScale at 0 for it");
-    }
-    spacing = glm::vec2(info.spacing);
-    origin = -0.5f * glm::vec2(float(double(info.width - 1) * info.spacing.x),
-                               float(double(info.height - 1) * info.spacing.y));
 }
 
 } // namespace
@@ -214,11 +128,12 @@ Heightfield Heightfield::build(std::vector<float> raw, const HeightfieldSourceIn
                                std::size_t holes) {
     const RawScan scan{rawMin, rawMax, holes};
     checkSomeValid(scan, raw.size(), info.name);
-    const Mapping m = resolveMapping(desc, info.type, scan.min, scan.max, info.name);
+    const detail::HeightMapping m =
+        detail::resolveHeightMapping(desc, info.type, scan.min, scan.max, info.name);
     Heightfield field;
     field.m_width = info.width;
     field.m_height = info.height;
-    placement(info, desc, field.m_spacing, field.m_origin);
+    detail::heightfieldPlacement(info, desc, field.m_spacing, field.m_origin);
     field.m_verticalScale = m.scale;
     field.m_offset = m.offset;
     field.m_exaggeration = desc.verticalExaggeration;

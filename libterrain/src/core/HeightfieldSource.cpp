@@ -5,7 +5,9 @@
 #include "core/GdalHeightSource.hpp"
 #include "core/ImageHeightSource.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace terrain {
 
@@ -31,6 +33,21 @@ std::unique_ptr<HeightfieldSource> HeightfieldSource::open(const std::filesystem
                                            .limitSetting = HeightfieldDesc::kMaxBytesSetting});
     return detail::imageHeightSource(std::move(image), path.string(),
                                      desc.band == 0 ? 0 : desc.band - 1);
+}
+
+void HeightfieldSource::readGridPoints(int column0, int row0, int step, int columns, int rows,
+                                       std::span<float> out) {
+    // One row at a time: what every source can do, and what a plain image (decoded whole into
+    // memory anyway) costs nothing for.
+    std::vector<float> row(std::size_t(m_info.width));
+    for (int b = 0; b < rows; ++b) {
+        const int i = std::clamp(row0 + b * step, 0, m_info.height - 1);
+        readRows(i, 1, row);
+        float* to = out.data() + std::size_t(b) * std::size_t(columns);
+        for (int a = 0; a < columns; ++a) {
+            to[a] = row[std::size_t(std::clamp(column0 + a * step, 0, m_info.width - 1))];
+        }
+    }
 }
 
 } // namespace terrain
