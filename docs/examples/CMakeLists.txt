@@ -3,7 +3,7 @@
 # fails the suite; `example-snippets` fails when api.md no longer quotes the files verbatim.
 
 set(TERRAIN_CPU_EXAMPLES camera configuration errors_logging export heightfields images lod
-    real_terrain tiles
+    real_terrain streaming tiles
     waves weather)
 set(TERRAIN_GL_EXAMPLES components contexts scene)
 

@@ -254,6 +254,27 @@ TEST(HeightTileSource, GeoTiffCoarseLevelsReadTheOverviewsNotTheSamples) {
     EXPECT_LE(level0.maxHeight, 50.0f);
 }
 
+TEST(HeightTileSource, AFileIsNotReadWholeToEstimateItsRange) {
+    const ScratchDir dir;
+    RasterSpec spec = tiledDem(hillSamples(300, 200, 5.0f, 50.0f));
+    writeRaster(dir / "overviews.tif", spec);
+    spec.overviews.clear();
+    writeRaster(dir / "plain.tif", spec);
+    // With overviews the top tile is cheap: read for an estimate within the true range.
+    const auto cheap = HeightTileSource::open(dir / "overviews.tif", {}, kTile);
+    EXPECT_TRUE(cheap->info().heightRangeKnown);
+    EXPECT_GE(cheap->info().minHeight, 5.0f);
+    EXPECT_LE(cheap->info().maxHeight, 50.0f);
+    EXPECT_GT(cheap->info().maxHeight, 40.0f);
+    // Without, the top tile of 300 x 200 samples at a step of 16 would read all of them.
+    const auto plain = HeightTileSource::open(dir / "plain.tif", {}, kTile);
+    EXPECT_FALSE(plain->info().heightRangeKnown);
+    // Its tiles still read, every 16th sample of the full resolution.
+    const HeightTile top = plain->read({4, 0, 0});
+    EXPECT_GT(top.maxHeight, 40.0f);
+    EXPECT_LE(top.maxHeight, 50.0f);
+}
+
 TEST(HeightTileSource, ReadsFromSeveralThreadsAtOnceGiveTheSameTiles) {
     const ScratchDir dir;
     writeRaster(dir / "dem.tif", tiledDem(holedHill()));

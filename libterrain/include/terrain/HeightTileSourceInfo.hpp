@@ -27,9 +27,11 @@ struct HeightTileSourceInfo {
     // Levels 0..levels - 1; the top level is one tile over the whole field.
     int levels = 0;
     // Lowest and highest height of the field as far as it is known without reading every
-    // sample: exact for a heightfield in memory, from the top level's tile for a file (whose
-    // overviews average the peaks lower) and from a coarse scan for the island. Tiles carry their
-    // own exact bounds.
+    // sample: exact for a heightfield in memory, from a coarse scan for the island, and for a
+    // file from its top level's tile (whose overviews average the peaks lower) when its overviews
+    // make that tile cheap; a file without them would be read whole for it, so its range is
+    // unknown (heightRangeKnown false, both 0) until tiles are read. Tiles carry exact bounds.
+    bool heightRangeKnown = false;
     float minHeight = 0.0f;
     float maxHeight = 0.0f;
 

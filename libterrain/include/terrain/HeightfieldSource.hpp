@@ -63,6 +63,9 @@ public:
     // thread (open() is cheap).
     virtual void readGridPoints(int column0, int row0, int step, int columns, int rows,
                                 std::span<float> out);
+    // The largest step readGridPoints serves from an overview at about the cost of its points
+    // (1 for a source without overviews, where a step of s reads s^2 times as many samples).
+    virtual int overviewStep() const { return 1; }
 
 protected:
     HeightfieldSourceInfo m_info;

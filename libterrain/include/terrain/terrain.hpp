@@ -32,6 +32,9 @@
 #include <terrain/GroundHeightQuery.hpp>
 #include <terrain/HeadlessContext.hpp>
 #include <terrain/HeightTile.hpp>
+#include <terrain/HeightTileCache.hpp>
+#include <terrain/HeightTileCacheDesc.hpp>
+#include <terrain/HeightTileCacheStats.hpp>
 #include <terrain/HeightTileKey.hpp>
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/HeightTileSourceInfo.hpp>

@@ -30,31 +30,39 @@ FileHeightTileSource::FileHeightTileSource(const std::filesystem::path& path,
     m_shared = !source.georeference;
     heightfieldPlacement(source, desc, m_info.spacing, m_info.origin);
     setTiling(tileSize);
-    // The top level's tile: read now, so that a raster that cannot be read fails here rather than
-    // in a worker, and for an estimate of the range (and the mapping's float-range check).
+    // The top level's tile, when the overviews make it cheap: read now, so that a raster that
+    // cannot be read fails here rather than in a worker, and for an estimate of the range. Without
+    // such overviews it would read the whole raster, which is what tiles are there to avoid.
     const int step = HeightTileSourceInfo::step(m_info.levels - 1);
-    const int count = m_info.tileSize + 3;
-    std::vector<float> raw(std::size_t(count) * std::size_t(count));
-    first->readGridPoints(-step, -step, step, count, count, raw);
-    float low = std::numeric_limits<float>::max();
-    float high = std::numeric_limits<float>::lowest();
-    for (float v : raw) {
-        if (std::isinf(v)) {
-            throw Error(ErrorCode::BadData, "heightfield '" + m_info.name +
-                                                "': its overview holds an infinite sample; "
-                                                "heights must be finite numbers");
+    float low = 0.0f;
+    float high = 0.0f;
+    if (step <= 2 * first->overviewStep()) {
+        const int count = m_info.tileSize + 3;
+        std::vector<float> raw(std::size_t(count) * std::size_t(count));
+        first->readGridPoints(-step, -step, step, count, count, raw);
+        low = std::numeric_limits<float>::max();
+        high = std::numeric_limits<float>::lowest();
+        for (float v : raw) {
+            if (std::isinf(v)) {
+                throw Error(ErrorCode::BadData, "heightfield '" + m_info.name +
+                                                    "': its overview holds an infinite sample; "
+                                                    "heights must be finite numbers");
+            }
+            if (!std::isnan(v)) {
+                low = std::min(low, v);
+                high = std::max(high, v);
+            }
         }
-        if (!std::isnan(v)) {
-            low = std::min(low, v);
-            high = std::max(high, v);
+        if (low > high) {
+            low = high = 0.0f;
         }
+        m_info.heightRangeKnown = true;
     }
-    if (low > high) {
-        low = high = 0.0f;
-    }
+    // With the range unknown the mapping's float-range check has nothing to check; every tile's
+    // heights are checked as they are read instead.
     m_mapping = resolveHeightMapping(desc, source.type, low, high, m_info.name);
-    m_info.minHeight = m_mapping(low);
-    m_info.maxHeight = m_mapping(high);
+    m_info.minHeight = m_info.heightRangeKnown ? m_mapping(low) : 0.0f;
+    m_info.maxHeight = m_info.heightRangeKnown ? m_mapping(high) : 0.0f;
     m_pool.push_back(std::move(first));
 }
 
@@ -91,15 +99,20 @@ void FileHeightTileSource::readPoints(int column0, int row0, int step, int count
         release(std::move(source));
     }
     for (float& v : out) {
-        // NaN stays NaN; an infinite sample would poison normals and bounds.
-        if (std::isinf(v)) {
-            throw Error(ErrorCode::BadData, "heightfield '" + m_info.name +
-                                                "': a sample near column " +
-                                                std::to_string(std::max(column0, 0)) + ", row " +
-                                                std::to_string(std::max(row0, 0)) +
-                                                " is infinite; heights must be finite numbers");
-        }
+        // NaN stays NaN; an infinite sample, or one the mapping takes beyond the float range,
+        // would poison normals and bounds.
+        const float raw = v;
         v = m_mapping(v);
+        if (std::isinf(v)) {
+            throw Error(ErrorCode::BadData,
+                        "heightfield '" + m_info.name + "': a sample near column " +
+                            std::to_string(std::max(column0, 0)) + ", row " +
+                            std::to_string(std::max(row0, 0)) +
+                            (std::isinf(raw) ? " is infinite; heights must be finite numbers"
+                                             : " is mapped beyond the float range by "
+                                               "terrain.heightfield.verticalScale and offset; "
+                                               "use a smaller scale"));
+        }
     }
 }
 

@@ -379,6 +379,24 @@ public:
         }
     }
 
+    int overviewStep() const override {
+        int best = 1;
+        for (int k = 0; k < m_band->GetOverviewCount(); ++k) {
+            GDALRasterBand* o = m_band->GetOverview(k);
+            if (o != nullptr && o->GetXSize() >= 2 && o->GetYSize() >= 2) {
+                const double factor = std::max(double(m_info.width) / double(o->GetXSize()),
+                                               double(m_info.height) / double(o->GetYSize()));
+                // An overview serves the power-of-two steps at or above its factor.
+                int step = 1;
+                while (double(step) * 2.0 <= factor * 1.01) {
+                    step *= 2;
+                }
+                best = std::max(best, step);
+            }
+        }
+        return best;
+    }
+
 private:
     // Where a grid point falls in a band's pixels: between pixel centres i0 and i1 (equal at
     // the border), t of the way to i1.

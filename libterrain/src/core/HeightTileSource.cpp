@@ -30,6 +30,7 @@ public:
         m_info.spacing = m_field->spacing();
         m_info.origin = m_field->origin();
         m_info.georeference = m_field->georeference();
+        m_info.heightRangeKnown = true;
         m_info.minHeight = m_field->minHeight();
         m_info.maxHeight = m_field->maxHeight();
         setTiling(tileSize);
@@ -79,6 +80,7 @@ public:
         }
         m_mapping.scale = high > low ? (desc.maxHeight - desc.minHeight) / (high - low) : 0.0f;
         m_mapping.offset = desc.minHeight - low * m_mapping.scale;
+        m_info.heightRangeKnown = true;
         m_info.minHeight = desc.minHeight;
         m_info.maxHeight = desc.maxHeight;
     }
