@@ -2,6 +2,9 @@
 layout(location = 0) in vec2 aLocal;       // patch grid vertex, 0..quads
 layout(location = 1) in vec4 aPatch;       // origin (column, row), step, level
 layout(location = 2) in vec2 aMorph;       // morphStart, morphEnd (world units)
+// A streamed terrain's tiles (StreamedHeights): the array layer and level of the tile the patch
+// reads, and of the tile its vertices morph towards (its parent's level, or coarser).
+layout(location = 3) in vec4 aTiles;
 
 #include "terrain_field.glsl"
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
@@ -9,6 +12,33 @@ uniform sampler2D uLodHeights; // R32F LodQuadtree::lodGrid(), read with texelFe
 uniform float uLodSpacing;     // samples between LOD grid points
 uniform vec2 uLodLast;         // index of the last LOD grid cell (points per side - 2)
 uniform float uLodVerticalWeight; // LodQuadtree::kLodVerticalWeight
+uniform bool uStreamed;            // heights from uTiles (per patch) instead of uHeights
+uniform sampler2DArray uTiles;     // R32F tiles of (uTileSize + 3)^2 samples, GL_LINEAR
+uniform float uTileSize;           // quads per tile side
+
+// The height at grid position g (samples) from the tile at `layer` of level `level` that holds
+// the patch whose vertex (0, 0) is `origin`: its grid points are 2^level samples apart, with one
+// sample of apron before the first.
+float tileHeight(vec2 g, float layer, float level, vec2 origin) {
+    float step = exp2(level);
+    float span = uTileSize * step;
+    vec2 tileOrigin = floor(origin / span) * span;
+    vec2 local = (g - tileOrigin) / step + 1.0;
+    return texture(uTiles, vec3((local + 0.5) / (uTileSize + 3.0), layer)).r;
+}
+
+// Height and normal (central differences one grid point apart) from one tile.
+vec4 tileSurface(vec2 g, float layer, float level, vec2 origin) {
+    float d = exp2(level);
+    float h = tileHeight(g, layer, level, origin);
+    float left = tileHeight(g - vec2(d, 0.0), layer, level, origin);
+    float right = tileHeight(g + vec2(d, 0.0), layer, level, origin);
+    float down = tileHeight(g - vec2(0.0, d), layer, level, origin);
+    float up = tileHeight(g + vec2(0.0, d), layer, level, origin);
+    vec3 n = normalize(vec3((left - right) * uSpacing.y, 2.0 * d * uSpacing.x * uSpacing.y,
+                            (down - up) * uSpacing.x));
+    return vec4(n, h);
+}
 
 // LodQuadtree::lodHeight: the coarse height the LOD distances are measured to.
 float lodHeight(vec2 g) {
@@ -45,8 +75,22 @@ PatchVertex patchVertex() {
     float k = aMorph.y > aMorph.x ? clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0) : 0.0;
     vec2 m = grid - fract(grid / (2.0 * step)) * (2.0 * step) * k;
     vec2 mc = clamp(m, vec2(0.0), uFieldMax);
-    float h = texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r;
     PatchVertex v;
+    if (uStreamed) {
+        // Blending towards the parent tile's heights as the vertex morphs makes a fully morphed
+        // vertex read exactly what the coarser neighbour patch reads there: no cracks, whatever
+        // reduction made the levels (a file's averaged overviews are not every other sample).
+        vec4 own = tileSurface(mc, aTiles.x, aTiles.y, origin);
+        vec4 parent = tileSurface(mc, aTiles.z, aTiles.w, origin);
+        vec4 s = mix(own, parent, k);
+        v.world = vec3(uOrigin.x + mc.x * uSpacing.x, s.w, uOrigin.y + mc.y * uSpacing.y);
+        v.normal = normalize(s.xyz);
+        v.uv = mc / uFieldMax;
+        v.morph = k;
+        v.level = aPatch.w;
+        return v;
+    }
+    float h = texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r;
     v.world = vec3(uOrigin.x + mc.x * uSpacing.x, h, uOrigin.y + mc.y * uSpacing.y);
     // Central differences of the heights, one sample apart, as TerrainMesh and
     // Heightfield::normal use; per vertex, not per fragment, because fragments are what llvmpipe

@@ -72,6 +72,8 @@ struct SceneDesc;
 struct ShadowDesc;
 struct SkyboxDesc;
 struct TerrainDesc;
+struct TerrainStreamingDesc;
+struct TerrainStreamingStats;
 struct TerrainMeshDesc;
 struct TerrainVertex;
 struct TileExportDesc;

@@ -69,6 +69,14 @@ public:
                                    const HeightfieldDesc& desc = {},
                                    std::string_view sourceName = "memory");
 
+    // World heights already mapped, placed explicitly: sample (i, j) at world (origin.x + j *
+    // spacing.x, origin.y + i * spacing.y), NaN samples holes. For fields derived from another
+    // one's world frame (a streamed terrain's coarse copy); `georeference` is carried along.
+    static Heightfield fromWorldGrid(int width, int height, std::vector<float>&& heights,
+                                     glm::vec2 spacing, glm::vec2 origin,
+                                     std::optional<Georeference> georeference,
+                                     std::string_view sourceName);
+
     // Samples per row, i.e. number of columns j (>= 2; 0 when empty).
     int width() const { return m_width; }
     // Number of rows i (>= 2; 0 when empty).

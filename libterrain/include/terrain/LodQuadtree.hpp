@@ -57,6 +57,12 @@ public:
     // Builds node bounds from the field (one pass over the samples). Throws Error for an invalid
     // desc or an empty field.
     explicit LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc = {});
+    // A tree over a width x height field with `spacing` that is known only through `coarse`, a
+    // reduced copy over the same world extent (a streamed terrain's resident levels): node boxes
+    // are the coarse heights over each node widened by their local relief (the detail the copy
+    // leaves out), the LOD distance heights the copy's at the grid points.
+    LodQuadtree(int width, int height, glm::vec2 spacing, const Heightfield& coarse,
+                const LodQuadtreeDesc& desc = {});
 
     // Quads per patch side.
     int patchSize() const { return m_patchSize; }
@@ -162,6 +168,10 @@ private:
     int m_lodGridZ = 2;
     std::vector<float> m_lodGrid;
 
+    void initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
+                    const LodQuadtreeDesc& desc);
+    // Parents' boxes from the leaves', then every node's LOD range and each level's diagonal.
+    void finishLevels();
     void buildLodGrid(const Heightfield& field);
     glm::vec2 lodRange(int x0, int z0, int size) const;
 };

@@ -5,11 +5,14 @@
 #include <terrain/Heightfield.hpp>
 #include <terrain/LodSelection.hpp>
 #include <terrain/TerrainDesc.hpp>
+#include <terrain/TerrainStreamingStats.hpp>
 
 #include <cstdint>
 #include <memory>
 
 namespace terrain {
+
+class HeightTileSource;
 
 // The heightfield terrain, drawn with chunked level of detail (CDLOD, see LodQuadtree.hpp): the
 // heights live in a float texture and every patch is one instance of a fixed grid whose vertices
@@ -20,6 +23,12 @@ public:
     Terrain(GlContext& context, const TerrainDesc& desc);
     // From a heightfield already in memory.
     Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc);
+    // Streamed from `source` a tile at a time (docs/streaming.md) under desc.streaming's budgets,
+    // whether or not desc.streaming.enabled is set; the first constructor streams desc.heightmap
+    // (or the island) this way when it is. heightfield() is then a coarse copy made of the
+    // resident levels. Throws Error naming the source or the budget.
+    Terrain(GlContext& context, std::shared_ptr<const HeightTileSource> source,
+            const TerrainDesc& desc);
     // The heightfield the first constructor would load or generate for `desc`, without GL: safe
     // on any thread, so a caller can load it while its GL thread does other work (Scene does).
     // Throws Error naming the file or field.
@@ -28,7 +37,13 @@ public:
     Terrain(const Terrain&) = delete;
     Terrain& operator=(const Terrain&) = delete;
 
+    // Starts a frame of a streamed terrain (nothing otherwise): the tiles the draws that follow
+    // use count as in use, and the frame's GPU uploads (desc.streaming.uploadsPerFrame) start
+    // over. Scene calls it once a frame; without it, each draw() starts a frame of its own.
+    void beginFrame();
     // Selects the patches for frame.view and draws them into the bound framebuffer. Never throws.
+    // A streamed terrain draws the tiles it has, each missing one's nearest ancestor in its
+    // place, and asks for the missing ones: none of that waits for a read.
     void draw(const FrameInputs& frame);
     // Shadow casting, in two steps so a caller can skip unchanged frames: choose the patches for
     // `view` (the light's orthographic view, its viewport the shadow map's size) and return a
@@ -46,7 +61,14 @@ public:
     void setDebugView(TerrainDebugView view);
     TerrainDebugView debugView() const;
 
+    // The heightfield, or a streamed terrain's coarse copy of its resident levels (what water
+    // depth, camera collision and shadow fitting then use).
     const Heightfield& heightfield() const;
+    // Whether the heights are streamed, what the streaming did, and a wait until every tile
+    // asked for so far is in memory (the next frames upload them): tests and converged views.
+    bool streamed() const;
+    TerrainStreamingStats streamingStats() const;
+    void waitForStreamedTiles() const;
     // GL name of the heights' R32F texture (row 0 first, GL_TEXTURE_2D), for effects that need
     // the ground, such as water depth, and for interop with an application's own GL code.
     std::uint32_t heightTextureName() const;

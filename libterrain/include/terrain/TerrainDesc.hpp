@@ -5,6 +5,7 @@
 #include <terrain/IslandDesc.hpp>
 #include <terrain/LodQuadtreeDesc.hpp>
 #include <terrain/LodSettings.hpp>
+#include <terrain/TerrainStreamingDesc.hpp>
 
 #include <glm/vec3.hpp>
 
@@ -63,6 +64,9 @@ struct TerrainDesc {
     std::filesystem::path layerMapFolder{};
     LodQuadtreeDesc lodTree{};
     LodSettings lod{};
+    // Heights read from disk a tile at a time under memory budgets, for rasters bigger than
+    // memory; off: the whole heightfield is loaded and uploaded once.
+    TerrainStreamingDesc streaming{};
 
     // Throws Error naming the field ("terrain.detailLevel must be > 0, got 0").
     void validate() const;

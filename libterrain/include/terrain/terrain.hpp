@@ -75,6 +75,8 @@
 #include <terrain/SpawnDistribution.hpp>
 #include <terrain/Terrain.hpp>
 #include <terrain/TerrainDesc.hpp>
+#include <terrain/TerrainStreamingDesc.hpp>
+#include <terrain/TerrainStreamingStats.hpp>
 #include <terrain/TerrainMesh.hpp>
 #include <terrain/TerrainMeshDesc.hpp>
 #include <terrain/TerrainVertex.hpp>

@@ -192,6 +192,18 @@ void describe(V& v, LodSettings& d) {
 }
 
 template <class V>
+void describe(V& v, TerrainStreamingDesc& d) {
+    v.field("enabled", d.enabled,
+            "read the heights from disk a tile at a time (rasters bigger than memory)");
+    v.field("cpuBytes", d.cpuBytes, "most bytes of height tiles in memory");
+    v.field("gpuBytes", d.gpuBytes, "most bytes of height tiles on the GPU");
+    v.field("tileSize", d.tileSize, "quads per tile side, a power of two in 16..1024 (0: 128)");
+    v.field("threads", d.threads, "threads reading tiles (0: 2)");
+    v.field("residentLevels", d.residentLevels, "coarsest levels always held, 1..8");
+    v.field("uploadsPerFrame", d.uploadsPerFrame, "tiles uploaded to the GPU per frame at most");
+}
+
+template <class V>
 void describe(V& v, TerrainDesc& d) {
     v.field("heightmap", d.heightmap,
             "a DEM GDAL reads (GeoTIFF, .hgt, ...) or a height image (8/16-bit or float); \"\": "
@@ -222,6 +234,7 @@ void describe(V& v, TerrainDesc& d) {
             "folder of layer-{sand,grass,rock,snow}.png maps; \"\": procedural ones");
     v.object("lodTree", d.lodTree, "level-of-detail tree shape");
     v.object("lod", d.lod, "level-of-detail selection");
+    v.object("streaming", d.streaming, "heights streamed from disk a tile at a time");
 }
 
 template <class V>

@@ -222,6 +222,21 @@ Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&&
     return build(std::move(samples), info, desc, scan.min, scan.max, scan.holes);
 }
 
+Heightfield Heightfield::fromWorldGrid(int width, int height, std::vector<float>&& heights,
+                                       glm::vec2 spacing, glm::vec2 origin,
+                                       std::optional<Georeference> georeference,
+                                       std::string_view sourceName) {
+    if (!(spacing.x > 0.0f && spacing.y > 0.0f)) {
+        throw Error(ErrorCode::InvalidValue, "heightfield " + inQuotes(sourceName) +
+                                                 ": its spacing must be positive along x and z");
+    }
+    Heightfield field = fromSamples(width, height, std::move(heights), {}, sourceName);
+    field.m_spacing = spacing;
+    field.m_origin = origin;
+    field.m_georeference = std::move(georeference);
+    return field;
+}
+
 glm::vec3 Heightfield::normal(int i, int j) const {
     // The arithmetic is exactly detail::writeVertexRows', so mesh normals equal these bit for bit.
     const float invDx1 = 1.0f / m_spacing.x;

@@ -39,15 +39,12 @@ void LodSettings::validate() const {
     }
 }
 
-LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) {
-    desc.validate();
-    if (field.empty()) {
-        throw Error(ErrorCode::InvalidValue, "LodQuadtree: the heightfield is empty");
-    }
-    m_width = field.width();
-    m_height = field.height();
-    m_spacing = field.spacing();
-    m_origin = field.origin();
+void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
+                             const LodQuadtreeDesc& desc) {
+    m_width = width;
+    m_height = height;
+    m_spacing = spacing;
+    m_origin = origin;
     m_patchSize = desc.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : desc.patchSize;
 
     const int quads = std::max(m_width, m_height) - 1;
@@ -71,7 +68,52 @@ LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) 
             std::size_t(lv.nodesX) * std::size_t(lv.nodesZ),
             glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
     }
+}
 
+void LodQuadtree::finishLevels() {
+    const int top = levels() - 1;
+    // Parents: union of the (up to four) children.
+    for (int l = 1; l <= top; ++l) {
+        const Level& child = m_levels[std::size_t(l) - 1];
+        Level& lv = m_levels[std::size_t(l)];
+        for (int z = 0; z < child.nodesZ; ++z) {
+            for (int x = 0; x < child.nodesX; ++x) {
+                const glm::vec2 c =
+                    child.bounds[std::size_t(z) * std::size_t(child.nodesX) + std::size_t(x)];
+                glm::vec2& b =
+                    lv.bounds[std::size_t(z / 2) * std::size_t(lv.nodesX) + std::size_t(x / 2)];
+                b.x = std::min(b.x, c.x);
+                b.y = std::max(b.y, c.y);
+            }
+        }
+    }
+    for (int l = 0; l <= top; ++l) {
+        Level& lv = m_levels[std::size_t(l)];
+        const int size = nodeSize(l);
+        lv.lodBounds.resize(lv.bounds.size());
+        float diag = 0.0f;
+        for (int z = 0; z < lv.nodesZ; ++z) {
+            for (int x = 0; x < lv.nodesX; ++x) {
+                const glm::vec2 range = lodRange(x * size, z * size, size);
+                lv.lodBounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)] = range;
+                glm::vec3 lo;
+                glm::vec3 hi;
+                box(x * size, z * size, size, range, lo, hi);
+                glm::vec3 extent = hi - lo;
+                extent.y *= kLodVerticalWeight;
+                diag = std::max(diag, glm::length(extent));
+            }
+        }
+        lv.maxDiagonal = diag;
+    }
+}
+
+LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) {
+    desc.validate();
+    if (field.empty()) {
+        throw Error(ErrorCode::InvalidValue, "LodQuadtree: the heightfield is empty");
+    }
+    initLevels(field.width(), field.height(), field.spacing(), field.origin(), desc);
     // Leaves: node (x, z) covers samples [x * P, x * P + P] (inclusive: border samples belong to
     // both neighbours, so a box contains every vertex of its patch). One pass over the rows; each
     // row's per-block min/max is merged into the one or two node rows that contain it.
@@ -106,41 +148,59 @@ LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) 
             merge(bz - 1);
         }
     }
-    // Parents: union of the (up to four) children.
-    for (int l = 1; l <= top; ++l) {
-        const Level& child = m_levels[std::size_t(l) - 1];
-        Level& lv = m_levels[std::size_t(l)];
-        for (int z = 0; z < child.nodesZ; ++z) {
-            for (int x = 0; x < child.nodesX; ++x) {
-                const glm::vec2 c =
-                    child.bounds[std::size_t(z) * std::size_t(child.nodesX) + std::size_t(x)];
-                glm::vec2& b =
-                    lv.bounds[std::size_t(z / 2) * std::size_t(lv.nodesX) + std::size_t(x / 2)];
-                b.x = std::min(b.x, c.x);
-                b.y = std::max(b.y, c.y);
-            }
-        }
-    }
     buildLodGrid(field);
-    for (int l = 0; l <= top; ++l) {
-        Level& lv = m_levels[std::size_t(l)];
-        const int size = nodeSize(l);
-        lv.lodBounds.resize(lv.bounds.size());
-        float diag = 0.0f;
-        for (int z = 0; z < lv.nodesZ; ++z) {
-            for (int x = 0; x < lv.nodesX; ++x) {
-                const glm::vec2 range = lodRange(x * size, z * size, size);
-                lv.lodBounds[std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x)] = range;
-                glm::vec3 lo;
-                glm::vec3 hi;
-                box(x * size, z * size, size, range, lo, hi);
-                glm::vec3 extent = hi - lo;
-                extent.y *= kLodVerticalWeight;
-                diag = std::max(diag, glm::length(extent));
-            }
-        }
-        lv.maxDiagonal = diag;
+    finishLevels();
+}
+
+LodQuadtree::LodQuadtree(int width, int height, glm::vec2 spacing, const Heightfield& coarse,
+                         const LodQuadtreeDesc& desc) {
+    desc.validate();
+    if (coarse.empty() || width < 2 || height < 2) {
+        throw Error(ErrorCode::InvalidValue, "LodQuadtree: the heightfield is empty");
     }
+    initLevels(width, height, spacing, coarse.origin(), desc);
+    // A leaf's box: the coarse samples over it and one beyond on each side, widened by half
+    // their relief and a hundredth of the whole field's, for the detail the coarse copy leaves
+    // out (a box too low would cull a patch still in view).
+    const float global = 0.01f * (coarse.maxHeight() - coarse.minHeight());
+    const float toCoarseX = float(coarse.width() - 1) / float(width - 1);
+    const float toCoarseZ = float(coarse.height() - 1) / float(height - 1);
+    Level& leaves = m_levels[0];
+    for (int z = 0; z < leaves.nodesZ; ++z) {
+        const int i0 = std::max(0, int(std::floor(float(z * m_patchSize) * toCoarseZ)) - 1);
+        const int i1 = std::min(coarse.height() - 1,
+                                int(std::ceil(float((z + 1) * m_patchSize) * toCoarseZ)) + 1);
+        for (int x = 0; x < leaves.nodesX; ++x) {
+            const int j0 = std::max(0, int(std::floor(float(x * m_patchSize) * toCoarseX)) - 1);
+            const int j1 = std::min(coarse.width() - 1,
+                                    int(std::ceil(float((x + 1) * m_patchSize) * toCoarseX)) + 1);
+            float lo = std::numeric_limits<float>::max();
+            float hi = std::numeric_limits<float>::lowest();
+            for (int i = i0; i <= i1; ++i) {
+                for (int j = j0; j <= j1; ++j) {
+                    lo = std::min(lo, coarse.sample(i, j));
+                    hi = std::max(hi, coarse.sample(i, j));
+                }
+            }
+            const float margin = 0.5f * (hi - lo) + global;
+            leaves.bounds[std::size_t(z) * std::size_t(leaves.nodesX) + std::size_t(x)] = {
+                lo - margin, hi + margin};
+        }
+    }
+    // The LOD distance heights: the coarse copy, bilinear, at the grid's points.
+    m_lodSpacing = m_patchSize * 4;
+    m_lodGridX = std::max((m_width - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
+    m_lodGridZ = std::max((m_height - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
+    m_lodGrid.resize(std::size_t(m_lodGridX) * std::size_t(m_lodGridZ));
+    for (int z = 0; z < m_lodGridZ; ++z) {
+        for (int x = 0; x < m_lodGridX; ++x) {
+            const glm::vec2 at = worldXZ(float(std::min(x * m_lodSpacing, m_width - 1)),
+                                         float(std::min(z * m_lodSpacing, m_height - 1)));
+            m_lodGrid[std::size_t(z) * std::size_t(m_lodGridX) + std::size_t(x)] =
+                coarse.heightAt(at.x, at.y);
+        }
+    }
+    finishLevels();
 }
 
 void LodQuadtree::buildLodGrid(const Heightfield& field) {

@@ -24,6 +24,42 @@ void TerrainDesc::validate() const {
     checkPositive("terrain.layerMapScale", layerMapScale);
     lodTree.validate();
     lod.validate();
+    streaming.validate();
+    if (streaming.enabled) {
+        const int tile = streaming.tileSize == 0 ? 128 : streaming.tileSize;
+        const int patch = lodTree.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize
+                                                 : lodTree.patchSize;
+        if (tile < patch) {
+            throw Error(ErrorCode::InvalidValue,
+                        "terrain.streaming.tileSize: " + std::to_string(tile) +
+                            " is smaller than terrain.lodTree.patchSize " + std::to_string(patch) +
+                            "; a tile must hold whole patches");
+        }
+    }
+}
+
+void TerrainStreamingDesc::validate() const {
+    const bool power = tileSize > 0 && (tileSize & (tileSize - 1)) == 0;
+    if (tileSize != 0 && (!power || tileSize < 16 || tileSize > 1024)) {
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.streaming.tileSize: " + std::to_string(tileSize) +
+                        " is invalid; use a power of two in 16..1024, or 0 for 128");
+    }
+    if (threads < 0 || threads > 64) {
+        throw Error(ErrorCode::InvalidValue, "terrain.streaming.threads: " +
+                                                 std::to_string(threads) +
+                                                 " is invalid; use 1..64, or 0 for 2");
+    }
+    if (residentLevels < 1 || residentLevels > 8) {
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.streaming.residentLevels: " + std::to_string(residentLevels) +
+                        " is invalid; use 1..8 (the top level is always resident)");
+    }
+    if (uploadsPerFrame < 1 || uploadsPerFrame > 4096) {
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.streaming.uploadsPerFrame: " + std::to_string(uploadsPerFrame) +
+                        " is invalid; use 1..4096");
+    }
 }
 
 } // namespace terrain

@@ -115,6 +115,15 @@ Texture Texture::createStorage2D(int width, int height, GLenum internalFormat, G
     return texture;
 }
 
+Texture Texture::createStorage2DArray(int width, int height, int layers, GLenum internalFormat,
+                                      GLenum format, GLenum type, const TextureOptions& options) {
+    Texture texture(generate(GL_TEXTURE_2D_ARRAY), GL_TEXTURE_2D_ARRAY, width, height);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(internalFormat), width, height, layers, 0, format,
+                 type, nullptr);
+    applyOptions(GL_TEXTURE_2D_ARRAY, options);
+    return texture;
+}
+
 Texture Texture::createDepth(int width, int height, bool compare) {
     Texture texture(generate(GL_TEXTURE_2D), GL_TEXTURE_2D, width, height);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, width, height, 0, GL_DEPTH_COMPONENT,

@@ -37,6 +37,11 @@ public:
     static Texture
     createStorage2D(int width, int height, GLenum internalFormat, GLenum format, GLenum type,
                     const TextureOptions& options = {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE});
+    // Uninitialised 2D array storage of `layers` layers (sampler2DArray), e.g. a tile cache.
+    static Texture createStorage2DArray(int width, int height, int layers, GLenum internalFormat,
+                                        GLenum format, GLenum type,
+                                        const TextureOptions& options = {.mipmaps = false,
+                                                                         .wrap = GL_CLAMP_TO_EDGE});
     // Depth texture for shadow maps; `compare` enables hardware depth comparison (sampler2DShadow).
     static Texture createDepth(int width, int height, bool compare);
     // Cube map from six faces in GL order +X, -X, +Y, -Y, +Z, -Z; all faces square and equal.

@@ -43,14 +43,17 @@ TerrainFieldUniforms::TerrainFieldUniforms(const gl::Program& p)
     , m_lodLast(p["uLodLast"])
     , m_lodVerticalWeight(p["uLodVerticalWeight"])
     , m_hasHoles(p["uHasHoles"])
-    , m_cellHoles(p["uCellHoles"]) {}
+    , m_cellHoles(p["uCellHoles"])
+    , m_streamed(p["uStreamed"])
+    , m_tiles(p["uTiles"])
+    , m_tileSize(p["uTileSize"]) {}
 
-void TerrainFieldUniforms::set(const Heightfield& field, const LodQuadtree& tree,
-                               const glm::vec3& lodEye, bool hasHoles) const {
+void TerrainFieldUniforms::set(const LodQuadtree& tree, const glm::vec3& lodEye, bool hasHoles,
+                               int streamedTileSize) const {
     m_heights.set(units::kHeights);
-    m_fieldMax.set(glm::vec2(float(field.width() - 1), float(field.height() - 1)));
-    m_origin.set(field.origin());
-    m_spacing.set(field.spacing());
+    m_fieldMax.set(glm::vec2(float(tree.width() - 1), float(tree.height() - 1)));
+    m_origin.set(tree.origin());
+    m_spacing.set(tree.spacing());
     m_lodEye.set(lodEye);
     m_lodHeights.set(units::kLodHeights);
     m_lodSpacing.set(float(tree.lodSpacing()));
@@ -58,6 +61,9 @@ void TerrainFieldUniforms::set(const Heightfield& field, const LodQuadtree& tree
     m_lodLast.set(glm::vec2(float(tree.lodGridX() - 2), float(tree.lodGridZ() - 2)));
     m_hasHoles.set(hasHoles);
     m_cellHoles.set(units::kCellHoles);
+    m_streamed.set(streamedTileSize > 0);
+    m_tiles.set(units::kHeightTiles);
+    m_tileSize.set(float(streamedTileSize));
 }
 
 SceneDepthUniforms::SceneDepthUniforms(const gl::Program& p)

@@ -35,10 +35,11 @@ class TerrainFieldUniforms {
 public:
     TerrainFieldUniforms() = default;
     explicit TerrainFieldUniforms(const gl::Program& program);
-    // The field's size and placement, the LOD grid's, and the samplers' units (the textures
-    // themselves are bound by the terrain). The program must be current.
-    void set(const Heightfield& field, const LodQuadtree& tree, const glm::vec3& lodEye,
-             bool hasHoles) const;
+    // The field's size and placement (the tree's: full resolution also when streamed), the LOD
+    // grid's, and the samplers' units (the textures themselves are bound by the terrain);
+    // streamedTileSize > 0 reads heights from the tile array. The program must be current.
+    void set(const LodQuadtree& tree, const glm::vec3& lodEye, bool hasHoles,
+             int streamedTileSize) const;
 
 private:
     gl::Sampler m_heights;
@@ -52,6 +53,9 @@ private:
     gl::Uniform<float> m_lodVerticalWeight;
     gl::Uniform<bool> m_hasHoles;
     gl::Sampler m_cellHoles;
+    gl::Uniform<bool> m_streamed;
+    gl::Sampler m_tiles;
+    gl::Uniform<float> m_tileSize;
 };
 
 // The frame's depth as a texture (water_surface.glsl, particle.frag): the sampler and what turns

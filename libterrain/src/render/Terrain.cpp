@@ -12,6 +12,7 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
+#include "render/StreamedHeights.hpp"
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
@@ -27,6 +28,8 @@ namespace {
 struct PatchInstance {
     float originX, originZ, step, level;
     float morphStart, morphEnd;
+    // Streamed: the layer and level of the tile the patch reads, and of the one it morphs to.
+    float tileLayer, tileLevel, parentLayer, parentLevel;
 };
 
 // A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices.
@@ -54,6 +57,7 @@ PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     glBindBuffer(GL_ARRAY_BUFFER, instances.id());
     grid.vao.floatAttribute(1, 4, sizeof(PatchInstance), 0, 1);
     grid.vao.floatAttribute(2, 2, sizeof(PatchInstance), offsetof(PatchInstance, morphStart), 1);
+    grid.vao.floatAttribute(3, 4, sizeof(PatchInstance), offsetof(PatchInstance, tileLayer), 1);
     glBindVertexArray(0);
     return grid;
 }
@@ -119,7 +123,9 @@ Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
 
 struct Terrain::Impl {
     TerrainDesc desc;
+    // The heightfield, or for a streamed terrain the coarse copy of its resident levels.
     Heightfield field;
+    std::optional<detail::StreamedHeights> streamed;
     std::optional<LodQuadtree> tree;
     gl::Texture heights;
     gl::Texture lodHeights; // the LOD distance reference, LodQuadtree::lodGrid()
@@ -143,6 +149,7 @@ struct Terrain::Impl {
     // find a shadow map cached for the old one still valid.
     std::uint64_t contentVersion = nextContentVersion();
     std::uint64_t signature = 0;
+    bool explicitFrames = false; // beginFrame() was called: draws do not start frames
 
     // Uploads the selection's patches, full ones first; returns how many are full-size. Without
     // `morph` every patch keeps its own level's grid (k = 0), so the geometry depends on the
@@ -152,9 +159,11 @@ struct Terrain::Impl {
         for (int pass = 0; pass < 2; ++pass) {
             for (const LodPatch& p : chosen.patches) {
                 if ((p.quads == full.quads) == (pass == 0)) {
+                    const auto [own, parent] = tilesOf(p);
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
-                                      morph ? p.morphEnd : 0.0f});
+                                      morph ? p.morphEnd : 0.0f, own.layer, own.level,
+                                      parent.layer, parent.level});
                 }
             }
         }
@@ -167,8 +176,28 @@ struct Terrain::Impl {
         return fullCount;
     }
 
+    // A streamed patch's tiles: its own level's (or the nearest ancestor on the GPU) and its
+    // parent level's, which its vertices morph towards (the top level's own for the top).
+    std::pair<detail::TileRef, detail::TileRef> tilesOf(const LodPatch& p) {
+        if (!streamed) {
+            return {};
+        }
+        const int levels = streamed->info().levels;
+        const float priority = p.morphStart;
+        const detail::TileRef own = streamed->resolve(p.level, p.origin, priority);
+        const detail::TileRef parent =
+            p.level + 1 < levels ? streamed->resolve(p.level + 1, p.origin, priority) : own;
+        if (own.level > float(std::min(p.level, levels - 1))) {
+            streamed->countCoarser();
+        }
+        return {own, parent};
+    }
+
     void bindField(const detail::TerrainFieldUniforms& uniforms, const glm::vec3& lodEye) const {
-        uniforms.set(field, *tree, lodEye, bool(cellHoles));
+        uniforms.set(*tree, lodEye, bool(cellHoles), streamed ? streamed->info().tileSize : 0);
+        if (streamed) {
+            streamed->tiles().bind(detail::units::kHeightTiles);
+        }
         heights.bind(detail::units::kHeights);
         lodHeights.bind(detail::units::kLodHeights);
         if (cellHoles) {
@@ -191,6 +220,8 @@ struct Terrain::Impl {
             quarter.vao.floatAttribute(1, 4, sizeof(PatchInstance), offset, 1);
             quarter.vao.floatAttribute(2, 2, sizeof(PatchInstance),
                                        offset + offsetof(PatchInstance, morphStart), 1);
+            quarter.vao.floatAttribute(3, 4, sizeof(PatchInstance),
+                                       offset + offsetof(PatchInstance, tileLayer), 1);
             glDrawElementsInstanced(GL_TRIANGLES, quarter.indexCount, GL_UNSIGNED_SHORT, nullptr,
                                     GLsizei(quarterCount));
         }
@@ -207,7 +238,12 @@ struct Terrain::Impl {
                             std::to_string(field.height()) +
                             " exceeds the GL texture size limit of " + std::to_string(maxSize));
         }
-        tree.emplace(field, desc.lodTree);
+        if (streamed) {
+            const HeightTileSourceInfo& info = streamed->info();
+            tree.emplace(info.width, info.height, info.spacing, field, desc.lodTree);
+        } else {
+            tree.emplace(field, desc.lodTree);
+        }
         // Straight from the field's samples: a copy into an Image first would cost a second
         // 268 MB at 8193^2.
         heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
@@ -215,7 +251,8 @@ struct Terrain::Impl {
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
         lodHeights.setLabel("terrain LOD heights");
-        if (field.holeCount() > 0) {
+        // A streamed terrain's holes are filled (its coarse copy's cells are not the patches').
+        if (field.holeCount() > 0 && !streamed) {
             cellHoles = cellHoleTexture(field);
             cellHoles.setLabel("terrain cell holes");
         }
@@ -249,27 +286,80 @@ struct Terrain::Impl {
         full = makeGrid(tree->patchSize(), instances);
         quarter = makeGrid(tree->patchSize() / 2, instances);
     }
+
+    static std::unique_ptr<Impl> inMemory(GlContext& context, Heightfield field,
+                                          const TerrainDesc& desc) {
+        desc.validate();
+        if (field.empty()) {
+            throw Error(ErrorCode::InvalidValue, "terrain: the heightfield is empty");
+        }
+        auto impl = std::make_unique<Impl>();
+        impl->desc = desc;
+        impl->field = std::move(field);
+        impl->build(context);
+        return impl;
+    }
+
+    static std::unique_ptr<Impl> streamedFrom(GlContext& context,
+                                              std::shared_ptr<const HeightTileSource> source,
+                                              const TerrainDesc& desc) {
+        desc.validate();
+        if (!source) {
+            throw Error(ErrorCode::InvalidValue, "terrain: no height tile source");
+        }
+        auto impl = std::make_unique<Impl>();
+        impl->desc = desc;
+        context.makeCurrent();
+        impl->streamed.emplace(std::move(source), desc.streaming);
+        // The coarse copy stands in for the field wherever the whole terrain is needed at once.
+        impl->field = impl->streamed->coarse();
+        impl->build(context);
+        return impl;
+    }
 };
 
-Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
-    : Terrain(context, loadHeightfield(desc), desc) {}
+namespace {
 
-Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
-    : m_impl(std::make_unique<Impl>()) {
+std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
     desc.validate();
-    if (field.empty()) {
-        throw Error(ErrorCode::InvalidValue, "terrain: the heightfield is empty");
-    }
-    m_impl->desc = desc;
-    m_impl->field = std::move(field);
-    m_impl->build(context);
+    const int tile = desc.streaming.tileSize;
+    return desc.heightmap.empty()
+               ? HeightTileSource::island(desc.island, tile)
+               : HeightTileSource::open(desc.heightmap, desc.heightfield, tile);
 }
 
+} // namespace
+
+Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
+    : m_impl(desc.streaming.enabled
+                 ? Impl::streamedFrom(context, streamedSourceFor(desc), desc)
+                 : Impl::inMemory(context, loadHeightfield(desc), desc)) {}
+
+Terrain::Terrain(GlContext& context, std::shared_ptr<const HeightTileSource> source,
+                 const TerrainDesc& desc)
+    : m_impl(Impl::streamedFrom(context, std::move(source), desc)) {}
+
+Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
+    : m_impl(Impl::inMemory(context, std::move(field), desc)) {}
+
 Terrain::~Terrain() = default;
+
+void Terrain::beginFrame() {
+    Impl& s = *m_impl;
+    if (s.streamed) {
+        s.streamed->endFrame();
+        s.streamed->beginFrame();
+        s.explicitFrames = true;
+    }
+}
 
 void Terrain::draw(const FrameInputs& frame) {
     Impl& s = *m_impl;
     const TerrainDesc& d = s.desc;
+    if (s.streamed && !s.explicitFrames) {
+        s.streamed->endFrame();
+        s.streamed->beginFrame();
+    }
     s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection,
                    LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
     s.signature = signatureOf(s.selection);
@@ -292,7 +382,8 @@ void Terrain::draw(const FrameInputs& frame) {
     p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
     p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
     p.layered.set(d.layeredMaterial);
-    p.fragmentNormals.set(d.fragmentNormals);
+    // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
+    p.fragmentNormals.set(d.fragmentNormals && !s.streamed);
     p.splat.set(bool(s.splat));
     p.splatMap.set(detail::units::kSplat);
     if (s.splat) {
@@ -353,6 +444,17 @@ TerrainDebugView Terrain::debugView() const {
 }
 const Heightfield& Terrain::heightfield() const {
     return m_impl->field;
+}
+bool Terrain::streamed() const {
+    return m_impl->streamed.has_value();
+}
+TerrainStreamingStats Terrain::streamingStats() const {
+    return m_impl->streamed ? m_impl->streamed->stats() : TerrainStreamingStats{};
+}
+void Terrain::waitForStreamedTiles() const {
+    if (m_impl->streamed) {
+        m_impl->streamed->waitForReads();
+    }
 }
 std::uint32_t Terrain::heightTextureName() const {
     return m_impl->heights.id();

@@ -21,6 +21,7 @@ inline constexpr gl::TextureUnit kSceneColour{10}; // the frame behind the water
 inline constexpr gl::TextureUnit kSceneDepth{11};  // the frame's depth (a copy, or detached)
 inline constexpr gl::TextureUnit kSplat{12};       // the terrain's splat map
 inline constexpr gl::TextureUnit kLayerMaps{13};   // the terrain's per-layer detail maps (array)
+inline constexpr gl::TextureUnit kHeightTiles{14}; // a streamed terrain's GPU tile cache (array)
 } // namespace units
 
 } // namespace terrain::detail

@@ -1,0 +1,207 @@
+#include "render/StreamedHeights.hpp"
+
+#include <terrain/Error.hpp>
+
+#include "render/TextureUnits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace terrain::detail {
+
+namespace {
+
+// Bytes of one GPU tile: (tileSize + 3)^2 floats.
+std::size_t layerBytes(int tileSize) {
+    const auto s = std::size_t(tileSize + 3);
+    return s * s * sizeof(float);
+}
+
+} // namespace
+
+StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
+                                 const TerrainStreamingDesc& desc)
+    : m_source(std::move(source))
+    , m_desc(desc) {
+    m_cache = std::make_unique<HeightTileCache>(
+        m_source, HeightTileCacheDesc{.cpuBytes = desc.cpuBytes,
+                                      .threads = desc.threads,
+                                      .residentLevels = desc.residentLevels});
+    const HeightTileSourceInfo& i = info();
+    GLint maxLayers = 0;
+    glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+    const std::size_t bytes = layerBytes(i.tileSize);
+    m_layers = int(std::min<std::size_t>(desc.gpuBytes / bytes, std::size_t(maxLayers)));
+    const std::size_t pinned = m_cache->stats().residentTiles;
+    if (std::size_t(m_layers) < pinned + 1) {
+        throw Error(ErrorCode::LimitExceeded,
+                    "terrain.streaming.gpuBytes: " + std::to_string(desc.gpuBytes) +
+                        " bytes hold " + std::to_string(m_layers) + " tiles of " +
+                        std::to_string(bytes) + " bytes, fewer than the " +
+                        std::to_string(pinned + 1) + " the coarsest " +
+                        std::to_string(desc.residentLevels) +
+                        " levels and one more need; raise it or lower "
+                        "terrain.streaming.residentLevels");
+    }
+    const int samples = i.tileSize + 3;
+    m_tiles =
+        gl::Texture::createStorage2DArray(samples, samples, m_layers, GL_R32F, GL_RED, GL_FLOAT,
+                                          {.mipmaps = false,
+                                           .wrap = GL_CLAMP_TO_EDGE,
+                                           .minFilter = GL_LINEAR,
+                                           .magFilter = GL_LINEAR});
+    m_tiles.setLabel("terrain height tiles");
+    for (int layer = m_layers - 1; layer >= 0; --layer) {
+        m_freeLayers.push_back(layer);
+    }
+    const int lowest = std::max(0, i.levels - desc.residentLevels);
+    for (int level = i.levels - 1; level >= lowest; --level) {
+        for (int z = 0; z < i.tilesZ(level); ++z) {
+            for (int x = 0; x < i.tilesX(level); ++x) {
+                upload(*m_cache->find({level, x, z}), true);
+            }
+        }
+    }
+    m_coarse = makeCoarse();
+}
+
+Heightfield StreamedHeights::makeCoarse() const {
+    // The finest resident level's grid points, resampled (bilinear) onto a grid of about as many
+    // points over the field's exact extent, so the coarse field covers what the terrain does.
+    const HeightTileSourceInfo& i = info();
+    const int level = std::max(0, i.levels - m_desc.residentLevels);
+    const int step = HeightTileSourceInfo::step(level);
+    const int nx = (i.width - 1 + step - 1) / step + 1;
+    const int nz = (i.height - 1 + step - 1) / step + 1;
+    auto heightAt = [&](double column, double row) {
+        const double u = column / double(step);
+        const double v = row / double(step);
+        const int gu = int(std::floor(u));
+        const int gv = int(std::floor(v));
+        const int tx = std::min(gu / i.tileSize, i.tilesX(level) - 1);
+        const int tz = std::min(gv / i.tileSize, i.tilesZ(level) - 1);
+        const std::shared_ptr<const HeightTile> tile = m_cache->find({level, tx, tz});
+        const int a = gu - tx * i.tileSize + 1;
+        const int b = gv - tz * i.tileSize + 1;
+        const float fu = float(u - double(gu));
+        const float fv = float(v - double(gv));
+        const float w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
+        const float h[4] = {tile->at(a, b), tile->at(a + 1, b), tile->at(a, b + 1),
+                            tile->at(a + 1, b + 1)};
+        float sum = 0.0f;
+        float weight = 0.0f;
+        for (int k = 0; k < 4; ++k) {
+            if (w[k] > 0.0f && !std::isnan(h[k])) {
+                sum += w[k] * h[k];
+                weight += w[k];
+            }
+        }
+        return weight > 0.5f ? sum / weight : std::numeric_limits<float>::quiet_NaN();
+    };
+    std::vector<float> heights(std::size_t(nx) * std::size_t(nz));
+    for (int r = 0; r < nz; ++r) {
+        const double row = double(r) * double(i.height - 1) / double(nz - 1);
+        for (int c = 0; c < nx; ++c) {
+            const double column = double(c) * double(i.width - 1) / double(nx - 1);
+            heights[std::size_t(r) * std::size_t(nx) + std::size_t(c)] = heightAt(column, row);
+        }
+    }
+    const glm::vec2 extent = glm::vec2(float(i.width - 1), float(i.height - 1)) * i.spacing;
+    const glm::vec2 spacing = extent / glm::vec2(float(nx - 1), float(nz - 1));
+    return Heightfield::fromWorldGrid(nx, nz, std::move(heights), spacing, i.origin, i.georeference,
+                                      i.name + " (resident levels)");
+}
+
+void StreamedHeights::beginFrame() {
+    ++m_frame;
+    m_uploadsThisFrame = 0;
+    m_coarserPatches = 0;
+    m_cache->beginFrame();
+}
+
+void StreamedHeights::endFrame() {
+    m_coarserFrames += m_coarserPatches > 0 ? 1 : 0;
+}
+
+HeightTileKey StreamedHeights::keyOf(int level, glm::ivec2 origin) const {
+    const int span = info().tileSize << level;
+    const int x = std::clamp(origin.x / span, 0, info().tilesX(level) - 1);
+    const int z = std::clamp(origin.y / span, 0, info().tilesZ(level) - 1);
+    return {level, x, z};
+}
+
+TileRef StreamedHeights::resolve(int level, glm::ivec2 origin, float priority) {
+    const int levels = info().levels;
+    for (int l = std::min(level, levels - 1); l < levels; ++l) {
+        const HeightTileKey key = keyOf(l, origin);
+        const auto slot = m_slots.find(key);
+        if (slot != m_slots.end()) {
+            slot->second.lastFrame = m_frame;
+            return {float(slot->second.layer), float(l)};
+        }
+        // Asked for whether or not it can be uploaded now: it keeps its place in the queue.
+        const std::shared_ptr<const HeightTile> tile = m_cache->request(key, priority);
+        if (tile && m_uploadsThisFrame < m_desc.uploadsPerFrame && upload(*tile, false)) {
+            ++m_uploadsThisFrame;
+            return {float(m_slots.at(key).layer), float(l)};
+        }
+    }
+    // Unreachable: the top level is pinned on the GPU.
+    return {0.0f, float(levels - 1)};
+}
+
+bool StreamedHeights::upload(const HeightTile& tile, bool pinned) {
+    int layer = -1;
+    if (!m_freeLayers.empty()) {
+        layer = m_freeLayers.back();
+        m_freeLayers.pop_back();
+    } else {
+        // The least recently used tile not used this frame (a few hundred layers: a scan is
+        // cheaper than keeping an order for a handful of evictions a frame).
+        auto oldest = m_slots.end();
+        for (auto it = m_slots.begin(); it != m_slots.end(); ++it) {
+            if (!it->second.pinned && it->second.lastFrame < m_frame &&
+                (oldest == m_slots.end() || it->second.lastFrame < oldest->second.lastFrame)) {
+                oldest = it;
+            }
+        }
+        if (oldest == m_slots.end()) {
+            return false;
+        }
+        layer = oldest->second.layer;
+        m_slots.erase(oldest);
+        ++m_gpuEvicted;
+    }
+    // Holes take the tile's lowest height: the GPU filters between samples, and a NaN would
+    // spread into every triangle that touches it.
+    m_staging.assign(tile.heights.begin(), tile.heights.end());
+    for (float& h : m_staging) {
+        h = std::isnan(h) ? tile.minHeight : h;
+    }
+    m_tiles.bind(units::kHeightTiles);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, tile.samples, tile.samples, 1, GL_RED,
+                    GL_FLOAT, m_staging.data());
+    m_slots[tile.key] = Slot{layer, m_frame, pinned};
+    ++m_uploaded;
+    return true;
+}
+
+TerrainStreamingStats StreamedHeights::stats() const {
+    TerrainStreamingStats s;
+    s.enabled = true;
+    s.cpu = m_cache->stats();
+    s.gpuTiles = m_slots.size();
+    s.gpuBytes = m_slots.size() * layerBytes(info().tileSize);
+    s.uploaded = m_uploaded;
+    s.gpuEvicted = m_gpuEvicted;
+    s.frames = m_frame;
+    // The frame in progress counts once it has a coarser patch: it will when it ends.
+    s.coarserFrames = m_coarserFrames + (m_coarserPatches > 0 ? 1 : 0);
+    s.coarserPatches = m_coarserPatches;
+    return s;
+}
+
+} // namespace terrain::detail

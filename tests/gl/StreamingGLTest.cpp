@@ -1,0 +1,228 @@
+// A streamed terrain through the renderer: it converges to the frame of the same field in
+// memory, draws everywhere under a GPU budget too small to converge, converges again after a
+// jump, and keeps drawing (logging once) when its file is truncated under it.
+#include "support/GdalRaster.hpp"
+#include "support/GlTest.hpp"
+#include "support/GoldenImage.hpp"
+
+#include "gl/Gl.hpp"
+
+#include <terrain/Camera.hpp>
+#include <terrain/Error.hpp>
+#include <terrain/HeightTileSource.hpp>
+#include <terrain/IslandGenerator.hpp>
+#include <terrain/Log.hpp>
+#include <terrain/SceneDesc.hpp>
+#include <terrain/Terrain.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+
+namespace terrain::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class StreamingGLTest : public GlTest {
+protected:
+    void SetUp() override {
+        width = 160;
+        height = 120;
+        GlTest::SetUp();
+        field = std::make_shared<Heightfield>(generateIsland({.seed = 1, .width = 513}));
+        fitted = SceneDesc{}.fittedTo(*field);
+        // Vertex normals on both sides: a streamed terrain has no full-resolution texture for
+        // per-fragment ones.
+        fitted.terrain.fragmentNormals = false;
+        fitted.terrain.streaming.tileSize = 64;
+    }
+
+    // The terrain alone, lit, over black.
+    Image frameOf(Terrain& terrain, const Camera& camera) {
+        glBindFramebuffer(GL_FRAMEBUFFER, context->defaultFramebuffer());
+        glViewport(0, 0, width, height);
+        glEnable(GL_DEPTH_TEST);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        FrameInputs frame;
+        frame.view.view = camera.viewMatrix();
+        frame.view.projection = camera.projectionMatrix(float(width) / float(height));
+        frame.view.eye = camera.position();
+        frame.view.viewport = {width, height};
+        frame.light = fitted.light;
+        terrain.beginFrame();
+        terrain.draw(frame);
+        return context->readPixels();
+    }
+
+    // Frames until no patch draws a coarser tile than its own (at most `limit`); the last one.
+    Image converged(Terrain& terrain, const Camera& camera, int limit = 40) {
+        Image image;
+        for (int k = 0; k < limit; ++k) {
+            image = frameOf(terrain, camera);
+            if (terrain.streamingStats().coarserPatches == 0) {
+                return image;
+            }
+            terrain.waitForStreamedTiles();
+        }
+        ADD_FAILURE() << "not converged after " << limit << " frames";
+        return image;
+    }
+
+    static std::size_t terrainPixels(const Image& image) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < image.u8().size(); i += 4) {
+            n += image.u8()[i] != 0 || image.u8()[i + 1] != 0 || image.u8()[i + 2] != 0 ? 1 : 0;
+        }
+        return n;
+    }
+
+    Camera nearCamera() const {
+        // Low over the island's western shore, looking east across it.
+        CameraDesc c = fitted.cameraDesc();
+        c.position = {2.0f, 1.2f, 6.4f};
+        c.yaw = 0.0f;
+        c.pitch = -15.0f;
+        return Camera(c);
+    }
+
+    std::shared_ptr<Heightfield> field;
+    SceneDesc fitted;
+};
+
+TEST_F(StreamingGLTest, AStreamedFieldConvergesToTheFrameOfTheFieldInMemory) {
+    const Camera camera = nearCamera();
+    Terrain whole(*context, Heightfield(*field), fitted.terrain);
+    const Image expected = frameOf(whole, camera);
+    Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), fitted.terrain);
+    ASSERT_TRUE(streamed.streamed());
+    EXPECT_EQ(streamed.heightfield().worldMin().x, field->worldMin().x);
+    EXPECT_NEAR(streamed.heightfield().worldMax().z, field->worldMax().z, 1e-4f);
+    const Image first = frameOf(streamed, camera);
+    EXPECT_GT(streamed.streamingStats().coarserPatches, 0u); // only the resident levels so far
+    const Image actual = converged(streamed, camera);
+    writeTestOutput(actual, "streamed_converged." + tag() + ".png");
+    // Down to fine levels near the eye. (Not quite the same patches as the field in memory:
+    // the streamed tree's LOD heights come from the coarse copy, not from every sample.)
+    auto finest = [](const Terrain& t) {
+        int level = 99;
+        for (const LodPatch& p : t.lastSelection().patches) {
+            level = std::min(level, p.level);
+        }
+        return level;
+    };
+    // Finer than the resident levels (2 and 3): streamed tiles.
+    EXPECT_LE(finest(whole), 1);
+    EXPECT_EQ(finest(streamed), finest(whole));
+    // The same surface: its heights are the field's at every vertex, so it covers the same
+    // pixels; the shading differs a little, as a level's normals come from its own grid
+    // points rather than from neighbouring samples.
+    EXPECT_NEAR(double(terrainPixels(actual)), double(terrainPixels(expected)),
+                0.002 * double(width * height));
+    const ImageDifference d = compareImages(expected, actual, 32);
+    EXPECT_LT(d.meanDifference, 2.0) << writeTestOutput(d.diff, "streamed_diff." + tag() + ".png");
+    EXPECT_LT(d.outlierFraction, 0.02);
+    const TerrainStreamingStats s = streamed.streamingStats();
+    EXPECT_TRUE(s.enabled);
+    EXPECT_GT(s.uploaded, 5u); // more than the resident levels
+    EXPECT_GT(s.cpu.loaded, 0u);
+    EXPECT_EQ(s.cpu.failed, 0u);
+    EXPECT_GT(s.coarserFrames, 0u);
+    EXPECT_EQ(s.coarserPatches, 0u);
+}
+
+TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {
+    const Camera camera = nearCamera();
+    Terrain whole(*context, Heightfield(*field), fitted.terrain);
+    const std::size_t expected = terrainPixels(frameOf(whole, camera));
+    TerrainDesc tiny = fitted.terrain;
+    // The 5 resident tiles and 3 more, of 67^2 floats.
+    tiny.streaming.gpuBytes = 8 * 67 * 67 * 4;
+    Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), tiny);
+    Image last;
+    for (int k = 0; k < 10; ++k) {
+        last = frameOf(streamed, camera);
+        streamed.waitForStreamedTiles();
+        EXPECT_NEAR(double(terrainPixels(last)), double(expected), 0.01 * double(width * height))
+            << "frame " << k << ": " << writeTestOutput(last, "streamed_tiny." + tag() + ".png");
+    }
+    const TerrainStreamingStats s = streamed.streamingStats();
+    EXPECT_LE(s.gpuTiles, 8u);
+    EXPECT_GT(s.gpuEvicted + s.coarserFrames, 0u);
+}
+
+TEST_F(StreamingGLTest, AfterAJumpTheFrameConvergesToAStaticRenderOfThePose) {
+    const Camera start(fitted.cameraDesc());
+    const Camera there = nearCamera();
+    Terrain flown(*context, HeightTileSource::fromHeightfield(field, 64), fitted.terrain);
+    (void)converged(flown, start);
+    const Image afterJump = converged(flown, there);
+    Terrain fresh(*context, HeightTileSource::fromHeightfield(field, 64), fitted.terrain);
+    const Image still = converged(fresh, there);
+    const ImageDifference d = compareImages(afterJump, still, 2);
+    EXPECT_LE(d.maxDifference, 2) << writeTestOutput(d.diff, "streamed_jump." + tag() + ".png");
+}
+
+TEST_F(StreamingGLTest, AFileTruncatedWhileItStreamsKeepsTheAncestorsAndLogsOnce) {
+    const fs::path dir = fs::temp_directory_path() / ("terrain-streaming-" + tag());
+    fs::create_directories(dir);
+    RasterSpec spec;
+    spec.width = 513;
+    spec.height = 513;
+    spec.samples = hillSamples(513, 513, 0.0f, 400.0f);
+    spec.geotransform = {500000.0, 30.0, 0.0, 4200000.0, 0.0, -30.0};
+    spec.creationOptions = {"TILED=YES", "BLOCKXSIZE=64", "BLOCKYSIZE=64", "COMPRESS=DEFLATE"};
+    spec.overviews = {2, 4, 8, 16};
+    writeRaster(dir / "dem.tif", spec);
+    std::vector<std::string> warnings;
+    std::mutex logged;
+    setLogHandler([&](LogLevel level, std::string_view message) {
+        if (level == LogLevel::Warning) {
+            const std::lock_guard lock(logged);
+            warnings.emplace_back(message);
+        }
+    });
+    {
+        TerrainDesc desc = fitted.terrain;
+        desc.heightmap = dir / "dem.tif";
+        desc.streaming.enabled = true;
+        Terrain streamed(*context, desc);
+        const SceneDesc dem = SceneDesc{.terrain = desc}.fittedTo(streamed.heightfield());
+        // The full-resolution tiles come first in the file: cut it to a tenth, after the open.
+        fs::resize_file(dir / "dem.tif", fs::file_size(dir / "dem.tif") / 10);
+        // Low over the western edge, looking east: full resolution wanted near the eye.
+        CameraDesc low = dem.cameraDesc();
+        low.position = glm::vec3(-7000.0f, 700.0f, 0.0f);
+        low.yaw = 0.0f;
+        low.pitch = -12.0f;
+        const Camera camera(low);
+        Image last;
+        for (int k = 0; k < 8; ++k) {
+            last = frameOf(streamed, camera);
+            streamed.waitForStreamedTiles();
+        }
+        EXPECT_GT(terrainPixels(last), std::size_t(width * height / 4))
+            << writeTestOutput(last, "streamed_truncated." + tag() + ".png");
+        EXPECT_GT(streamed.streamingStats().cpu.failed, 0u);
+    }
+    setLogHandler({});
+    fs::remove_all(dir);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("dem.tif"), std::string::npos) << warnings[0];
+}
+
+TEST_F(StreamingGLTest, AGpuBudgetBelowTheResidentLevelsIsAnErrorNamingIt) {
+    TerrainDesc desc = fitted.terrain;
+    desc.streaming.gpuBytes = 2 * 67 * 67 * 4;
+    try {
+        Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), desc);
+        ADD_FAILURE() << "accepted a GPU budget below the resident levels";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
+        EXPECT_NE(std::string(e.what()).find("terrain.streaming.gpuBytes"), std::string::npos);
+    }
+}
+
+} // namespace
+} // namespace terrain::test
