@@ -85,6 +85,20 @@ std::string gpuJson(const std::vector<terrain::FrameTimings::Gpu>& frames) {
     return out + "}";
 }
 
+// The streamed terrain's tiles: what was read, evicted and uploaded, what is held, and how often
+// a patch drew a coarser tile than its own.
+std::string streamingJson(const terrain::TerrainStreamingStats& s) {
+    std::ostringstream out;
+    out << "{\"samples\": [" << s.width << ", " << s.height << "], \"levels\": " << s.levels
+        << ", \"requested\": " << s.cpu.requested << ", \"loaded\": " << s.cpu.loaded
+        << ", \"evicted\": " << s.cpu.evicted << ", \"failed\": " << s.cpu.failed
+        << ", \"cpu_bytes\": " << s.cpu.residentBytes << ", \"gpu_bytes\": " << s.gpuBytes
+        << ", \"gpu_tiles\": " << s.gpuTiles << ", \"uploaded\": " << s.uploaded
+        << ", \"gpu_evicted\": " << s.gpuEvicted << ", \"frames\": " << s.frames
+        << ", \"coarser_frames\": " << s.coarserFrames << "}";
+    return out.str();
+}
+
 } // namespace
 
 std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& scene) {
@@ -95,6 +109,7 @@ std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& 
     const terrain::Extent size = context.framebufferSize();
     const std::string renderer = jsonEscaped(context.rendererName());
     const std::string terrainJson = terrainStatsJson(scene.terrain().heightfield());
+    const terrain::TerrainStreamingStats streaming = scene.terrain().streamingStats();
     // Which EGL device rendered (ContextDesc::eglDevice, TERRAIN_EGL_DEVICE).
     std::string extras;
     if (const auto* egl = dynamic_cast<const terrain::EglContext*>(&context)) {
@@ -102,6 +117,9 @@ std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& 
     }
     if (!m_gpu.empty()) {
         extras += ", \"gpu_ms\": " + gpuJson(m_gpu);
+    }
+    if (streaming.enabled) {
+        extras += ", \"streaming\": " + streamingJson(streaming);
     }
     auto print = [&](char* buffer, std::size_t capacity) {
         return std::snprintf(buffer, capacity,

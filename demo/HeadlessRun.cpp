@@ -29,6 +29,10 @@ void checkWritable(const std::filesystem::path& path) {
     }
 }
 
+// Frames a streamed terrain's screenshot waits at most for its tiles (each frame uploads up to
+// terrain.streaming.uploadsPerFrame of them).
+constexpr int kMaxConvergeFrames = 400;
+
 } // namespace
 
 int runHeadless(const DemoOptions& options) {
@@ -83,6 +87,17 @@ int runHeadless(const DemoOptions& options) {
         context->finish();
         stats.frameDone(start);
         stats.gpuTimesIn(scene);
+    }
+    // A streamed terrain draws its resident levels until the tiles it asked for arrive: the
+    // screenshot waits for them, so it is the frame a static render of the pose converges to
+    // (these frames are not in the stats; the scene's time stands still).
+    terrain::Terrain& ground = scene.terrain();
+    for (int more = 0; ground.streamed() && more < kMaxConvergeFrames &&
+                       ground.streamingStats().coarserPatches > 0;
+         ++more) {
+        ground.waitForStreamedTiles();
+        scene.render(camera);
+        context->finish();
     }
     context->readPixels().save(screenshot);
     std::fprintf(stderr, "terrain-demo: wrote %s\n", std::filesystem::absolute(screenshot).c_str());

@@ -31,11 +31,14 @@ public:
             const TerrainDesc& desc);
     // The heightfield the first constructor would load or generate for `desc`, without GL: safe
     // on any thread, so a caller can load it while its GL thread does other work (Scene does).
-    // Throws Error naming the file or field.
+    // For a streamed desc, the coarse copy of its resident levels that heightfield() of the
+    // streamed terrain will be (to fit a scene to). Throws Error naming the file or field.
     static Heightfield loadHeightfield(const TerrainDesc& desc);
     ~Terrain();
     Terrain(const Terrain&) = delete;
     Terrain& operator=(const Terrain&) = delete;
+    Terrain(Terrain&&) noexcept;
+    Terrain& operator=(Terrain&&) noexcept;
 
     // Starts a frame of a streamed terrain (nothing otherwise): the tiles the draws that follow
     // use count as in use, and the frame's GPU uploads (desc.streaming.uploadsPerFrame) start

@@ -11,6 +11,10 @@ namespace terrain {
 // is not streamed).
 struct TerrainStreamingStats {
     bool enabled = false;
+    // The streamed field at full resolution (heightfield() is its coarse copy) and its levels.
+    int width = 0;
+    int height = 0;
+    int levels = 0;
     // The tiles in memory: requested, loaded, evicted, failed, and the bytes held.
     HeightTileCacheStats cpu{};
     // The tiles on the GPU: held now (and their bytes), uploaded and evicted so far.

@@ -68,7 +68,9 @@ struct Scene::Impl {
         , water(c, d.water)
         , loaded(field.get())
         , desc(d.fittedTo(loaded))
-        , terrain(c, std::move(loaded), desc.terrain)
+        // A streamed terrain reads its tiles itself; `loaded` is its coarse copy, for the fit.
+        , terrain(desc.terrain.streaming.enabled ? Terrain(c, desc.terrain)
+                                                 : Terrain(c, std::move(loaded), desc.terrain))
         , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
         , marker(desc.light)
@@ -152,6 +154,7 @@ void Scene::render(const Camera& camera) {
     };
     FrameTimings t;
     Clock::time_point start = Clock::now();
+    s.terrain.beginFrame();
     if (s.gpuTimer) {
         s.gpuTimer->beginFrame();
     }

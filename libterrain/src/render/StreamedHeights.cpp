@@ -2,6 +2,7 @@
 
 #include <terrain/Error.hpp>
 
+#include "core/CoarseHeightfield.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <algorithm>
@@ -64,54 +65,7 @@ StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
             }
         }
     }
-    m_coarse = makeCoarse();
-}
-
-Heightfield StreamedHeights::makeCoarse() const {
-    // The finest resident level's grid points, resampled (bilinear) onto a grid of about as many
-    // points over the field's exact extent, so the coarse field covers what the terrain does.
-    const HeightTileSourceInfo& i = info();
-    const int level = std::max(0, i.levels - m_desc.residentLevels);
-    const int step = HeightTileSourceInfo::step(level);
-    const int nx = (i.width - 1 + step - 1) / step + 1;
-    const int nz = (i.height - 1 + step - 1) / step + 1;
-    auto heightAt = [&](double column, double row) {
-        const double u = column / double(step);
-        const double v = row / double(step);
-        const int gu = int(std::floor(u));
-        const int gv = int(std::floor(v));
-        const int tx = std::min(gu / i.tileSize, i.tilesX(level) - 1);
-        const int tz = std::min(gv / i.tileSize, i.tilesZ(level) - 1);
-        const std::shared_ptr<const HeightTile> tile = m_cache->find({level, tx, tz});
-        const int a = gu - tx * i.tileSize + 1;
-        const int b = gv - tz * i.tileSize + 1;
-        const float fu = float(u - double(gu));
-        const float fv = float(v - double(gv));
-        const float w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
-        const float h[4] = {tile->at(a, b), tile->at(a + 1, b), tile->at(a, b + 1),
-                            tile->at(a + 1, b + 1)};
-        float sum = 0.0f;
-        float weight = 0.0f;
-        for (int k = 0; k < 4; ++k) {
-            if (w[k] > 0.0f && !std::isnan(h[k])) {
-                sum += w[k] * h[k];
-                weight += w[k];
-            }
-        }
-        return weight > 0.5f ? sum / weight : std::numeric_limits<float>::quiet_NaN();
-    };
-    std::vector<float> heights(std::size_t(nx) * std::size_t(nz));
-    for (int r = 0; r < nz; ++r) {
-        const double row = double(r) * double(i.height - 1) / double(nz - 1);
-        for (int c = 0; c < nx; ++c) {
-            const double column = double(c) * double(i.width - 1) / double(nx - 1);
-            heights[std::size_t(r) * std::size_t(nx) + std::size_t(c)] = heightAt(column, row);
-        }
-    }
-    const glm::vec2 extent = glm::vec2(float(i.width - 1), float(i.height - 1)) * i.spacing;
-    const glm::vec2 spacing = extent / glm::vec2(float(nx - 1), float(nz - 1));
-    return Heightfield::fromWorldGrid(nx, nz, std::move(heights), spacing, i.origin, i.georeference,
-                                      i.name + " (resident levels)");
+    m_coarse = coarseHeightfield(*m_cache, desc.residentLevels);
 }
 
 void StreamedHeights::beginFrame() {
@@ -192,6 +146,9 @@ bool StreamedHeights::upload(const HeightTile& tile, bool pinned) {
 TerrainStreamingStats StreamedHeights::stats() const {
     TerrainStreamingStats s;
     s.enabled = true;
+    s.width = info().width;
+    s.height = info().height;
+    s.levels = info().levels;
     s.cpu = m_cache->stats();
     s.gpuTiles = m_slots.size();
     s.gpuBytes = m_slots.size() * layerBytes(info().tileSize);

@@ -64,7 +64,6 @@ private:
     HeightTileKey keyOf(int level, glm::ivec2 origin) const;
     // Uploads `tile` into a free or evicted layer; false when every layer is in use this frame.
     bool upload(const HeightTile& tile, bool pinned);
-    Heightfield makeCoarse() const;
 
     std::shared_ptr<const HeightTileSource> m_source;
     TerrainStreamingDesc m_desc;

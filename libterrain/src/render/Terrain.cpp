@@ -4,6 +4,7 @@
 #include <terrain/Skybox.hpp>
 #include <terrain/Terrain.hpp>
 
+#include "core/CoarseHeightfield.hpp"
 #include "core/GridMesh.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "core/SplatMap.hpp"
@@ -115,8 +116,28 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
 
 } // namespace
 
+namespace {
+
+std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
+    desc.validate();
+    const int tile = desc.streaming.tileSize;
+    return desc.heightmap.empty()
+               ? HeightTileSource::island(desc.island, tile)
+               : HeightTileSource::open(desc.heightmap, desc.heightfield, tile);
+}
+
+} // namespace
+
 Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
     desc.validate();
+    if (desc.streaming.enabled) {
+        // The resident levels only: a few tiles, read again (and kept) by the terrain.
+        const HeightTileCache cache(streamedSourceFor(desc),
+                                    {.cpuBytes = desc.streaming.cpuBytes,
+                                     .threads = 1,
+                                     .residentLevels = desc.streaming.residentLevels});
+        return detail::coarseHeightfield(cache, desc.streaming.residentLevels);
+    }
     return desc.heightmap.empty() ? generateIsland(desc.island)
                                   : Heightfield::load(desc.heightmap, desc.heightfield);
 }
@@ -318,18 +339,6 @@ struct Terrain::Impl {
     }
 };
 
-namespace {
-
-std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
-    desc.validate();
-    const int tile = desc.streaming.tileSize;
-    return desc.heightmap.empty()
-               ? HeightTileSource::island(desc.island, tile)
-               : HeightTileSource::open(desc.heightmap, desc.heightfield, tile);
-}
-
-} // namespace
-
 Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
     : m_impl(desc.streaming.enabled
                  ? Impl::streamedFrom(context, streamedSourceFor(desc), desc)
@@ -343,6 +352,8 @@ Terrain::Terrain(GlContext& context, Heightfield field, const TerrainDesc& desc)
     : m_impl(Impl::inMemory(context, std::move(field), desc)) {}
 
 Terrain::~Terrain() = default;
+Terrain::Terrain(Terrain&&) noexcept = default;
+Terrain& Terrain::operator=(Terrain&&) noexcept = default;
 
 void Terrain::beginFrame() {
     Impl& s = *m_impl;
@@ -418,7 +429,17 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
     s.tree->select(view.viewProjection(), view.eye, casters, s.depthSelection,
                    LodScreen::fromProjection(view.projection, view.viewport.height));
     s.depthEye = view.eye;
-    return signatureOf(s.depthSelection);
+    std::uint64_t signature = signatureOf(s.depthSelection);
+    if (s.streamed) {
+        // The casters change as their tiles arrive: which tile each patch reads is part of what
+        // the map shows (resolving now also uploads what can be, for the draw that follows).
+        for (const LodPatch& p : s.depthSelection.patches) {
+            const auto [own, parent] = s.tilesOf(p);
+            signature = (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) *
+                        1099511628211ULL;
+        }
+    }
+    return signature;
 }
 
 void Terrain::drawDepth(const RenderView& view) {
