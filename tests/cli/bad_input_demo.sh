@@ -45,6 +45,14 @@ fi
 # The missing camera path, terrain-demo's own input file.
 bad "missing camera path" "$in/none.txt" "not a readable file" -- "${base[@]}" --path "$in/none.txt"
 
+# Streaming budgets and tiling: refused before anything is drawn, naming the key.
+bad "streaming tile size not a power of two" "terrain.streaming.tileSize" \
+    "terrain.streaming.tileSize: 48 is invalid" -- "${base[@]}" \
+    --set terrain.streaming.enabled=true --set terrain.streaming.tileSize=48
+bad "streaming GPU budget below the resident levels" "terrain.streaming.gpuBytes" \
+    "terrain.streaming.gpuBytes: 1000 bytes hold 0 tiles" -- "${base[@]}" \
+    --set terrain.streaming.enabled=true --set terrain.streaming.gpuBytes=1000
+
 # Outputs: --screenshot into an unwritable folder, onto a directory, onto a full disk.
 bad_out "screenshot in unwritable folder" "$out" "not writable|Read-only file system" \
     read_only_out -- "${base[@]}" --screenshot "$out/keep.png"

@@ -563,3 +563,46 @@ TEST(LodTest, InvalidDescAndSettingsAreErrors) {
 
 } // namespace
 } // namespace terrain
+
+namespace terrain {
+namespace {
+
+// A tree over a field known only through a coarse copy (a streamed terrain's): its boxes hold the
+// true heights of the nodes they stand for, so frustum culling never drops a patch in view.
+TEST(LodTest, ATreeFromACoarseCopyHasBoxesThatHoldTheTrueHeights) {
+    const Heightfield field = generateIsland({.seed = 4, .width = 1025});
+    // Every 16th sample, as the resident levels of a 1025^2 field in 128-quad tiles hold it.
+    std::vector<float> coarse;
+    for (int i = 0; i < field.height(); i += 16) {
+        for (int j = 0; j < field.width(); j += 16) {
+            coarse.push_back(field.sample(i, j));
+        }
+    }
+    const Heightfield copy = Heightfield::fromWorldGrid(
+        65, 65, std::move(coarse), field.spacing() * 16.0f, field.origin(), std::nullopt, "copy");
+    const LodQuadtree tree(field.width(), field.height(), field.spacing(), copy);
+    const LodQuadtree exact(field);
+    ASSERT_EQ(tree.levels(), exact.levels());
+    EXPECT_EQ(tree.width(), 1025);
+    EXPECT_EQ(tree.spacing(), field.spacing());
+    EXPECT_EQ(tree.origin(), field.origin());
+    for (int level = 0; level < tree.levels(); ++level) {
+        ASSERT_EQ(tree.nodesX(level), exact.nodesX(level));
+        for (int z = 0; z < tree.nodesZ(level); ++z) {
+            for (int x = 0; x < tree.nodesX(level); ++x) {
+                const glm::vec2 box = tree.nodeHeights(level, x, z);
+                const glm::vec2 truth = exact.nodeHeights(level, x, z);
+                EXPECT_LE(box.x, truth.x) << "level " << level << " node " << x << ", " << z;
+                EXPECT_GE(box.y, truth.y) << "level " << level << " node " << x << ", " << z;
+            }
+        }
+    }
+    // The distance reference follows the field: within a tenth of its relief everywhere.
+    const float relief = field.maxHeight() - field.minHeight();
+    for (float g = 0.0f; g <= 1024.0f; g += 64.0f) {
+        EXPECT_NEAR(tree.lodHeight({g, g}), exact.lodHeight({g, g}), 0.1f * relief) << g;
+    }
+}
+
+} // namespace
+} // namespace terrain
