@@ -162,7 +162,7 @@ assert band['type'] == 'Int16' and band['block'] == [256, 256], band
 assert band['noDataValue'] == -32768 and len(band['overviews']) == 1, band
 assert band['maximum'] == 900 and band['minimum'] >= 0, band
 "
-    # The same DEM streamed in 64-quad tiles: levels 0..3, the screenshot waits for its tiles.
+    # The same DEM streamed in 64-quad tiles: levels 0..4, the screenshot waits for its tiles.
     check "render streamed dem" expect_exit 0 --headless --backend "$backend" --size 96x72 \
         --heightmap "$work/dem16.tif" --set terrain.streaming.enabled=true \
         --set terrain.streaming.tileSize=64 --camera=-8000,1500,0,0,-20 \
@@ -171,7 +171,7 @@ assert band['maximum'] == 900 and band['minimum'] >= 0, band
 import json
 s = json.loads(open('$work/out.txt').read())
 t = s['streaming']
-assert t['samples'] == [600, 600] and t['levels'] == 4, t
+assert t['samples'] == [600, 600] and t['levels'] == 5, t
 assert t['loaded'] > 0 and t['uploaded'] > 5 and t['failed'] == 0, t
 assert t['gpu_bytes'] > 0 and t['cpu_bytes'] > 0, t
 assert s['terrain']['extent'] == [17970, 17970], s['terrain']
