@@ -36,6 +36,10 @@ dem=$(mktemp -d)
 build/release/demo/terrain-make-dem "$dem/dem.tif" --size 2049 --pixel 30 --relief 1500 --nodata-below 0
 shot real-terrain --heightmap "$dem/dem.tif" --set water.enabled=false
 shot look-reference-real --look reference --heightmap "$dem/dem.tif" --set water.enabled=false
+# A DEM bigger than the in-memory path likes, streamed a tile at a time (docs/streaming.md).
+build/release/demo/terrain-make-dem "$dem/big.tif" --size 8193 --type int16 --quiet
+"$demo" --headless --size 800x600 --screenshot "$out/streamed-8193.png" \
+    --heightmap "$dem/big.tif" --set terrain.streaming.enabled=true
 rm -rf "$dem"
 seed=../shared/seed/assets
 if [[ -f $seed/heightmap.bmp ]]; then
