@@ -1,11 +1,12 @@
 // The height tile cache: reads on workers, resident coarsest levels, the byte budget and LRU
 // eviction, stale requests, priorities, failures logged once. A gated source lets the tests
 // decide when each read finishes, so nothing depends on timing.
+#include "support/CapturedWarnings.hpp"
+
 #include <terrain/Error.hpp>
 #include <terrain/HeightTileCache.hpp>
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/Heightfield.hpp>
-#include <terrain/Log.hpp>
 
 #include <gtest/gtest.h>
 
@@ -226,16 +227,10 @@ TEST(HeightTileCache, WorkersReadTheBestPriorityFirstAndDropStaleRequests) {
 
 TEST(HeightTileCache, AFailedReadIsLoggedOnceCountedAndNotRetried) {
     std::vector<std::string> warnings;
-    std::mutex logged;
-    setLogHandler([&](LogLevel level, std::string_view message) {
-        if (level == LogLevel::Warning) {
-            const std::lock_guard lock(logged);
-            warnings.emplace_back(message);
-        }
-    });
     const auto source = std::make_shared<TestSource>();
     source->failColumn(7);
     {
+        const CapturedWarnings captured;
         HeightTileCache cache(source, {.threads = 2});
         for (int frame = 0; frame < 3; ++frame) {
             cache.beginFrame();
@@ -253,8 +248,8 @@ TEST(HeightTileCache, AFailedReadIsLoggedOnceCountedAndNotRetried) {
         const HeightTileCacheStats s = cache.stats();
         EXPECT_EQ(s.failed, 3u);
         EXPECT_EQ(s.loaded, 3u);
+        warnings = captured.messages();
     }
-    setLogHandler({});
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("tile column 7 is bad"), std::string::npos) << warnings[0];
     EXPECT_NE(warnings[0].find("ancestors are drawn in its place"), std::string::npos);

@@ -1,6 +1,7 @@
 // A streamed terrain through the renderer: it converges to the frame of the same field in
 // memory, draws everywhere under a GPU budget too small to converge, converges again after a
 // jump, and keeps drawing (logging once) when its file is truncated under it.
+#include "support/CapturedWarnings.hpp"
 #include "support/GdalRaster.hpp"
 #include "support/GlTest.hpp"
 #include "support/GoldenImage.hpp"
@@ -11,13 +12,11 @@
 #include <terrain/Error.hpp>
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/IslandGenerator.hpp>
-#include <terrain/Log.hpp>
 #include <terrain/SceneDesc.hpp>
 #include <terrain/Terrain.hpp>
 
 #include <algorithm>
 #include <filesystem>
-#include <mutex>
 
 namespace terrain::test {
 namespace {
@@ -176,14 +175,8 @@ TEST_F(StreamingGLTest, AFileTruncatedWhileItStreamsKeepsTheAncestorsAndLogsOnce
     spec.overviews = {2, 4, 8, 16};
     writeRaster(dir / "dem.tif", spec);
     std::vector<std::string> warnings;
-    std::mutex logged;
-    setLogHandler([&](LogLevel level, std::string_view message) {
-        if (level == LogLevel::Warning) {
-            const std::lock_guard lock(logged);
-            warnings.emplace_back(message);
-        }
-    });
     {
+        const CapturedWarnings captured;
         TerrainDesc desc = fitted.terrain;
         desc.heightmap = dir / "dem.tif";
         desc.streaming.enabled = true;
@@ -205,8 +198,8 @@ TEST_F(StreamingGLTest, AFileTruncatedWhileItStreamsKeepsTheAncestorsAndLogsOnce
         EXPECT_GT(terrainPixels(last), std::size_t(width * height / 4))
             << writeTestOutput(last, "streamed_truncated." + tag() + ".png");
         EXPECT_GT(streamed.streamingStats().cpu.failed, 0u);
+        warnings = captured.messages();
     }
-    setLogHandler({});
     fs::remove_all(dir);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("dem.tif"), std::string::npos) << warnings[0];

@@ -1,4 +1,5 @@
 #include <terrain/Error.hpp>
+#include <terrain/HeightTileCacheDesc.hpp>
 #include <terrain/TerrainDesc.hpp>
 
 #include "core/DescCheck.hpp"
@@ -27,8 +28,8 @@ void TerrainDesc::validate() const {
     streaming.validate();
     if (streaming.enabled) {
         const int tile = streaming.tileSize == 0 ? 128 : streaming.tileSize;
-        const int patch = lodTree.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize
-                                                 : lodTree.patchSize;
+        const int patch =
+            lodTree.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : lodTree.patchSize;
         if (tile < patch) {
             throw Error(ErrorCode::InvalidValue,
                         "terrain.streaming.tileSize: " + std::to_string(tile) +
@@ -45,16 +46,9 @@ void TerrainStreamingDesc::validate() const {
                     "terrain.streaming.tileSize: " + std::to_string(tileSize) +
                         " is invalid; use a power of two in 16..1024, or 0 for 128");
     }
-    if (threads < 0 || threads > 64) {
-        throw Error(ErrorCode::InvalidValue, "terrain.streaming.threads: " +
-                                                 std::to_string(threads) +
-                                                 " is invalid; use 1..64, or 0 for 2");
-    }
-    if (residentLevels < 1 || residentLevels > 8) {
-        throw Error(ErrorCode::InvalidValue,
-                    "terrain.streaming.residentLevels: " + std::to_string(residentLevels) +
-                        " is invalid; use 1..8 (the top level is always resident)");
-    }
+    // The memory cache's own checks name the same keys.
+    HeightTileCacheDesc{.cpuBytes = cpuBytes, .threads = threads, .residentLevels = residentLevels}
+        .validate();
     if (uploadsPerFrame < 1 || uploadsPerFrame > 4096) {
         throw Error(ErrorCode::InvalidValue,
                     "terrain.streaming.uploadsPerFrame: " + std::to_string(uploadsPerFrame) +
