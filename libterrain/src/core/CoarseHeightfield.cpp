@@ -2,6 +2,8 @@
 
 #include <terrain/HeightTileSource.hpp>
 
+#include "core/BilinearOverValid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,18 +29,8 @@ Heightfield coarseHeightfield(const HeightTileCache& cache, int residentLevels) 
         const int b = gv - tz * i.tileSize + 1;
         const float fu = float(u - double(gu));
         const float fv = float(v - double(gv));
-        const float w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
-        const float h[4] = {tile->at(a, b), tile->at(a + 1, b), tile->at(a, b + 1),
-                            tile->at(a + 1, b + 1)};
-        float sum = 0.0f;
-        float weight = 0.0f;
-        for (int k = 0; k < 4; ++k) {
-            if (w[k] > 0.0f && !std::isnan(h[k])) {
-                sum += w[k] * h[k];
-                weight += w[k];
-            }
-        }
-        return weight > 0.5f ? sum / weight : std::numeric_limits<float>::quiet_NaN();
+        return bilinearOverValid(tile->at(a, b), tile->at(a + 1, b), tile->at(a, b + 1),
+                                 tile->at(a + 1, b + 1), fu, fv);
     };
     std::vector<float> heights(std::size_t(nx) * std::size_t(nz));
     for (int r = 0; r < nz; ++r) {

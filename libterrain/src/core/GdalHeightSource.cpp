@@ -3,6 +3,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/Log.hpp>
 
+#include "core/BilinearOverValid.hpp"
 #include "core/DescCheck.hpp"
 #include "core/Gdal.hpp"
 
@@ -372,9 +373,9 @@ public:
             float* to = out.data() + std::size_t(b) * std::size_t(columns);
             for (int a = 0; a < columns; ++a) {
                 const Tap& x = across.taps[std::size_t(a)];
-                to[a] = bilinear(top + (x.i0 - across.first), top + (x.i1 - across.first),
-                                 bottom + (x.i0 - across.first), bottom + (x.i1 - across.first),
-                                 x.t, y.t);
+                to[a] = bilinearOverValid(top[x.i0 - across.first], top[x.i1 - across.first],
+                                          bottom[x.i0 - across.first], bottom[x.i1 - across.first],
+                                          x.t, y.t);
             }
         }
     }
@@ -438,28 +439,6 @@ private:
             t.last = std::max({t.last, tap.i0, tap.i1});
         }
         return t;
-    }
-
-    // Bilinear between four raw values (NaN at holes) by weights along x (tx) and y (ty): the
-    // valid ones, renormalised; a hole when the nearest of the four is one, so that a step of 1
-    // (every t 0) reads exactly the sample.
-    static float bilinear(const float* v00, const float* v10, const float* v01, const float* v11,
-                          float tx, float ty) {
-        const float nearest = tx <= 0.5f ? (ty <= 0.5f ? *v00 : *v01) : (ty <= 0.5f ? *v10 : *v11);
-        if (std::isnan(nearest)) {
-            return nearest;
-        }
-        const float w[4] = {(1.0f - tx) * (1.0f - ty), tx * (1.0f - ty), (1.0f - tx) * ty, tx * ty};
-        const float v[4] = {*v00, *v10, *v01, *v11};
-        float sum = 0.0f;
-        float weight = 0.0f;
-        for (int k = 0; k < 4; ++k) {
-            if (w[k] > 0.0f && !std::isnan(v[k])) {
-                sum += w[k] * v[k];
-                weight += w[k];
-            }
-        }
-        return sum / weight;
     }
 
     // The band a step reads: the coarsest overview whose pixels are at most `step` samples
