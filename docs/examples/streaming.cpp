@@ -43,9 +43,9 @@ int main() {
     terrain::HeightTileCache cache(source, {.cpuBytes = std::size_t(64) << 20});
     cache.beginFrame();
     const auto now = cache.request({0, 3, 3}, /*priority*/ 1.0f); // nullptr: queued
-    const auto stand_in = cache.nearestResident({0, 3, 3});      // its level-1 ancestor
+    const auto stand_in = cache.nearestResident({0, 3, 3});       // its level-1 ancestor
     cache.waitIdle();
-    const auto later = cache.request({0, 3, 3}, 1.0f); // resident now
+    const auto later = cache.request({0, 3, 3}, 1.0f);         // resident now
     const terrain::HeightTileCacheStats stats = cache.stats(); // requested 1, loaded 1
 
     // The island made a tile at a time, at sizes no heightfield in memory could hold.

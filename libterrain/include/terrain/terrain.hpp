@@ -75,10 +75,10 @@
 #include <terrain/SpawnDistribution.hpp>
 #include <terrain/Terrain.hpp>
 #include <terrain/TerrainDesc.hpp>
-#include <terrain/TerrainStreamingDesc.hpp>
-#include <terrain/TerrainStreamingStats.hpp>
 #include <terrain/TerrainMesh.hpp>
 #include <terrain/TerrainMeshDesc.hpp>
+#include <terrain/TerrainStreamingDesc.hpp>
+#include <terrain/TerrainStreamingStats.hpp>
 #include <terrain/TerrainVertex.hpp>
 #include <terrain/TileExport.hpp>
 #include <terrain/TileExportDesc.hpp>

@@ -13,8 +13,8 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
-#include "render/StreamedHeights.hpp"
 #include "render/Programs.hpp"
+#include "render/StreamedHeights.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <atomic>
@@ -121,9 +121,8 @@ namespace {
 std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
     desc.validate();
     const int tile = desc.streaming.tileSize;
-    return desc.heightmap.empty()
-               ? HeightTileSource::island(desc.island, tile)
-               : HeightTileSource::open(desc.heightmap, desc.heightfield, tile);
+    return desc.heightmap.empty() ? HeightTileSource::island(desc.island, tile)
+                                  : HeightTileSource::open(desc.heightmap, desc.heightfield, tile);
 }
 
 } // namespace
@@ -183,8 +182,8 @@ struct Terrain::Impl {
                     const auto [own, parent] = tilesOf(p);
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
-                                      morph ? p.morphEnd : 0.0f, own.layer, own.level,
-                                      parent.layer, parent.level});
+                                      morph ? p.morphEnd : 0.0f, own.layer, own.level, parent.layer,
+                                      parent.level});
                 }
             }
         }
@@ -340,9 +339,8 @@ struct Terrain::Impl {
 };
 
 Terrain::Terrain(GlContext& context, const TerrainDesc& desc)
-    : m_impl(desc.streaming.enabled
-                 ? Impl::streamedFrom(context, streamedSourceFor(desc), desc)
-                 : Impl::inMemory(context, loadHeightfield(desc), desc)) {}
+    : m_impl(desc.streaming.enabled ? Impl::streamedFrom(context, streamedSourceFor(desc), desc)
+                                    : Impl::inMemory(context, loadHeightfield(desc), desc)) {}
 
 Terrain::Terrain(GlContext& context, std::shared_ptr<const HeightTileSource> source,
                  const TerrainDesc& desc)
@@ -435,8 +433,8 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
         // the map shows (resolving now also uploads what can be, for the draw that follows).
         for (const LodPatch& p : s.depthSelection.patches) {
             const auto [own, parent] = s.tilesOf(p);
-            signature = (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) *
-                        1099511628211ULL;
+            signature =
+                (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) * 1099511628211ULL;
         }
     }
     return signature;
