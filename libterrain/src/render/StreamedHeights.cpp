@@ -34,12 +34,12 @@ StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
     GLint maxLayers = 0;
     glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
     const std::size_t bytes = layerBytes(i.tileSize);
-    m_layers = int(std::min<std::size_t>(desc.gpuBytes / bytes, std::size_t(maxLayers)));
+    const int layers = int(std::min<std::size_t>(desc.gpuBytes / bytes, std::size_t(maxLayers)));
     const std::size_t pinned = m_cache->stats().residentTiles;
-    if (std::size_t(m_layers) < pinned + 1) {
+    if (std::size_t(layers) < pinned + 1) {
         throw Error(ErrorCode::LimitExceeded,
                     "terrain.streaming.gpuBytes: " + std::to_string(desc.gpuBytes) +
-                        " bytes hold " + std::to_string(m_layers) + " tiles of " +
+                        " bytes hold " + std::to_string(layers) + " tiles of " +
                         std::to_string(bytes) + " bytes, fewer than the " +
                         std::to_string(pinned + 1) + " the coarsest " +
                         std::to_string(desc.residentLevels) +
@@ -47,14 +47,13 @@ StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
                         "terrain.streaming.residentLevels");
     }
     const int samples = i.tileSize + 3;
-    m_tiles =
-        gl::Texture::createStorage2DArray(samples, samples, m_layers, GL_R32F, GL_RED, GL_FLOAT,
-                                          {.mipmaps = false,
-                                           .wrap = GL_CLAMP_TO_EDGE,
-                                           .minFilter = GL_LINEAR,
-                                           .magFilter = GL_LINEAR});
+    m_tiles = gl::Texture::createStorage2DArray(samples, samples, layers, GL_R32F, GL_RED, GL_FLOAT,
+                                                {.mipmaps = false,
+                                                 .wrap = GL_CLAMP_TO_EDGE,
+                                                 .minFilter = GL_LINEAR,
+                                                 .magFilter = GL_LINEAR});
     m_tiles.setLabel("terrain height tiles");
-    for (int layer = m_layers - 1; layer >= 0; --layer) {
+    for (int layer = layers - 1; layer >= 0; --layer) {
         m_freeLayers.push_back(layer);
     }
     const int lowest = std::max(0, i.levels - desc.residentLevels);
@@ -69,14 +68,12 @@ StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
 }
 
 void StreamedHeights::beginFrame() {
+    // The frame before is done: count it if it drew coarser somewhere.
+    m_coarserFrames += m_coarserPatches > 0 ? 1 : 0;
     ++m_frame;
     m_uploadsThisFrame = 0;
     m_coarserPatches = 0;
     m_cache->beginFrame();
-}
-
-void StreamedHeights::endFrame() {
-    m_coarserFrames += m_coarserPatches > 0 ? 1 : 0;
 }
 
 HeightTileKey StreamedHeights::keyOf(int level, glm::ivec2 origin) const {

@@ -38,7 +38,8 @@ public:
     // The resident levels resampled onto a grid over the field's exact extent.
     const Heightfield& coarse() const { return m_coarse; }
 
-    // Starts a frame: tiles resolved from now on count as in use.
+    // Ends the frame before (its coarser-patch count) and starts one: tiles resolved from now on
+    // count as in use.
     void beginFrame();
     // The tile a level-`level` patch with sample origin `origin` reads: its own when on the GPU
     // (uploaded now when it is in memory and this frame's uploads allow), else the nearest
@@ -46,8 +47,6 @@ public:
     TileRef resolve(int level, glm::ivec2 origin, float priority);
     // Counts a patch that drew coarser than its level (for the stats).
     void countCoarser() { ++m_coarserPatches; }
-    // Ends the frame's bookkeeping (the coarser-frame count); the next beginFrame() calls it.
-    void endFrame();
 
     const gl::Texture& tiles() const { return m_tiles; }
     TerrainStreamingStats stats() const;
@@ -70,7 +69,6 @@ private:
     std::unique_ptr<HeightTileCache> m_cache;
     Heightfield m_coarse;
     gl::Texture m_tiles;
-    int m_layers = 0;
     std::unordered_map<HeightTileKey, Slot> m_slots;
     std::vector<int> m_freeLayers;
     std::vector<float> m_staging;

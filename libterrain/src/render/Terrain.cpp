@@ -114,10 +114,6 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
     return texture;
 }
 
-} // namespace
-
-namespace {
-
 std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
     desc.validate();
     const int tile = desc.streaming.tileSize;
@@ -142,6 +138,7 @@ Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
 }
 
 struct Terrain::Impl {
+    using PatchTiles = std::pair<detail::TileRef, detail::TileRef>; // own, parent
     TerrainDesc desc;
     // The heightfield, or for a streamed terrain the coarse copy of its resident levels.
     Heightfield field;
@@ -162,6 +159,8 @@ struct Terrain::Impl {
     PatchGrid quarter;
     LodSelection selection;
     LodSelection depthSelection;
+    std::vector<PatchTiles> tiles;      // the selection's, when streamed
+    std::vector<PatchTiles> depthTiles; // the depth selection's, when streamed
     std::vector<PatchInstance> upload;
     TerrainDebugView debugView = TerrainDebugView::None;
     glm::vec3 depthEye{0.0f};
@@ -174,12 +173,15 @@ struct Terrain::Impl {
     // Uploads the selection's patches, full ones first; returns how many are full-size. Without
     // `morph` every patch keeps its own level's grid (k = 0), so the geometry depends on the
     // selection alone and not on where the eye is inside a morph band: shadow maps stay valid.
-    std::size_t uploadPatches(const LodSelection& chosen, bool morph = true) {
+    // `chosenTiles` are the patches' tiles from resolveTiles (empty when not streamed).
+    std::size_t uploadPatches(const LodSelection& chosen,
+                              const std::vector<PatchTiles>& chosenTiles, bool morph = true) {
         upload.clear();
         for (int pass = 0; pass < 2; ++pass) {
-            for (const LodPatch& p : chosen.patches) {
+            for (std::size_t k = 0; k < chosen.patches.size(); ++k) {
+                const LodPatch& p = chosen.patches[k];
                 if ((p.quads == full.quads) == (pass == 0)) {
-                    const auto [own, parent] = tilesOf(p);
+                    const auto [own, parent] = streamed ? chosenTiles[k] : PatchTiles{};
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
                                       morph ? p.morphEnd : 0.0f, own.layer, own.level, parent.layer,
@@ -196,21 +198,25 @@ struct Terrain::Impl {
         return fullCount;
     }
 
-    // A streamed patch's tiles: its own level's (or the nearest ancestor on the GPU) and its
-    // parent level's, which its vertices morph towards (the top level's own for the top).
-    std::pair<detail::TileRef, detail::TileRef> tilesOf(const LodPatch& p) {
+    // A streamed selection's tiles, once per selection (uploading what can be): for each patch
+    // its own level's (or the nearest ancestor on the GPU) and its parent level's, which its
+    // vertices morph towards (the top level's own for the top). Nothing when not streamed.
+    void resolveTiles(const LodSelection& chosen, std::vector<PatchTiles>& out) {
+        out.clear();
         if (!streamed) {
-            return {};
+            return;
         }
         const int levels = streamed->info().levels;
-        const float priority = p.morphStart;
-        const detail::TileRef own = streamed->resolve(p.level, p.origin, priority);
-        const detail::TileRef parent =
-            p.level + 1 < levels ? streamed->resolve(p.level + 1, p.origin, priority) : own;
-        if (own.level > float(std::min(p.level, levels - 1))) {
-            streamed->countCoarser();
+        for (const LodPatch& p : chosen.patches) {
+            const float priority = p.morphStart;
+            const detail::TileRef own = streamed->resolve(p.level, p.origin, priority);
+            const detail::TileRef parent =
+                p.level + 1 < levels ? streamed->resolve(p.level + 1, p.origin, priority) : own;
+            if (own.level > float(std::min(p.level, levels - 1))) {
+                streamed->countCoarser();
+            }
+            out.push_back({own, parent});
         }
-        return {own, parent};
     }
 
     void bindField(const detail::TerrainFieldUniforms& uniforms, const glm::vec3& lodEye) const {
@@ -356,7 +362,6 @@ Terrain& Terrain::operator=(Terrain&&) noexcept = default;
 void Terrain::beginFrame() {
     Impl& s = *m_impl;
     if (s.streamed) {
-        s.streamed->endFrame();
         s.streamed->beginFrame();
         s.explicitFrames = true;
     }
@@ -366,13 +371,13 @@ void Terrain::draw(const FrameInputs& frame) {
     Impl& s = *m_impl;
     const TerrainDesc& d = s.desc;
     if (s.streamed && !s.explicitFrames) {
-        s.streamed->endFrame();
         s.streamed->beginFrame();
     }
     s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection,
                    LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
     s.signature = signatureOf(s.selection);
-    const std::size_t fullCount = s.uploadPatches(s.selection);
+    s.resolveTiles(s.selection, s.tiles);
+    const std::size_t fullCount = s.uploadPatches(s.selection, s.tiles);
     const detail::TerrainProgram& p = *s.program;
     p.program.use();
     s.frameBlock.use(frame);
@@ -428,21 +433,19 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
                    LodScreen::fromProjection(view.projection, view.viewport.height));
     s.depthEye = view.eye;
     std::uint64_t signature = signatureOf(s.depthSelection);
-    if (s.streamed) {
-        // The casters change as their tiles arrive: which tile each patch reads is part of what
-        // the map shows (resolving now also uploads what can be, for the draw that follows).
-        for (const LodPatch& p : s.depthSelection.patches) {
-            const auto [own, parent] = s.tilesOf(p);
-            signature =
-                (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) * 1099511628211ULL;
-        }
+    // The casters change as their tiles arrive: which tile each patch reads is part of what the
+    // map shows.
+    s.resolveTiles(s.depthSelection, s.depthTiles);
+    for (const auto& [own, parent] : s.depthTiles) {
+        signature =
+            (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) * 1099511628211ULL;
     }
     return signature;
 }
 
 void Terrain::drawDepth(const RenderView& view) {
     Impl& s = *m_impl;
-    const std::size_t fullCount = s.uploadPatches(s.depthSelection, false);
+    const std::size_t fullCount = s.uploadPatches(s.depthSelection, s.depthTiles, false);
     const detail::TerrainDepthProgram& p = *s.depthProgram;
     p.program.use();
     p.viewProjection.set(view.viewProjection());
