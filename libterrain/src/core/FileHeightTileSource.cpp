@@ -89,14 +89,13 @@ void FileHeightTileSource::readPoints(int column0, int row0, int step, int count
         const std::lock_guard lock(m_mutex);
         m_pool.front()->readGridPoints(column0, row0, step, count, count, out);
     } else {
-        std::unique_ptr<HeightfieldSource> source = acquire();
-        try {
-            source->readGridPoints(column0, row0, step, count, count, out);
-        } catch (...) {
-            release(std::move(source));
-            throw;
-        }
-        release(std::move(source));
+        // Back into the pool whether the read succeeds or throws.
+        struct Lease {
+            const FileHeightTileSource& owner;
+            std::unique_ptr<HeightfieldSource> source;
+            ~Lease() { owner.release(std::move(source)); }
+        } lease{*this, acquire()};
+        lease.source->readGridPoints(column0, row0, step, count, count, out);
     }
     for (float& v : out) {
         // NaN stays NaN; an infinite sample, or one the mapping takes beyond the float range,
