@@ -2,6 +2,9 @@
 #include <terrain/Image.hpp>
 
 #include "core/AtomicFile.hpp"
+#include "core/ByteReader.hpp"
+#include "core/ExrStructure.hpp"
+#include "core/MemoryReadProxy.hpp"
 #include "core/PngStructure.hpp"
 
 #include <OpenImageIO/filesystem.h>
@@ -71,6 +74,8 @@ std::span<const T> typedView(std::span<const std::byte> bytes) {
 
 Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
                     const ImageLoadOptions& options);
+void checkStructure(const detail::ByteReader& bytes, const std::string& name,
+                    const ImageLoadOptions& options);
 
 } // namespace
 
@@ -115,11 +120,7 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
     if (std::filesystem::file_size(path, ec) == 0 && !ec) {
         throw Error(ErrorCode::BadData, "image '" + name + "': file is empty (0 bytes)");
     }
-    if (const std::string problem = detail::pngStructureProblem(path); !problem.empty()) {
-        throw Error(ErrorCode::BadData,
-                    "image '" + name +
-                        "': pixel data cannot be read (truncated or corrupt?): " + problem);
-    }
+    checkStructure(detail::ByteReader(path), name, options);
     // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change colours.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -137,11 +138,7 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
     if (bytes.empty()) {
         throw Error(ErrorCode::BadData, "image '" + name + "': no bytes (0 bytes)");
     }
-    if (const std::string problem = detail::pngStructureProblem(bytes); !problem.empty()) {
-        throw Error(ErrorCode::BadData,
-                    "image '" + name +
-                        "': pixel data cannot be read (truncated or corrupt?): " + problem);
-    }
+    checkStructure(detail::ByteReader(bytes), name, options);
     // OpenImageIO picks a reader by extension and cannot sniff bytes in memory, so the format is
     // named. The extension alone is passed: given a file name, create() would look for the file.
     std::string extension = std::filesystem::path(format).extension().string();
@@ -160,7 +157,7 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
                     "image '" + name + "': the " + input->format_name() +
                         " reader reads files only, not memory; use Image::load");
     }
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    detail::MemoryReadProxy memory(bytes);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // as in load()
     OIIO::ImageSpec opened;
@@ -177,6 +174,29 @@ namespace {
 std::string limitText(const ImageLoadOptions& options, const char* field) {
     return "raise " +
            (options.limitSetting.empty() ? std::string(field) : std::string(options.limitSetting));
+}
+
+// What the file's own structure says before a decoder sees it: libpng prints to stderr on a
+// truncated PNG, and OpenEXR allocates whatever its headers claim.
+void checkStructure(const detail::ByteReader& bytes, const std::string& name,
+                    const ImageLoadOptions& options) {
+    std::string problem = detail::pngStructureProblem(bytes);
+    const detail::ExrStructure exr =
+        problem.empty() ? detail::exrStructure(bytes) : detail::ExrStructure{};
+    problem = problem.empty() ? exr.problem : problem;
+    if (!problem.empty()) {
+        throw Error(ErrorCode::BadData,
+                    "image '" + name +
+                        "': pixel data cannot be read (truncated or corrupt?): " + problem);
+    }
+    if (exr.bufferBytes > options.maxBytes) {
+        throw Error(ErrorCode::LimitExceeded,
+                    "image '" + name + "': its EXR headers need a buffer of " +
+                        std::to_string(exr.bufferBytes >> 20) +
+                        " MiB (the image in all its channels, or one tile or block of lines), " +
+                        "over the limit of " + std::to_string(options.maxBytes >> 20) + " MiB (" +
+                        limitText(options, "ImageLoadOptions::maxBytes") + ")");
+    }
 }
 
 // The header checks and the pixels of an opened reader (on a file or on memory).
