@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Builds the tsan preset (ThreadSanitizer, warnings as errors) and runs the CPU tests whose code
-# runs threads: heightfield loading and the island generator's rows (HeightfieldTest,
-# GdalHeightfield), the terrain mesh's parallel build (TerrainMesh*), the layer maps, one thread
-# a layer (TerrainLayerMaps*), the glTF export's chunk workers
-# (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
-# pyramids left out: under TSan they take minutes and run the same workers as the others; and
-# its two forking tests, below). Any
-# report fails the run. Extra arguments go to the test binary (e.g. --gtest_filter=TileExport.*).
+# Builds the tsan preset (ThreadSanitizer, warnings as errors, -O1 and line tables only) and runs
+# the CPU tests whose code runs threads, built alone as terrain_threaded_tests: heightfield
+# loading and the island generator's rows (HeightfieldTest, GdalHeightfield), the height tile
+# sources and cache (HeightTileSource, HeightTileCache), the terrain mesh's parallel build
+# (TerrainMesh*), the layer maps, one thread a layer (TerrainLayerMaps*), the glTF export's chunk
+# workers (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
+# pyramids left out: under TSan they take minutes and run the same workers as the others; and its
+# two forking tests, below). Any report fails the run. Extra arguments go to the test binary
+# (e.g. --gtest_filter=TileExport.*).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
-configure_and_build tsan terrain_cpu_tests
+configure_and_build tsan terrain_threaded_tests
 cd "$ROOT"
 filter='HeightfieldTest.*:HeightTileSource.*:HeightTileCache.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
 slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
@@ -23,4 +24,4 @@ slow+=':TileExport.AFullDiskPartWayLeavesNoIndex:TileExport.AFailedExportIntoAnE
 # halt_on_error: the first race ends the test program with a failure. Suppressions, each
 # explained, are in tests/sanitizers/tsan.supp.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tests/sanitizers/tsan.supp"
-build/tsan/tests/terrain_cpu_tests --gtest_filter="$filter-$slow" "$@"
+build/tsan/tests/terrain_threaded_tests --gtest_filter="$filter-$slow" "$@"

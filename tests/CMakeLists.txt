@@ -108,6 +108,17 @@ if(TARGET terrain_demo_options)
     target_compile_definitions(terrain_cpu_tests PRIVATE TERRAIN_HAVE_DEMO_OPTIONS=1)
 endif()
 
+# The CPU tests whose code runs threads, alone: scripts/tsan.sh builds this program under
+# ThreadSanitizer, so that build compiles these eight files rather than every CPU test and the
+# command-line parsers. Not built by default: terrain_cpu_tests holds the same tests.
+set(TERRAIN_THREADED_TESTS GdalHeightfieldTest GltfExportTest HeightTileCacheTest
+    HeightTileSourceTest HeightfieldTest TerrainLayerMapsTest TerrainMeshTest TileExportTest)
+list(TRANSFORM TERRAIN_THREADED_TESTS PREPEND cpu/)
+list(TRANSFORM TERRAIN_THREADED_TESTS APPEND .cpp)
+add_executable(terrain_threaded_tests EXCLUDE_FROM_ALL ${TERRAIN_THREADED_TESTS})
+target_link_libraries(terrain_threaded_tests PRIVATE terrain_test_support GTest::gtest_main
+    TinyGLTF::TinyGLTF)
+
 # terrain-demo end to end, once per headless back-end.
 if(TERRAIN_BUILD_APPS)
     foreach(backend egl osmesa)
