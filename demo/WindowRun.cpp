@@ -30,7 +30,7 @@ int runWindow(const DemoOptions& options) {
     terrain::Camera camera(scene->desc().cameraDesc());
     // camera.collision keeps the eye above the terrain (and the water, from cameraDesc()).
     camera.setGroundHeightQuery(
-        [&scene](float x, float z) { return scene->terrain().heightfield().heightAt(x, z); });
+        [&scene](float x, float z) { return scene->terrain().heightAt(x, z); });
     scene->terrain().setDebugView(options.debugView);
     if (options.camera) {
         camera.setPose({options.camera->x, options.camera->y, options.camera->z},

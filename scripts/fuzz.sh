@@ -26,9 +26,10 @@ targets=(${FUZZ_TARGETS:-fuzz_heightfield_image fuzz_heightfield_gdal fuzz_scene
 build=$ROOT/build/fuzz
 cd "$ROOT"
 if [[ ! -f $build/build.ninja ]]; then
-    # -O1 -g without NDEBUG: asserts stay on, stacks stay readable, and it is still fast.
+    # -O1 -g1 without NDEBUG: asserts stay on, stacks keep files and lines (line tables only, which
+    # compile far faster than full debug information), and it is still fast.
     CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
         -DTERRAIN_FUZZ=ON -DTERRAIN_WERROR=ON -DTERRAIN_BUILD_TESTS=OFF \
         -DTERRAIN_BUILD_BENCHMARKS=OFF -DCMAKE_C_COMPILER_LAUNCHER=ccache \
         -DCMAKE_CXX_COMPILER_LAUNCHER=ccache

@@ -38,7 +38,7 @@ int main() {
     terrain::Skybox sky(*context, {.bakedFaceSize = 64}, light.toLight());
     terrain::WeatherSystem weather(
         *context, {.enabled = true}, camera.position(),
-        [&](float x, float z) { return terrain.heightfield().heightAt(x, z); });
+        [&](float x, float z) { return terrain.heightAt(x, z); });
     terrain::ShadowPass shadow(*context, {.resolution = 512});
     terrain::ReflectionPass reflection(*context, {.resolutionScale = 0.5f});
     // [components]

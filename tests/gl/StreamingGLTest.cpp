@@ -16,6 +16,7 @@
 #include <terrain/Terrain.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace terrain::test {
@@ -129,6 +130,21 @@ TEST_F(StreamingGLTest, AStreamedFieldConvergesToTheFrameOfTheFieldInMemory) {
     EXPECT_EQ(s.cpu.failed, 0u);
     EXPECT_GT(s.coarserFrames, 0u);
     EXPECT_EQ(s.coarserPatches, 0u);
+    // Ground queries meet the ground that is drawn: in front of the eye, where fine tiles are
+    // now in memory, Terrain::heightAt is at most half as far from the field's own heights as the
+    // coarse copy is.
+    double tileError = 0.0;
+    double coarseError = 0.0;
+    for (int k = 0; k < 24; ++k) {
+        const float x = 2.0f + 0.25f * float(k);
+        const float z = 6.4f + 0.05f * float(k % 5);
+        const float truth = field->heightAt(x, z);
+        EXPECT_EQ(whole.heightAt(x, z), truth);
+        tileError += std::abs(double(streamed.heightAt(x, z) - truth));
+        coarseError += std::abs(double(streamed.heightfield().heightAt(x, z) - truth));
+    }
+    EXPECT_GT(coarseError, 0.0);
+    EXPECT_LT(tileError, 0.5 * coarseError) << tileError / 24 << " against " << coarseError / 24;
 }
 
 TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {
@@ -215,6 +231,41 @@ TEST_F(StreamingGLTest, AGpuBudgetBelowTheResidentLevelsIsAnErrorNamingIt) {
         EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
         EXPECT_NE(std::string(e.what()).find("terrain.streaming.gpuBytes"), std::string::npos);
     }
+}
+
+// A GPU budget the driver cannot hold is an error naming it, not frames drawn from a texture
+// without storage, and the context draws on. llvmpipe refuses any texture over 1 GiB, so there
+// the 2048 layers of 515^2 floats (2.2 GB) that a 4 GiB budget asks for always fail; a GPU that
+// holds them has nothing for this test to check.
+TEST_F(StreamingGLTest, AGpuBudgetTheDriverCannotHoldIsAnErrorAndTheContextDrawsOn) {
+    const auto big = std::make_shared<Heightfield>(generateIsland({.seed = 1, .width = 1025}));
+    TerrainDesc desc = SceneDesc{}.fittedTo(*big).terrain;
+    desc.fragmentNormals = false;
+    desc.streaming.tileSize = 512;
+    desc.streaming.gpuBytes = std::size_t(4) << 30;
+    const bool llvmpipe = context->rendererName().find("llvmpipe") != std::string::npos;
+    try {
+        Terrain streamed(*context, HeightTileSource::fromHeightfield(big, 512), desc);
+        if (llvmpipe) {
+            ADD_FAILURE() << "llvmpipe held a 2.2 GB texture array";
+        } else {
+            GTEST_SKIP() << "this driver holds a 2.2 GB texture array";
+        }
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
+        const std::string message = e.what();
+        EXPECT_NE(message.find("out of memory for the streamed height tiles (2048 layers of "
+                               "515^2 R32F) (2073 MiB)"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("terrain.streaming.gpuBytes"), std::string::npos) << message;
+    }
+    // The driver reported it as a GL error too: provoked here, and checked.
+    EXPECT_GE(context->glErrorCount(), 1u);
+    expectedGlErrors = context->glErrorCount();
+    // The same context draws a terrain within budget.
+    Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), fitted.terrain);
+    EXPECT_GT(terrainPixels(converged(streamed, nearCamera())), std::size_t(width * height / 4));
 }
 
 } // namespace

@@ -67,7 +67,7 @@ void GlTest::TearDown() {
     if (context) {
         context->makeCurrent();
         context->checkGlErrors("the test");
-        EXPECT_EQ(context->glErrorCount(), 0u)
+        EXPECT_EQ(context->glErrorCount(), expectedGlErrors)
             << "GL errors during the test; the last: " << context->lastGlError();
     }
     context.reset();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -26,6 +27,9 @@ protected:
     std::string tag() const;
 
     std::unique_ptr<GlContext> context;
+    // GL errors the test provoked on purpose and checked (e.g. a driver's out-of-memory);
+    // TearDown fails on any beyond them.
+    std::uint64_t expectedGlErrors = 0;
     int width = 128;
     int height = 96;
 };

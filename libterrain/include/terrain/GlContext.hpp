@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace terrain {
 
@@ -65,6 +66,12 @@ public:
     // With debug on and no KHR_debug: drains glGetError, counting and logging each error with
     // `where` (the pass) in its message. Otherwise nothing (the callback has counted already).
     void checkGlErrors(const char* where);
+    // After an allocation whose size a caller chose (a heightfield's texture, the streamed tile
+    // array): throws Error (LimitExceeded) naming `what`, its size and `remedy` when the driver
+    // ran out of memory for it, so a budget the GPU cannot hold is an error, not frames drawn
+    // from an empty texture. Drains the pending GL errors; others are counted as checkGlErrors
+    // counts them. The context stays usable.
+    void checkAllocation(std::string_view what, std::uint64_t bytes, std::string_view remedy);
 
 protected:
     friend const gl::Functions& gl::functionsOf(const GlContext& context);

@@ -65,8 +65,12 @@ public:
     TerrainDebugView debugView() const;
 
     // The heightfield, or a streamed terrain's coarse copy of its resident levels (what water
-    // depth, camera collision and shadow fitting then use).
+    // depth, LOD bounds and shadow fitting then use).
     const Heightfield& heightfield() const;
+    // The ground height at world (x, z), clamped to the field's border: heightfield().heightAt,
+    // or for a streamed terrain the finest tile in memory there (its coarse copy over a hole in
+    // it). For camera collision and anything else that meets the ground the terrain draws.
+    float heightAt(float x, float z) const;
     // Whether the heights are streamed, what the streaming did, and a wait until every tile
     // asked for so far is in memory (the next frames upload them): tests and converged views.
     bool streamed() const;

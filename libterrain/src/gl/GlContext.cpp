@@ -157,6 +157,29 @@ void GlContext::checkGlErrors(const char* where) {
     }
 }
 
+void GlContext::checkAllocation(std::string_view what, std::uint64_t bytes,
+                                std::string_view remedy) {
+    bool outOfMemory = false;
+    for (int i = 0; i < 8; ++i) {
+        const GLenum error = glGetError();
+        if (error == GL_NO_ERROR) {
+            break;
+        }
+        outOfMemory = outOfMemory || error == GL_OUT_OF_MEMORY;
+        // With KHR_debug the callback has counted it already.
+        if (m_errorWatch == ErrorWatch::Polling) {
+            recordGlError(std::string("GL error after allocating ") + std::string(what) + ": " +
+                          errorName(error));
+        }
+    }
+    if (outOfMemory) {
+        throw Error(ErrorCode::LimitExceeded, "GL: the driver is out of memory for " +
+                                                  std::string(what) + " (" +
+                                                  std::to_string((bytes + (1u << 20) - 1) >> 20) +
+                                                  " MiB); " + std::string(remedy));
+    }
+}
+
 void GlContext::finish() {
     makeCurrent();
     glFinish();

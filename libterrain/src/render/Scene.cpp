@@ -72,7 +72,7 @@ struct Scene::Impl {
         , terrain(desc.terrain.streaming.enabled ? Terrain(c, desc.terrain)
                                                  : Terrain(c, std::move(loaded), desc.terrain))
         , weather(c, weatherFor(desc), desc.camera.position,
-                  [this](float x, float z) { return terrain.heightfield().heightAt(x, z); })
+                  [this](float x, float z) { return terrain.heightAt(x, z); })
         , marker(desc.light)
         , post(desc.post) {
         water.setDesc(desc.water);

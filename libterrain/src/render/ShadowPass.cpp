@@ -69,6 +69,9 @@ ShadowPass::ShadowPass(GlContext& context, const ShadowDesc& desc)
     Impl& s = *m_impl;
     s.desc = desc;
     s.depth = gl::Texture::createDepth(desc.resolution, desc.resolution, true);
+    context.checkAllocation("the " + std::to_string(desc.resolution) + "^2 shadow map",
+                            std::uint64_t(desc.resolution) * std::uint64_t(desc.resolution) * 4,
+                            "lower shadow.resolution");
     s.depth.setLabel("shadow map");
     s.framebuffer = gl::Framebuffer::create();
     s.framebuffer.setLabel("shadow pass");

@@ -1,5 +1,7 @@
 #include "render/StreamedHeights.hpp"
 
+#include "core/TileHeightQuery.hpp"
+
 #include <terrain/Error.hpp>
 
 #include "core/CoarseHeightfield.hpp"
@@ -22,7 +24,7 @@ std::size_t layerBytes(int tileSize) {
 
 } // namespace
 
-StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
+StreamedHeights::StreamedHeights(GlContext& context, std::shared_ptr<const HeightTileSource> source,
                                  const TerrainStreamingDesc& desc)
     : m_source(std::move(source))
     , m_desc(desc) {
@@ -52,6 +54,10 @@ StreamedHeights::StreamedHeights(std::shared_ptr<const HeightTileSource> source,
                                                  .wrap = GL_CLAMP_TO_EDGE,
                                                  .minFilter = GL_LINEAR,
                                                  .magFilter = GL_LINEAR});
+    context.checkAllocation("the streamed height tiles (" + std::to_string(layers) + " layers of " +
+                                std::to_string(samples) + "^2 R32F)",
+                            std::uint64_t(layers) * bytes,
+                            "lower terrain.streaming.gpuBytes to what the GPU holds");
     m_tiles.setLabel("terrain height tiles");
     for (int layer = layers - 1; layer >= 0; --layer) {
         m_freeLayers.push_back(layer);
@@ -156,6 +162,10 @@ TerrainStreamingStats StreamedHeights::stats() const {
     s.coarserFrames = m_coarserFrames + (m_coarserPatches > 0 ? 1 : 0);
     s.coarserPatches = m_coarserPatches;
     return s;
+}
+
+float StreamedHeights::heightAt(float x, float z) const {
+    return heightFromTiles(*m_cache, m_coarse, x, z);
 }
 
 } // namespace terrain::detail

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <terrain/GlContext.hpp>
 #include <terrain/HeightTileCache.hpp>
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/Heightfield.hpp>
@@ -25,18 +26,21 @@ struct TileRef {
 
 // A streamed terrain's heights: the tiles in memory (HeightTileCache) and on the GPU (one
 // GL_R32F array layer per tile, LRU under gpuBytes), and a coarse heightfield made of the
-// resident levels for what needs the whole terrain at once (LOD boxes, water depth, camera
-// collision, shadow fitting). GL calls need the terrain's context current.
+// resident levels for what needs the whole terrain at once (LOD boxes, water depth, shadow
+// fitting). GL calls need the terrain's context current.
 class StreamedHeights {
 public:
     // Reads the resident levels (in memory and on the GPU) and makes the coarse field. Throws
-    // Error naming the source or the budget (terrain.streaming.cpuBytes, gpuBytes).
-    StreamedHeights(std::shared_ptr<const HeightTileSource> source,
+    // Error naming the source or the budget (terrain.streaming.cpuBytes, gpuBytes, also when
+    // the driver cannot hold the tile array gpuBytes asks for).
+    StreamedHeights(GlContext& context, std::shared_ptr<const HeightTileSource> source,
                     const TerrainStreamingDesc& desc);
 
     const HeightTileSourceInfo& info() const { return m_source->info(); }
     // The resident levels resampled onto a grid over the field's exact extent.
     const Heightfield& coarse() const { return m_coarse; }
+    // The ground at world (x, z) from the finest tile in memory there (core/TileHeightQuery).
+    float heightAt(float x, float z) const;
 
     // Ends the frame before (its coarser-patch count) and starts one: tiles resolved from now on
     // count as in use.

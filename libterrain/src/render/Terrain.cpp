@@ -273,6 +273,10 @@ struct Terrain::Impl {
         // Straight from the field's samples: a copy into an Image first would cost a second
         // 268 MB at 8193^2.
         heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
+        context.checkAllocation("the terrain's " + std::to_string(field.width()) + "x" +
+                                    std::to_string(field.height()) + " R32F height texture",
+                                std::uint64_t(field.width()) * std::uint64_t(field.height()) * 4,
+                                "stream it instead (terrain.streaming.enabled)");
         heights.setLabel("terrain heights");
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
@@ -336,7 +340,7 @@ struct Terrain::Impl {
         auto impl = std::make_unique<Impl>();
         impl->desc = desc;
         context.makeCurrent();
-        impl->streamed.emplace(std::move(source), desc.streaming);
+        impl->streamed.emplace(context, std::move(source), desc.streaming);
         // The coarse copy stands in for the field wherever the whole terrain is needed at once.
         impl->field = impl->streamed->coarse();
         impl->build(context);
@@ -467,6 +471,10 @@ TerrainDebugView Terrain::debugView() const {
 const Heightfield& Terrain::heightfield() const {
     return m_impl->field;
 }
+float Terrain::heightAt(float x, float z) const {
+    return m_impl->streamed ? m_impl->streamed->heightAt(x, z) : m_impl->field.heightAt(x, z);
+}
+
 bool Terrain::streamed() const {
     return m_impl->streamed.has_value();
 }
