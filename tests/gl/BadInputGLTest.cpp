@@ -24,9 +24,7 @@ protected:
         width = 32;
         height = 32;
         GlTest::SetUp();
-        dir = fs::temp_directory_path() /
-              ("terrain-bad-input-gl-" + tag() + "-" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = scratchDir("bad-input-gl");
         fs::remove_all(dir);
         fs::create_directories(dir);
     }

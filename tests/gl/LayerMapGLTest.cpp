@@ -29,9 +29,7 @@ class LayerMapGLTest : public SceneFrameTest {
 protected:
     void SetUp() override {
         SceneFrameTest::SetUp();
-        folder = fs::temp_directory_path() /
-                 ("terrain-layer-map-test-" +
-                  std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->line()));
+        folder = scratchDir("layer-map");
         fs::create_directories(folder);
     }
     void TearDown() override {

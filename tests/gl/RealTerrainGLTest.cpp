@@ -27,9 +27,7 @@ protected:
         width = 160;
         height = 120;
         GlTest::SetUp();
-        dir = fs::temp_directory_path() /
-              ("terrain-real-" + tag() + "-" +
-               std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+        dir = scratchDir("real");
         fs::create_directories(dir);
     }
     void TearDown() override {

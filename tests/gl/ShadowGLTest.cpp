@@ -121,7 +121,7 @@ TEST_F(ShadowGLTest, LeeOfAMountainIsDarkerAndLitGroundIsUnchanged) {
 }
 
 TEST_F(ShadowGLTest, FlatPlaneLitAt45DegreesHasNoAcne) {
-    const fs::path dir = fs::temp_directory_path() / ("terrain-shadow-" + tag());
+    const fs::path dir = scratchDir("shadow");
     fs::create_directories(dir);
     Image flat(65, 65, 1, PixelType::F32); // float source: heights as stored, all 0
     flat.save(dir / "flat.exr");

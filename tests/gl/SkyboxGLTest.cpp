@@ -21,9 +21,7 @@ protected:
         width = 64;
         height = 64;
         GlTest::SetUp();
-        dir = fs::temp_directory_path() /
-              ("terrain-skybox-" + tag() + "-" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = scratchDir("skybox");
         fs::create_directories(dir);
     }
     void TearDown() override {

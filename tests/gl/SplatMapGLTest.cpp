@@ -19,9 +19,7 @@ class SplatMapGLTest : public SceneFrameTest {
 protected:
     void SetUp() override {
         SceneFrameTest::SetUp();
-        folder = fs::temp_directory_path() /
-                 ("terrain-splat-test-" +
-                  std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->line()));
+        folder = scratchDir("splat");
         fs::create_directories(folder);
     }
     void TearDown() override {

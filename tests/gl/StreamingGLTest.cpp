@@ -180,7 +180,7 @@ TEST_F(StreamingGLTest, AfterAJumpTheFrameConvergesToAStaticRenderOfThePose) {
 }
 
 TEST_F(StreamingGLTest, AFileTruncatedWhileItStreamsKeepsTheAncestorsAndLogsOnce) {
-    const fs::path dir = fs::temp_directory_path() / ("terrain-streaming-" + tag());
+    const fs::path dir = scratchDir("streaming");
     fs::create_directories(dir);
     RasterSpec spec;
     spec.width = 513;

@@ -73,6 +73,12 @@ void GlTest::TearDown() {
     context.reset();
 }
 
+std::filesystem::path GlTest::scratchDir(const std::string& name) const {
+    return std::filesystem::temp_directory_path() /
+           ("terrain-" + name + "-" + tag() + "-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+}
+
 std::string GlTest::tag() const {
     return context ? toString(context->backend()) : "none";
 }

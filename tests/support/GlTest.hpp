@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,11 @@ protected:
     std::unique_ptr<GlContext> makeContext(int width, int height) const;
     // "egl" or "osmesa": names output files so the back-ends' renders sit side by side.
     std::string tag() const;
+    // A folder path of the test's own under the system's temporary folder (not created):
+    // "terrain-<name>-<tag>-<pid>-<test>". ctest runs the GL tests on both back-ends at once, and
+    // a developer may run two builds' suites together, so a name without the back-end and the
+    // process would be shared, and one run would remove another's files.
+    std::filesystem::path scratchDir(const std::string& name) const;
 
     std::unique_ptr<GlContext> context;
     // GL errors the test provoked on purpose and checked (e.g. a driver's out-of-memory);
