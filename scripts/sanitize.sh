@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the asan preset (AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer, warnings as
 # errors) and runs the whole test suite under it: CPU tests, GL tests on both headless back-ends
-# (EGL and OSMesa), window tests under Xvfb, terrain-demo's CLI tests, the glTF-Validator run.
+# (EGL and OSMesa), window tests under Xvfb, terrain-demo's CLI tests on EGL, the glTF-Validator run.
 # install-consume is left out: it rebuilds a consumer program, without the sanitizer runtime,
 # against the installed library, so it tests packaging, and the ci preset already runs it. The
 # soak test (10000 frames) is left out too: it runs without sanitizers in .ci/run, and under
@@ -45,7 +45,11 @@ preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; 
 # left out too: they check the files, which the ci preset's run already does, and the preloaded
 # Mesa drivers would go into node and Chromium; the tiler itself runs under the sanitizers in the
 # CPU tests (TileExport.*).
+# The command-line runs on OSMesa are left out as well (about 8 of CI's minutes under ASan): they
+# repeat the EGL runs' paths through terrain-demo, bad input included, and the OSMesa back-end
+# itself runs under the sanitizers in gl-osmesa.
 ASAN_OPTIONS=$asan:verify_asan_link_order=0 LD_PRELOAD=$preload \
-    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak|tiles)$' "$@" ||
+    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
+    --exclude-regex '^cli-(bad-input-)?demo-osmesa$' "$@" ||
     status=1
 exit $status
