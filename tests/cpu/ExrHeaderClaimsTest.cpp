@@ -115,6 +115,13 @@ std::pair<std::string, ErrorCode> refusal(const Bytes& bytes) {
     return {"", ErrorCode::Io};
 }
 
+// Loading `bytes` from memory fails with `code` and a message holding `part`.
+void expectRefused(const Bytes& bytes, ErrorCode code, const std::string& part) {
+    const auto [message, got] = refusal(bytes);
+    EXPECT_EQ(got, code);
+    EXPECT_THAT(message, HasSubstr(part));
+}
+
 TEST(ExrHeaderClaims, AWellFormedFileLoads) {
     const Image image = Image::loadFromMemory(std::span<const std::byte>(exr({})), "exr");
     ASSERT_EQ(image.width(), 4);
@@ -125,17 +132,14 @@ TEST(ExrHeaderClaims, AWellFormedFileLoads) {
 TEST(ExrHeaderClaims, AnAttributeLargerThanTheFileIsRefused) {
     ExrOptions o;
     attribute(o.extra, "comments", "opaqueThing", Bytes(16, std::byte('O')), 1212747008);
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("attribute 'comments' (opaqueThing) claims 1212747008 bytes"));
+    expectRefused(exr(o), ErrorCode::BadData,
+                  "attribute 'comments' (opaqueThing) claims 1212747008 bytes");
 }
 
 TEST(ExrHeaderClaims, ADataWindowWhoseOffsetTableIsNotInTheFileIsRefused) {
     ExrOptions o;
     o.height = 1716518914; // 13.7 GB of chunk offsets, in a file of a few hundred bytes
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("table of 1716518914 chunk offsets"));
+    expectRefused(exr(o), ErrorCode::BadData, "table of 1716518914 chunk offsets");
 }
 
 TEST(ExrHeaderClaims, APreviewLargerThanItsBytesIsRefused) {
@@ -145,9 +149,7 @@ TEST(ExrHeaderClaims, APreviewLargerThanItsBytesIsRefused) {
     appendValue(preview, std::uint32_t(65536));
     preview.resize(preview.size() + 16);
     attribute(o.extra, "preview", "preview", preview);
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("65536x65536 RGBA preview in 16 bytes"));
+    expectRefused(exr(o), ErrorCode::BadData, "65536x65536 RGBA preview in 16 bytes");
 }
 
 TEST(ExrHeaderClaims, AStringPastItsListsEndIsRefused) {
@@ -157,9 +159,7 @@ TEST(ExrHeaderClaims, AStringPastItsListsEndIsRefused) {
     append(strings, "abc", 3);
     appendValue(strings, std::int32_t(2000000000));
     attribute(o.extra, "multiView", "stringvector", strings);
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("'multiView' claims a string of 2000000000 bytes"));
+    expectRefused(exr(o), ErrorCode::BadData, "'multiView' claims a string of 2000000000 bytes");
 }
 
 TEST(ExrHeaderClaims, ATileOverTheByteLimitIsRefused) {
@@ -179,9 +179,7 @@ TEST(ExrHeaderClaims, ATileOverTheByteLimitIsRefused) {
 TEST(ExrHeaderClaims, DeepDataIsRefused) {
     ExrOptions o;
     o.versionFlags = 0x800;
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("deep data"));
+    expectRefused(exr(o), ErrorCode::BadData, "deep data");
 }
 
 // Chunk offsets past the end of the bytes: OpenImageIO 2.4's memory reader copied from beyond
@@ -189,9 +187,7 @@ TEST(ExrHeaderClaims, DeepDataIsRefused) {
 TEST(ExrHeaderClaims, ChunkOffsetsPastTheEndReadNothingFromBeyondIt) {
     ExrOptions o;
     o.offsetShift = 1 << 20;
-    const auto [message, code] = refusal(exr(o));
-    EXPECT_EQ(code, ErrorCode::BadData);
-    EXPECT_THAT(message, HasSubstr("exr data in memory"));
+    expectRefused(exr(o), ErrorCode::BadData, "exr data in memory");
 }
 
 TEST(ExrHeaderClaims, AFileIsCheckedLikeBytesInMemory) {
