@@ -234,9 +234,10 @@ TEST_F(StreamingGLTest, AGpuBudgetBelowTheResidentLevelsIsAnErrorNamingIt) {
 }
 
 // A GPU budget the driver cannot hold is an error naming it, not frames drawn from a texture
-// without storage, and the context draws on. llvmpipe refuses any texture over 1 GiB, so there
-// the 2048 layers of 515^2 floats (2.2 GB) that a 4 GiB budget asks for always fail; a GPU that
-// holds them has nothing for this test to check.
+// without storage, and the context draws on. llvmpipe refuses ("image too large") the 2048
+// layers of 515^2 floats (2.2 GB) that a 4 GiB budget asks for, without allocating them (it held
+// a 1.5 GB texture here, so its limit is about 2 GiB); a GPU that holds them has nothing for this
+// test to check.
 TEST_F(StreamingGLTest, AGpuBudgetTheDriverCannotHoldIsAnErrorAndTheContextDrawsOn) {
     const auto big = std::make_shared<Heightfield>(generateIsland({.seed = 1, .width = 1025}));
     TerrainDesc desc = SceneDesc{}.fittedTo(*big).terrain;

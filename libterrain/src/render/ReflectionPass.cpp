@@ -1,4 +1,5 @@
 #include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
 #include <terrain/ReflectionPass.hpp>
 
 #include "gl/Framebuffer.hpp"
@@ -10,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 namespace terrain {
 
@@ -20,31 +23,44 @@ struct ReflectionPass::Impl {
     gl::Texture colour;
     gl::Renderbuffer depth;
     gl::Framebuffer framebuffer;
+    Extent failedSize; // the last size resize() could not make
 
     void resize(Extent wanted) {
         if (wanted == size && framebuffer) {
             return;
         }
-        // Both store linear light for the water to sample: half floats as they are, sRGB8
-        // encoded (and clipped at 1).
-        colour = desc.hdr
-                     ? gl::Texture::createStorage2D(wanted.width, wanted.height, GL_RGBA16F,
+        // Made aside and swapped in whole, so that a size the driver cannot hold throws and
+        // leaves the old target as it was. Both store linear light for the water to sample:
+        // half floats as they are, sRGB8 encoded (and clipped at 1).
+        const std::uint64_t pixels = std::uint64_t(wanted.width) * std::uint64_t(wanted.height);
+        const std::string remedy = "lower reflection.resolutionScale, or reflection.width and "
+                                   "reflection.height";
+        gl::Texture newColour =
+            desc.hdr ? gl::Texture::createStorage2D(wanted.width, wanted.height, GL_RGBA16F,
                                                     GL_RGBA, GL_HALF_FLOAT)
                      : gl::Texture::createStorage2D(wanted.width, wanted.height, GL_SRGB8_ALPHA8,
                                                     GL_RGBA, GL_UNSIGNED_BYTE);
-        depth = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, wanted.width, wanted.height);
-        colour.setLabel("reflection colour");
-        framebuffer = gl::Framebuffer::create();
-        framebuffer.setLabel("reflection target");
-        framebuffer.attach(GL_COLOR_ATTACHMENT0, colour);
-        framebuffer.attach(GL_DEPTH_ATTACHMENT, depth);
-        framebuffer.checkComplete("reflection target");
+        context.checkAllocation("the " + std::to_string(wanted.width) + "x" +
+                                    std::to_string(wanted.height) + " reflection colour target",
+                                pixels * (desc.hdr ? 8 : 4), remedy);
+        gl::Renderbuffer newDepth =
+            gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, wanted.width, wanted.height);
+        context.checkAllocation("the reflection depth target", pixels * 4, remedy);
+        newColour.setLabel("reflection colour");
+        gl::Framebuffer newTarget = gl::Framebuffer::create();
+        newTarget.setLabel("reflection target");
+        newTarget.attach(GL_COLOR_ATTACHMENT0, newColour);
+        newTarget.attach(GL_DEPTH_ATTACHMENT, newDepth);
+        newTarget.checkComplete("reflection target");
+        colour = std::move(newColour);
+        depth = std::move(newDepth);
+        framebuffer = std::move(newTarget);
         size = wanted;
     }
 };
 
 ReflectionPass::ReflectionPass(GlContext& context, const ReflectionDesc& desc)
-    : m_impl(std::make_unique<Impl>(Impl{context, desc, {}, {}, {}, {}})) {
+    : m_impl(std::make_unique<Impl>(Impl{context, desc, {}, {}, {}, {}, {}})) {
     desc.validate();
 }
 
@@ -82,10 +98,17 @@ void ReflectionPass::render(const Camera& camera, float waterLevel, Extent windo
     Impl& s = *m_impl;
     detail::GlStateGuard guard;
     const RenderView view = mirroredView(camera, waterLevel, windowSize);
+    if (view.viewport == s.failedSize) {
+        return; // tried and logged already
+    }
     try {
         s.resize(view.viewport);
-    } catch (const Error&) {
-        return; // per-frame calls never throw; an impossible size leaves the old target
+    } catch (const Error& e) {
+        // Per-frame calls never throw: an impossible size leaves the old target, says why once,
+        // and is not tried again until the size changes.
+        s.failedSize = view.viewport;
+        log(LogLevel::Warning, std::string("reflection pass: ") + e.what());
+        return;
     }
     s.framebuffer.bind();
     glViewport(0, 0, s.size.width, s.size.height);
