@@ -2,12 +2,14 @@
 
 #include "render/TextureUnits.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace terrain::detail {
 
-PostProcess::PostProcess(const PostDesc& desc)
-    : m_desc(desc) {
+PostProcess::PostProcess(GlContext& context, const PostDesc& desc)
+    : m_context(context)
+    , m_desc(desc) {
     desc.validate();
     if (desc.hdr) {
         m_program.emplace();
@@ -18,31 +20,48 @@ PostProcess::PostProcess(const PostDesc& desc)
 namespace {
 
 // An RGBA16F colour and a depth texture of `size` and the framebuffer drawing into both, each
-// labelled after `name` so GL messages say which target they are about.
-gl::Framebuffer makeTarget(Extent size, const std::string& name, gl::Texture& colour,
-                           gl::Texture& depth) {
-    colour =
+// labelled after `name` so GL messages say which target they are about. Made whole or not at
+// all (Error), so a caller swaps it in only once it exists.
+struct Target {
+    gl::Texture colour;
+    gl::Texture depth;
+    gl::Framebuffer framebuffer;
+};
+
+Target makeTarget(GlContext& context, Extent size, const std::string& name) {
+    const std::uint64_t pixels = std::uint64_t(size.width) * std::uint64_t(size.height);
+    const std::string remedy = "render a smaller frame (the window or ContextDesc size)";
+    Target t;
+    t.colour =
         gl::Texture::createStorage2D(size.width, size.height, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT);
-    colour.setLabel(name + " colour");
-    depth = gl::Texture::createDepth(size.width, size.height, false);
-    depth.setLabel(name + " depth");
-    gl::Framebuffer target = gl::Framebuffer::create();
-    target.setLabel(name);
-    target.attach(GL_COLOR_ATTACHMENT0, colour);
-    target.attach(GL_DEPTH_ATTACHMENT, depth);
-    target.checkComplete(name);
-    return target;
+    context.checkAllocation("the " + std::to_string(size.width) + "x" +
+                                std::to_string(size.height) + " " + name + " colour",
+                            pixels * 8, remedy);
+    t.colour.setLabel(name + " colour");
+    t.depth = gl::Texture::createDepth(size.width, size.height, false);
+    context.checkAllocation("the " + name + " depth", pixels * 4, remedy);
+    t.depth.setLabel(name + " depth");
+    t.framebuffer = gl::Framebuffer::create();
+    t.framebuffer.setLabel(name);
+    t.framebuffer.attach(GL_COLOR_ATTACHMENT0, t.colour);
+    t.framebuffer.attach(GL_DEPTH_ATTACHMENT, t.depth);
+    t.framebuffer.checkComplete(name);
+    return t;
 }
 
 } // namespace
 
 void PostProcess::begin(Extent size) {
     if (!(size == m_size) || !m_hdrTarget) {
-        m_hdrTarget = makeTarget(size, "HDR frame", m_hdr, m_depth);
-        m_colourOnly = gl::Framebuffer::create();
-        m_colourOnly.setLabel("HDR frame colour only");
-        m_colourOnly.attach(GL_COLOR_ATTACHMENT0, m_hdr);
-        m_colourOnly.checkComplete("HDR frame colour only");
+        Target frame = makeTarget(m_context, size, "HDR frame");
+        gl::Framebuffer colourOnly = gl::Framebuffer::create();
+        colourOnly.setLabel("HDR frame colour only");
+        colourOnly.attach(GL_COLOR_ATTACHMENT0, frame.colour);
+        colourOnly.checkComplete("HDR frame colour only");
+        m_hdr = std::move(frame.colour);
+        m_depth = std::move(frame.depth);
+        m_hdrTarget = std::move(frame.framebuffer);
+        m_colourOnly = std::move(colourOnly);
         m_copyTarget = gl::Framebuffer(); // remade at the new size when next asked for
         m_size = size;
     }
@@ -52,7 +71,10 @@ void PostProcess::begin(Extent size) {
 
 void PostProcess::copyScene() {
     if (!m_copyTarget) {
-        m_copyTarget = makeTarget(m_size, "scene behind the water", m_copyColour, m_copyDepth);
+        Target copy = makeTarget(m_context, m_size, "scene behind the water");
+        m_copyColour = std::move(copy.colour);
+        m_copyDepth = std::move(copy.depth);
+        m_copyTarget = std::move(copy.framebuffer);
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_hdrTarget.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_copyTarget.id());

@@ -6,6 +6,7 @@
 #include "render/Programs.hpp"
 
 #include <terrain/Extent.hpp>
+#include <terrain/GlContext.hpp>
 #include <terrain/PostDesc.hpp>
 
 #include <optional>
@@ -18,10 +19,11 @@ namespace terrain::detail {
 // into the output directly.
 class PostProcess {
 public:
-    explicit PostProcess(const PostDesc& desc);
+    PostProcess(GlContext& context, const PostDesc& desc);
 
     bool enabled() const { return m_desc.hdr; }
-    // Binds the HDR target, sized `size` (made or remade to fit), for the frame's passes.
+    // Binds the HDR target, sized `size` (made or remade to fit), for the frame's passes. Throws
+    // Error when the driver cannot make a target of that size (the old one stays).
     void begin(Extent size);
     // Copies the frame drawn so far, colour and depth, into textures a pass may sample while it
     // draws into the target (the water's refraction); sceneColour/sceneDepth name them.
@@ -36,6 +38,7 @@ public:
     void finish(GLuint output);
 
 private:
+    GlContext& m_context;
     PostDesc m_desc;
     Extent m_size{0, 0};
     gl::Texture m_hdr;

@@ -74,7 +74,7 @@ struct Scene::Impl {
         , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightAt(x, z); })
         , marker(desc.light)
-        , post(desc.post) {
+        , post(c, desc.post) {
         water.setDesc(desc.water);
     }
 
