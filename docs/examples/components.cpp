@@ -36,9 +36,8 @@ int main() {
     terrain::Water water(*context, {.grid = 32});
     const terrain::LightDesc light;
     terrain::Skybox sky(*context, {.bakedFaceSize = 64}, light.toLight());
-    terrain::WeatherSystem weather(
-        *context, {.enabled = true}, camera.position(),
-        [&](float x, float z) { return terrain.heightAt(x, z); });
+    terrain::WeatherSystem weather(*context, {.enabled = true}, camera.position(),
+                                   [&](float x, float z) { return terrain.heightAt(x, z); });
     terrain::ShadowPass shadow(*context, {.resolution = 512});
     terrain::ReflectionPass reflection(*context, {.resolutionScale = 0.5f});
     // [components]
