@@ -136,7 +136,8 @@ public:
             if (part.deep) {
                 return fail("a part holds deep data (samples per pixel), not an image");
             }
-            chunks += std::min(chunkCount(part), kSaturated);
+            // Both terms at most kSaturated, so the sum cannot wrap.
+            chunks = std::min(kSaturated, chunks + std::min(chunkCount(part), kSaturated));
             if (!m_result.problem.empty()) {
                 return m_result;
             }
