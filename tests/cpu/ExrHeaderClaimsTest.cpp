@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace terrain {
 namespace {
 
@@ -191,9 +193,9 @@ TEST(ExrHeaderClaims, ChunkOffsetsPastTheEndReadNothingFromBeyondIt) {
 }
 
 TEST(ExrHeaderClaims, AFileIsCheckedLikeBytesInMemory) {
+    // The process id in the name: two builds' suites may run at once.
     const auto path = std::filesystem::temp_directory_path() /
-                      ("terrain-exr-claims-" +
-                       std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".exr");
+                      ("terrain-exr-claims-" + std::to_string(::getpid()) + ".exr");
     ExrOptions o;
     o.height = 1716518914;
     const Bytes bytes = exr(o);

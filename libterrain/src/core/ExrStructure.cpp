@@ -264,11 +264,6 @@ private:
         std::vector<unsigned char> value(wanted, 0);
         m_bytes.read(m_at, value.data(), value.size());
         const auto at = [&value](std::size_t offset) { return int32At(value.data() + offset); };
-        auto wrongSize = [&](const char* expected) {
-            fail("attribute '" + name + "' (" + type + ") is " + std::to_string(size) +
-                 " bytes, not " + expected);
-            return false;
-        };
         if (type == "box2i") {
             if (name == "dataWindow") {
                 part.dataWindow = std::array<std::int32_t, 4>{at(0), at(4), at(8), at(12)};
@@ -286,7 +281,9 @@ private:
             return readChannels(name, value, part);
         } else if (type == "preview") {
             if (size < 8) {
-                return wrongSize("8 or more");
+                fail("attribute '" + name + "' (preview) is " + std::to_string(size) +
+                     " bytes, not 8 or more");
+                return false;
             }
             const std::uint64_t width = std::uint32_t(at(0));
             const std::uint64_t height = std::uint32_t(at(4));

@@ -1,10 +1,9 @@
 #include "render/StreamedHeights.hpp"
 
-#include "core/TileHeightQuery.hpp"
-
 #include <terrain/Error.hpp>
 
 #include "core/CoarseHeightfield.hpp"
+#include "core/TileHeightQuery.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <algorithm>
