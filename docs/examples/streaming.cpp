@@ -42,8 +42,8 @@ int main() {
     // worker threads when asked for, within 64 MiB.
     terrain::HeightTileCache cache(source, {.cpuBytes = std::size_t(64) << 20});
     cache.beginFrame();
-    const auto now = cache.request({0, 3, 3}, /*priority*/ 1.0f); // nullptr: queued
     const auto stand_in = cache.nearestResident({0, 3, 3});       // its level-1 ancestor
+    const auto now = cache.request({0, 3, 3}, /*priority*/ 1.0f); // nullptr: queued
     cache.waitIdle();
     const auto later = cache.request({0, 3, 3}, 1.0f);         // resident now
     const terrain::HeightTileCacheStats stats = cache.stats(); // requested 1, loaded 1
@@ -54,6 +54,8 @@ int main() {
     example::check(info.width == 65 && info.levels == 3 && info.tilesX(0) == 4,
                    "the tiling of a 65^2 raster in 16-quad tiles");
     example::check(tile.samples == 19 && west == 116.0f, "a tile's grid points are samples");
+    // The stand-in is asked for before the request: once queued, a worker may read the tile
+    // before the next line runs, and nearestResident would rightly return the tile itself.
     example::check(now == nullptr && stand_in && stand_in->key.level == 1,
                    "a tile not yet read has a resident ancestor");
     example::check(later && later->key.level == 0 && stats.requested == 1 && stats.loaded == 1,
