@@ -7,6 +7,7 @@
 #include <terrain/RainSimulation.hpp>
 #include <terrain/WeatherDesc.hpp>
 
+#include <cstddef>
 #include <memory>
 
 namespace terrain {
@@ -28,7 +29,12 @@ public:
     // Advances the particles by dt seconds around the camera (only while enabled).
     void update(float dt, const glm::vec3& cameraPosition);
     // Draws the particles into the bound framebuffer (nothing while disabled). Never throws.
+    // Only those whose billboards can reach the view are sent to the GPU; the picture is the
+    // same as drawing them all.
     void draw(const FrameInputs& frame) const;
+    // How many rain drops and fog puffs the last draw() sent to the GPU (0 while disabled).
+    std::size_t drawnRainDrops() const;
+    std::size_t drawnFogPuffs() const;
     // The distance fog surfaces should apply now (disabled while the weather is off).
     FogState fogState() const;
 

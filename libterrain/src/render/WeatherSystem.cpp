@@ -1,6 +1,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/WeatherSystem.hpp>
 
+#include "core/ParticleCulling.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Texture.hpp"
@@ -11,8 +12,10 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 namespace terrain {
 
@@ -39,6 +42,17 @@ Layer makeLayer(const gl::Buffer& corners, Image sprite) {
     return layer;
 }
 
+// How far from its centre a rain billboard may reach, in pixels (particle.vert's sizes): a
+// streak is at most rainStreakWidth across and max(rainStreakLength, width) along; an upright
+// billboard at most maxPointSize tall and that times rainAspect wide.
+float rainReachPixels(const WeatherDesc& d) {
+    if (d.rainStreaks) {
+        const float width = std::max(d.rainStreakWidth, 1.0f);
+        return 0.5f * (width + std::max(d.rainStreakLength, width));
+    }
+    return 0.5f * d.rain.maxPointSize * (1.0f + d.rainAspect);
+}
+
 } // namespace
 
 struct WeatherSystem::Impl {
@@ -51,6 +65,10 @@ struct WeatherSystem::Impl {
     gl::Buffer corners;
     Layer rainLayer;
     Layer fogLayer;
+    // The particles of the frame being drawn that can reach the view (cullParticles), reused.
+    mutable std::vector<ParticleInstance> visible;
+    mutable std::size_t drawnRain = 0;
+    mutable std::size_t drawnFog = 0;
 
     Impl(const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
         : desc(d)
@@ -58,16 +76,21 @@ struct WeatherSystem::Impl {
         , fog(d.fog, eye)
         , enabled(d.enabled) {}
 
-    void drawLayer(const Layer& layer, std::span<const ParticleInstance> particles) const {
-        if (particles.empty()) {
-            return;
+    // Draws the particles of `all` whose billboards, at most `reachPixels` from their centres,
+    // can reach the view; returns how many.
+    std::size_t drawLayer(const Layer& layer, std::span<const ParticleInstance> all,
+                          const RenderView& view, float reachPixels) const {
+        detail::cullParticles(all, view.viewProjection(), view.viewport, reachPixels, visible);
+        if (visible.empty()) {
+            return 0;
         }
         // Streamed each frame: the simulation moved every particle.
-        layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(particles), GL_STREAM_DRAW);
+        layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span(visible)), GL_STREAM_DRAW);
         layer.sprite.bind(detail::units::kColour);
         layer.vao.bind();
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(particles.size()));
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(visible.size()));
         glBindVertexArray(0);
+        return visible.size();
     }
 };
 
@@ -106,6 +129,8 @@ void WeatherSystem::update(float dt, const glm::vec3& cameraPosition) {
 
 void WeatherSystem::draw(const FrameInputs& frame) const {
     Impl& s = *m_impl;
+    s.drawnRain = 0;
+    s.drawnFog = 0;
     if (!s.enabled) {
         return;
     }
@@ -143,7 +168,8 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     p.colour.set(fog.colour);
     p.streaks.set(false);
     p.softDistance.set(s.desc.fogSoftDistance);
-    s.drawLayer(s.fogLayer, s.fog.instances());
+    // A puff is at most fog.size pixels across (particle.vert).
+    s.drawnFog = s.drawLayer(s.fogLayer, s.fog.instances(), frame.view, 0.5f * fog.size);
 
     const RainDesc& rain = s.desc.rain;
     p.worldSized.set(false);
@@ -158,11 +184,19 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     p.streakLength.set(s.desc.rainStreakLength);
     p.nearFade.set(s.desc.rainNearFade);
     p.softDistance.set(s.desc.rainSoftDistance);
-    s.drawLayer(s.rainLayer, s.rain.instances());
+    s.drawnRain = s.drawLayer(s.rainLayer, s.rain.instances(), frame.view, rainReachPixels(s.desc));
 
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(depthMask);
+}
+
+std::size_t WeatherSystem::drawnRainDrops() const {
+    return m_impl->drawnRain;
+}
+
+std::size_t WeatherSystem::drawnFogPuffs() const {
+    return m_impl->drawnFog;
 }
 
 FogState WeatherSystem::fogState() const {
