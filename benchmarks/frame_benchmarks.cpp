@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -59,6 +60,16 @@ std::string contextLabel() {
     }
     const Extent size = c.framebufferSize();
     return label + ", " + std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+// The median of `values` (0 for none).
+double median(std::vector<double> values) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
 }
 
 // Every feature on: shadows, reflection, waves, weather (rain, fog particles, distance fog).
@@ -233,6 +244,74 @@ BENCHMARK(BM_FrameLookBudget)
     ->ArgName("referenceScene")
     ->Arg(0)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+
+// What the weather costs: one scene, every feature on, rendered on the same path with the weather
+// on and off in alternate frames, so a loaded machine slows both alike and the difference holds.
+// range(0): 0 the island, 1 the reference engine's data in the modern look, 2 the same in the
+// reference look (no HDR frame, so no soft particles and no low-resolution fog layer), 3 the
+// island with its fog puffs at full resolution (weather.fogDownsample = 1: the layer's baseline,
+// in the same binary). Counters:
+// the median frame ms of each half, weather_ms, the median of the pairs' differences (issue
+// target: at most 3 ms on llvmpipe at 800x600), and the rain drops drawn a frame.
+void BM_FrameWeatherBudget(benchmark::State& state) {
+    SceneDesc desc = allFeatures(SceneDesc());
+    if (state.range(0) == 1 || state.range(0) == 2) {
+        if (!referenceDesc(desc, /*modernLook=*/state.range(0) == 1)) {
+            state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
+            return;
+        }
+        desc = allFeatures(desc);
+    }
+    if (state.range(0) == 3) {
+        desc.weather.fogDownsample = 1;
+    }
+    Scene scene(context(), desc);
+    Camera camera;
+    poseOnPath(camera, 0);
+    scene.render(camera); // warm-up: shaders, first shadow map
+    scene.weather().setEnabled(false);
+    scene.render(camera);
+    context().finish();
+    using Clock = std::chrono::steady_clock;
+    std::vector<double> on;
+    std::vector<double> off;
+    std::vector<double> differences;
+    double drops = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        poseOnPath(camera, ++frame);
+        for (const bool weather : {true, false}) {
+            scene.weather().setEnabled(weather);
+            const Clock::time_point start = Clock::now();
+            scene.update(camera, 1.0f / 60.0f);
+            scene.render(camera);
+            context().finish();
+            const double ms =
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            (weather ? on : off).push_back(ms);
+            if (weather) {
+                drops += double(scene.weather().drawnRainDrops());
+            }
+        }
+        differences.push_back(on.back() - off.back());
+    }
+    // Medians: a burst of load on a shared machine slows a frame or two by far more than the
+    // weather costs, which would move a mean by milliseconds.
+    state.counters["weather_on_ms"] = median(on);
+    state.counters["weather_off_ms"] = median(off);
+    state.counters["weather_ms"] = median(differences);
+    state.counters["drops_drawn"] = drops / double(std::max<std::size_t>(on.size(), 1));
+    state.SetLabel(contextLabel());
+}
+BENCHMARK(BM_FrameWeatherBudget)
+    ->ArgName("scene")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5.0);

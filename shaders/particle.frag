@@ -14,6 +14,9 @@ uniform vec4 uColour;
 // it, instead of cutting a hard line where it meets the terrain or the water.
 uniform bool uSoft;
 uniform float uSoftDistance;
+// Frame pixels per pixel of the target drawn into: 1, or more for a low-resolution layer, whose
+// fragments look the depth up at their centres.
+uniform vec2 uSceneDepthTexel;
 
 out vec4 fragColour;
 
@@ -21,12 +24,14 @@ void main() {
     vec4 sprite = texture(uSprite, vUv);
     float alpha = sprite.a * uColour.a * vAlpha;
     if (uSoft) {
-        float behind = viewDepthOf(texelFetch(uSceneDepth, ivec2(gl_FragCoord.xy), 0).r);
+        float behind = viewDepthOf(texelFetch(uSceneDepth, ivec2(gl_FragCoord.xy * uSceneDepthTexel), 0).r);
         alpha *= clamp((behind - vViewDepth) / uSoftDistance, 0.0, 1.0);
     }
     if (alpha < 0.004) {
         discard;
     }
-    // Far particles fade out into the distance fog like everything else.
-    fragColour = vec4(sprite.rgb * uColour.rgb, alpha * (1.0 - fogAmount(vDistance, 0.0)));
+    // Far particles fade out into the distance fog like everything else. Premultiplied: blended
+    // with GL_ONE, GL_ONE_MINUS_SRC_ALPHA, into the frame or into a low-resolution layer alike.
+    alpha *= 1.0 - fogAmount(vDistance, 0.0);
+    fragColour = vec4(sprite.rgb * uColour.rgb * alpha, alpha);
 }

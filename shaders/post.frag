@@ -10,6 +10,11 @@ uniform float uExposure;
 uniform bool uAces;
 uniform bool uFxaa;
 uniform vec2 uTexel; // 1 / frame size
+// A low-resolution particle layer (premultiplied colour, coverage in alpha) over the frame, here
+// rather than in a blend pass of its own. FXAA finds edges in the frame without it (the layer is
+// smooth, and one fetch a pixel is what flat areas can afford) and blends the frame with it.
+uniform bool uLayered;
+uniform sampler2D uLayer;
 
 out vec4 fragColour;
 
@@ -26,8 +31,17 @@ float luma(vec3 linear) {
     return sqrt(dot(linear, vec3(0.299, 0.587, 0.114)));
 }
 
+// The frame's HDR colour with the particle layer over it, at `uv`.
+vec3 layered(vec3 hdr, vec2 uv) {
+    if (!uLayered) {
+        return hdr;
+    }
+    vec4 layer = texture(uLayer, uv);
+    return layer.rgb + (1.0 - layer.a) * hdr;
+}
+
 vec3 at(vec2 uv) {
-    return toneMap(texture(uHdr, uv).rgb);
+    return toneMap(layered(texture(uHdr, uv).rgb, uv));
 }
 
 // Luma of the tone-mapped pixel `offset` from `pixel`, clamped to the frame.
@@ -38,12 +52,13 @@ float lumaAt(ivec2 pixel, ivec2 offset) {
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec3 centre = toneMap(texelFetch(uHdr, pixel, 0).rgb);
+    vec3 hdr = texelFetch(uHdr, pixel, 0).rgb;
+    vec3 centre = toneMap(layered(hdr, gl_FragCoord.xy * uTexel));
     if (!uFxaa) {
         fragColour = vec4(centre, 1.0);
         return;
     }
-    float lM = luma(centre);
+    float lM = luma(uLayered ? toneMap(hdr) : centre);
     float lNW = lumaAt(pixel, ivec2(-1, -1));
     float lNE = lumaAt(pixel, ivec2(1, -1));
     float lSW = lumaAt(pixel, ivec2(-1, 1));

@@ -105,6 +105,9 @@ TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
     const Image hard = render(desc, camera);
     ASSERT_GT(compareImages(hard, without, 6).outlierFraction, 0.05) << "the puffs must show";
 
+    // The puffs' own pixels, for the hard-edge comparison (the low-resolution layer blurs edges
+    // by a few pixels; the next test compares it with these).
+    desc.weather.fogDownsample = 1;
     desc.weather.softParticles = true;
     desc.weather.fogSoftDistance = 1e6f;
     EXPECT_LT(compareImages(render(desc, camera), without, 3).outlierFraction, 0.002);
@@ -113,6 +116,34 @@ TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
     desc.weather.fogSoftDistance = SceneDesc().weather.fogSoftDistance;
     const Image soft = render(desc, camera);
     EXPECT_GT(compareImages(soft, hard, 3).outlierFraction, 0.01) << "the default fade shows";
+}
+
+// Soft puffs drawn into a layer a quarter of the frame's size on each side (the default) and
+// blended over it look like the puffs drawn into the frame: same fog, a few pixels softer at the
+// edges of what stands in front of them. Each layer pixel tests the depth at its centre, so
+// along the island's outline a band of about one layer pixel takes the fog of its neighbour:
+// here 1.1% of the pixels (0.9% with FXAA off), all on the outline.
+TEST_F(ParticleLookGLTest, FogPuffsInALowResolutionLayerLookLikeThePuffsAtFullResolution) {
+    const Camera camera = cameraAt({-6.0f, 0.2f, -6.0f}, 45.0f, -2.0f);
+    SceneDesc desc;
+    desc.weather.enabled = true;
+    desc.weather.rain.count = 1;
+    desc.weather.fog.prewarm = true;
+    desc.weather.fog.colour.a = 0.3f;
+    SceneDesc noPuffs = desc;
+    noPuffs.weather.fog.spawnRate = 0.0f;
+    noPuffs.weather.fog.prewarm = false;
+    const Image without = render(noPuffs, camera);
+    ASSERT_EQ(desc.weather.fogDownsample, 4);
+    const Image layered = render(desc, camera);
+    desc.weather.fogDownsample = 1;
+    const Image full = render(desc, camera);
+    ASSERT_GT(compareImages(full, without, 6).outlierFraction, 0.05) << "the puffs must show";
+    ASSERT_GT(compareImages(layered, without, 6).outlierFraction, 0.05) << "in the layer too";
+    const ImageDifference d = compareImages(layered, full, 6);
+    EXPECT_LT(d.outlierFraction, 0.02);
+    EXPECT_LT(d.meanDifference, 0.5);
+    EXPECT_GT(d.maxDifference, 0) << "not the same pixels: the layer was used";
 }
 
 TEST_F(ParticleLookGLTest, RainAndFogMatchGolden) {

@@ -27,6 +27,12 @@ struct WeatherDesc {
     bool softParticles = true;
     Fitted<float> rainSoftDistance = Fitted<float>::follow(0.1f);
     Fitted<float> fogSoftDistance = Fitted<float>::follow(1.5f);
+    // Soft fog puffs are drawn into a layer this many times smaller than the frame on each side
+    // and blended over it (1: into the frame itself). Puffs are big, soft and faint, and their
+    // fill is most of what weather costs; at 4 (the default) they cost a sixteenth of it. Only
+    // soft particles use the layer (they test the frame's depth themselves); without them puffs
+    // draw into the frame, depth-tested.
+    int fogDownsample = 4;
     // Rain as thin streaks along its fall direction: at most rainStreakWidth pixels wide (a
     // thinner drop fades rather than shrinks) and rainStreakLength long, and drops nearer than
     // rainNearFade (island 1 unit, scaled) fade out. Off: the reference's upright billboards,

@@ -8,6 +8,7 @@
 #include <terrain/WeatherDesc.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 namespace terrain {
@@ -32,6 +33,13 @@ public:
     // Only those whose billboards can reach the view are sent to the GPU; the picture is the
     // same as drawing them all.
     void draw(const FrameInputs& frame) const;
+    // As draw(), but soft fog puffs drawn into their low-resolution layer (WeatherDesc::
+    // fogDownsample) are left there for the caller to blend over the frame in a full-screen pass
+    // it makes anyway, which costs less than the pass draw() adds for it (Scene: its post pass).
+    // Returns the layer's GL texture (premultiplied colour, coverage in alpha, to be filtered
+    // bilinearly over the whole frame), or 0 when there is none this frame: then everything is
+    // drawn. The texture stays valid until the next draw.
+    std::uint32_t drawLeavingFogLayer(const FrameInputs& frame) const;
     // How many rain drops and fog puffs the last draw() sent to the GPU (0 while disabled).
     std::size_t drawnRainDrops() const;
     std::size_t drawnFogPuffs() const;

@@ -318,6 +318,8 @@ void describe(V& v, WeatherDesc& d) {
             "particles fade in front of the scene behind them (needs post.hdr)");
     v.field("rainSoftDistance", d.rainSoftDistance, "rain's soft-particle fade distance, units");
     v.field("fogSoftDistance", d.fogSoftDistance, "fog puffs' soft-particle fade distance, units");
+    v.field("fogDownsample", d.fogDownsample,
+            "soft fog puffs drawn at 1/N of the frame's resolution per side, then blended");
     v.field("rainStreaks", d.rainStreaks, "rain as thin streaks along the fall direction");
     v.field("rainStreakWidth", d.rainStreakWidth, "widest a streak gets, pixels");
     v.field("rainStreakLength", d.rainStreakLength, "longest a streak gets, pixels");

@@ -28,6 +28,7 @@ void WeatherDesc::validate() const {
     }
     checkPositive("weather.rainSoftDistance", rainSoftDistance);
     checkPositive("weather.fogSoftDistance", fogSoftDistance);
+    checkRange("weather.fogDownsample", fogDownsample, 1, 16);
     checkRange("weather.rainStreakWidth", rainStreakWidth, 1.0f, 64.0f);
     checkRange("weather.rainStreakLength", rainStreakLength, 1.0f, 4096.0f);
     checkNonNegative("weather.rainNearFade", rainNearFade);

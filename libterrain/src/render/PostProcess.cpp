@@ -87,7 +87,7 @@ void PostProcess::bindColourOnly() {
     m_colourOnly.bind();
 }
 
-void PostProcess::finish(GLuint output) {
+void PostProcess::finish(GLuint output, GLuint particleLayer) {
     glBindFramebuffer(GL_FRAMEBUFFER, output);
     glViewport(0, 0, m_size.width, m_size.height);
     glDisable(GL_DEPTH_TEST);
@@ -101,6 +101,11 @@ void PostProcess::finish(GLuint output) {
     p.aces.set(m_desc.toneMapping == ToneMapping::Aces);
     p.fxaa.set(m_desc.fxaa);
     p.texel.set(glm::vec2(1.0f / float(m_size.width), 1.0f / float(m_size.height)));
+    p.layered.set(particleLayer != 0);
+    p.layer.set(units::kParticleLayer);
+    if (particleLayer != 0) {
+        gl::bindTexture(GL_TEXTURE_2D, particleLayer, units::kParticleLayer);
+    }
     m_hdr.bind(units::kFrame);
     m_emptyVao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -34,8 +34,10 @@ public:
     // (frameDepth) as a texture with no feedback loop; it tests depth itself (the particles).
     void bindColourOnly();
     GLuint frameDepth() const { return m_depth.id(); }
-    // Tone maps the HDR target into `output`, a framebuffer of the same size.
-    void finish(GLuint output);
+    // Tone maps the HDR target into `output`, a framebuffer of the same size. A `particleLayer`
+    // texture (WeatherSystem::drawLeavingFogLayer: premultiplied, any size) is blended over the
+    // frame first, in the same pass.
+    void finish(GLuint output, GLuint particleLayer = 0);
 
 private:
     GlContext& m_context;

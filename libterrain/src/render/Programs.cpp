@@ -172,8 +172,15 @@ ParticleProgram::ParticleProgram()
     , nearFade(program["uNearFade"])
     , soft(program["uSoft"])
     , softDistance(program["uSoftDistance"])
+    , sceneDepthTexel(program["uSceneDepthTexel"])
     , sceneDepth(program) {
     checkComplete(program, true);
+}
+
+ParticleCompositeProgram::ParticleCompositeProgram()
+    : program(gl::Program::fromFiles("fullscreen.vert", "particle_composite.frag"))
+    , layer(program["uLayer"]) {
+    checkComplete(program, false);
 }
 
 SkyDrawProgram::SkyDrawProgram()
@@ -239,7 +246,9 @@ PostProgram::PostProgram()
     , exposure(program["uExposure"])
     , aces(program["uAces"])
     , fxaa(program["uFxaa"])
-    , texel(program["uTexel"]) {
+    , texel(program["uTexel"])
+    , layered(program["uLayered"])
+    , layer(program["uLayer"]) {
     checkComplete(program, false);
 }
 

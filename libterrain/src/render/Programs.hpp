@@ -178,7 +178,15 @@ struct ParticleProgram {
     gl::Uniform<float> nearFade;
     gl::Uniform<bool> soft;
     gl::Uniform<float> softDistance;
+    gl::Uniform<glm::vec2> sceneDepthTexel;
     SceneDepthUniforms sceneDepth;
+};
+
+// fullscreen.vert + particle_composite.frag: a low-resolution particle layer over the frame.
+struct ParticleCompositeProgram {
+    ParticleCompositeProgram();
+    gl::Program program;
+    gl::Sampler layer;
 };
 
 // skybox.vert + skybox.frag: the sky cube around the eye, with the Preetham sky's sun disc and
@@ -252,6 +260,8 @@ struct PostProgram {
     gl::Uniform<bool> aces;
     gl::Uniform<bool> fxaa;
     gl::Uniform<glm::vec2> texel;
+    gl::Uniform<bool> layered;
+    gl::Sampler layer;
 };
 
 // mesh.vert + mesh.frag: a textured, optionally Phong-lit mesh (the light marker, tests).

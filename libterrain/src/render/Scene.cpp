@@ -220,18 +220,20 @@ void Scene::render(const Camera& camera) {
     }
     s.skybox.draw(view, projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky", Pass::Particles);
+    GLuint fogLayer = 0;
     if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {
-        // The particles read the frame's depth, so they draw into its colour alone.
+        // The particles read the frame's depth, so they draw into its colour alone; the post
+        // pass blends their low-resolution fog layer over the frame as it tone maps it.
         s.post.bindColourOnly();
         FrameInputs particles = frame;
         particles.sceneDepth = s.post.frameDepth();
-        s.weather.draw(particles);
+        fogLayer = s.weather.drawLeavingFogLayer(particles);
     } else {
         s.weather.draw(frame);
     }
     mark(&t.particles, start, "the particles", Pass::Post);
     if (s.post.enabled()) {
-        s.post.finish(s.context.defaultFramebuffer());
+        s.post.finish(s.context.defaultFramebuffer(), fogLayer);
     }
     mark(&t.post, start, "the post pass", std::nullopt);
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.

@@ -17,11 +17,12 @@ inline constexpr gl::TextureUnit kCellHoles{6};  // the terrain's R8UI hole cell
 inline constexpr gl::TextureUnit kShadowMap{7};  // the shadow pass's depth map
 inline constexpr gl::TextureUnit kFrame{8};      // the post passes' input frame
 inline constexpr gl::TextureUnit kRipples{9};    // the water's detail normal map
-inline constexpr gl::TextureUnit kSceneColour{10}; // the frame behind the water (a copy)
-inline constexpr gl::TextureUnit kSceneDepth{11};  // the frame's depth (a copy, or detached)
-inline constexpr gl::TextureUnit kSplat{12};       // the terrain's splat map
-inline constexpr gl::TextureUnit kLayerMaps{13};   // the terrain's per-layer detail maps (array)
-inline constexpr gl::TextureUnit kHeightTiles{14}; // a streamed terrain's GPU tile cache (array)
+inline constexpr gl::TextureUnit kSceneColour{10};   // the frame behind the water (a copy)
+inline constexpr gl::TextureUnit kSceneDepth{11};    // the frame's depth (a copy, or detached)
+inline constexpr gl::TextureUnit kSplat{12};         // the terrain's splat map
+inline constexpr gl::TextureUnit kLayerMaps{13};     // the terrain's per-layer detail maps (array)
+inline constexpr gl::TextureUnit kHeightTiles{14};   // a streamed terrain's GPU tile cache (array)
+inline constexpr gl::TextureUnit kParticleLayer{15}; // low-resolution fog puffs, for the post pass
 } // namespace units
 
 } // namespace terrain::detail

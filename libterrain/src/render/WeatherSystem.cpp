@@ -7,6 +7,8 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
+#include "render/GlStateGuard.hpp"
+#include "render/LowResolutionLayer.hpp"
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -65,24 +68,31 @@ struct WeatherSystem::Impl {
     gl::Buffer corners;
     Layer rainLayer;
     Layer fogLayer;
+    mutable detail::LowResolutionLayer lowResolution;
     // The particles of the frame being drawn that can reach the view (cullParticles), reused.
     mutable std::vector<ParticleInstance> visible;
     mutable std::size_t drawnRain = 0;
     mutable std::size_t drawnFog = 0;
 
-    Impl(const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
+    Impl(GlContext& context, const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
         : desc(d)
         , rain(d.rain, eye, std::move(ground))
         , fog(d.fog, eye)
-        , enabled(d.enabled) {}
+        , enabled(d.enabled)
+        , lowResolution(context) {}
 
-    // Draws the particles of `all` whose billboards, at most `reachPixels` from their centres,
-    // can reach the view; returns how many.
-    std::size_t drawLayer(const Layer& layer, std::span<const ParticleInstance> all,
-                          const RenderView& view, float reachPixels) const {
+    // Keeps the particles of `all` whose billboards, at most `reachPixels` from their centres,
+    // can reach the view (in `visible`); returns how many.
+    std::size_t cull(std::span<const ParticleInstance> all, const RenderView& view,
+                     float reachPixels) const {
         detail::cullParticles(all, view.viewProjection(), view.viewport, reachPixels, visible);
+        return visible.size();
+    }
+
+    // Draws the particles cull() kept with `layer`'s sprite into the bound framebuffer.
+    void drawVisible(const Layer& layer) const {
         if (visible.empty()) {
-            return 0;
+            return;
         }
         // Streamed each frame: the simulation moved every particle.
         layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span(visible)), GL_STREAM_DRAW);
@@ -90,15 +100,29 @@ struct WeatherSystem::Impl {
         layer.vao.bind();
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(visible.size()));
         glBindVertexArray(0);
-        return visible.size();
     }
+
+    // Draws the fog puffs cull() kept into the low-resolution layer (resized already); the
+    // frame's framebuffer and viewport are bound again after.
+    void drawFogIntoLayer() const {
+        const detail::GlStateGuard frameTarget;
+        lowResolution.bind();
+        // The same blend as into the frame: the layer accumulates colour and coverage.
+        program->sceneDepthTexel.set(lowResolution.framePixelsPerTexel());
+        drawVisible(fogLayer);
+    }
+
+    // The particles into the bound framebuffer; soft fog puffs into the low-resolution layer,
+    // which is blended over the frame last when `blendLayer`, else left for the caller and
+    // returned (0: no layer this frame).
+    std::uint32_t render(const FrameInputs& frame, bool blendLayer);
 };
 
 WeatherSystem::WeatherSystem(GlContext& context, const WeatherDesc& desc,
                              const glm::vec3& cameraPosition, GroundHeightQuery ground) {
     desc.validate();
     context.makeCurrent();
-    m_impl = std::make_unique<Impl>(desc, cameraPosition, std::move(ground));
+    m_impl = std::make_unique<Impl>(context, desc, cameraPosition, std::move(ground));
     Impl& s = *m_impl;
     s.program.emplace();
     const float corners[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
@@ -128,21 +152,31 @@ void WeatherSystem::update(float dt, const glm::vec3& cameraPosition) {
 }
 
 void WeatherSystem::draw(const FrameInputs& frame) const {
-    Impl& s = *m_impl;
-    s.drawnRain = 0;
-    s.drawnFog = 0;
-    if (!s.enabled) {
-        return;
+    m_impl->render(frame, /*blendLayer=*/true);
+}
+
+std::uint32_t WeatherSystem::drawLeavingFogLayer(const FrameInputs& frame) const {
+    return m_impl->render(frame, /*blendLayer=*/false);
+}
+
+std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLayer) {
+    drawnRain = 0;
+    drawnFog = 0;
+    if (!enabled) {
+        return 0;
     }
-    const detail::ParticleProgram& p = *s.program;
+    const detail::ParticleProgram& p = *program;
     p.program.use();
-    s.frameBlock.use(frame);
+    frameBlock.use(frame);
     p.sprite.set(detail::units::kColour);
     GLboolean depthMask = GL_TRUE;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
     // Soft particles test against the frame's depth texture themselves; the framebuffer they
     // draw into then has no depth.
-    const bool soft = s.desc.softParticles && frame.sceneDepth != 0;
+    const bool soft = desc.softParticles && frame.sceneDepth != 0;
+    // Soft puffs go into a low-resolution layer (made here, before the textures are bound).
+    const bool fogLayered = soft && desc.fogDownsample > 1 && !fog.instances().empty() &&
+                            lowResolution.resize(frame.view.viewport, desc.fogDownsample);
     p.soft.set(soft);
     p.sceneDepth.set(frame.view.projection);
     if (soft) {
@@ -153,42 +187,62 @@ void WeatherSystem::draw(const FrameInputs& frame) const {
     }
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Premultiplied colour over the frame (particle.frag), and coverage: an opaque frame stays
+    // opaque.
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
+    p.sceneDepthTexel.set(glm::vec2(1.0f));
 
-    const FogDesc& fog = s.desc.fog;
+    const FogDesc& fogDesc = desc.fog;
     p.worldSized.set(true);
-    p.worldSize.set(fog.worldSize);
+    p.worldSize.set(fogDesc.worldSize);
     // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
     // height.
     p.pixelsPerUnit.set(frame.view.projection[1][1] * 0.5f *
                         float(std::max(1, frame.view.viewport.height)));
-    p.maxSize.set(fog.size);
+    p.maxSize.set(fogDesc.size);
     p.aspect.set(1.0f);
-    p.colour.set(fog.colour);
+    p.colour.set(fogDesc.colour);
     p.streaks.set(false);
-    p.softDistance.set(s.desc.fogSoftDistance);
-    // A puff is at most fog.size pixels across (particle.vert).
-    s.drawnFog = s.drawLayer(s.fogLayer, s.fog.instances(), frame.view, 0.5f * fog.size);
+    p.softDistance.set(desc.fogSoftDistance);
+    // A puff is at most fogDesc.size pixels across (particle.vert).
+    drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
+    const bool layerDrawn = fogLayered && drawnFog > 0;
+    if (layerDrawn) {
+        drawFogIntoLayer();
+        p.sceneDepthTexel.set(glm::vec2(1.0f));
+    } else if (drawnFog > 0) {
+        drawVisible(fogLayer);
+    }
 
-    const RainDesc& rain = s.desc.rain;
+    const RainDesc& rainDesc = desc.rain;
     p.worldSized.set(false);
-    p.sizeScale.set(rain.pointSizeScale);
-    p.minSize.set(rain.minPointSize);
-    p.maxSize.set(rain.maxPointSize);
-    p.aspect.set(s.desc.rainAspect);
-    p.colour.set(glm::vec4(rain.colour, 0.8f));
-    p.streaks.set(s.desc.rainStreaks);
-    p.streakDirection.set(glm::normalize(rain.direction));
-    p.streakWidth.set(s.desc.rainStreakWidth);
-    p.streakLength.set(s.desc.rainStreakLength);
-    p.nearFade.set(s.desc.rainNearFade);
-    p.softDistance.set(s.desc.rainSoftDistance);
-    s.drawnRain = s.drawLayer(s.rainLayer, s.rain.instances(), frame.view, rainReachPixels(s.desc));
+    p.sizeScale.set(rainDesc.pointSizeScale);
+    p.minSize.set(rainDesc.minPointSize);
+    p.maxSize.set(rainDesc.maxPointSize);
+    p.aspect.set(desc.rainAspect);
+    p.colour.set(glm::vec4(rainDesc.colour, 0.8f));
+    p.streaks.set(desc.rainStreaks);
+    p.streakDirection.set(glm::normalize(rainDesc.direction));
+    p.streakWidth.set(desc.rainStreakWidth);
+    p.streakLength.set(desc.rainStreakLength);
+    p.nearFade.set(desc.rainNearFade);
+    p.softDistance.set(desc.rainSoftDistance);
+    drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc));
+    drawVisible(rainLayer);
+    // The layer's puffs go over the rain: both are faint where they overlap, and over is what a
+    // caller blending the layer in a later pass gets too.
+    std::uint32_t leftLayer = 0;
+    if (layerDrawn && blendLayer) {
+        lowResolution.composite();
+    } else if (layerDrawn) {
+        leftLayer = lowResolution.texture();
+    }
 
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(depthMask);
+    return leftLayer;
 }
 
 std::size_t WeatherSystem::drawnRainDrops() const {

@@ -1,0 +1,80 @@
+#include "render/LowResolutionLayer.hpp"
+
+#include "render/GlStateGuard.hpp"
+#include "render/TextureUnits.hpp"
+
+#include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace terrain::detail {
+
+LowResolutionLayer::LowResolutionLayer(GlContext& context)
+    : m_context(context) {}
+
+bool LowResolutionLayer::resize(Extent frame, int divisor) {
+    if (!(frame == m_frame) || divisor != m_divisor || !m_framebuffer) {
+        if (frame == m_failedFrame) {
+            return false; // tried and logged already
+        }
+        const Extent size{(frame.width + divisor - 1) / divisor,
+                          (frame.height + divisor - 1) / divisor};
+        const GlStateGuard bindings; // checkComplete binds the new framebuffer
+        try {
+            gl::Texture colour = gl::Texture::createStorage2D(size.width, size.height, GL_RGBA16F,
+                                                              GL_RGBA, GL_HALF_FLOAT);
+            m_context.checkAllocation("the " + std::to_string(size.width) + "x" +
+                                          std::to_string(size.height) + " particle layer",
+                                      std::uint64_t(size.width) * std::uint64_t(size.height) * 8,
+                                      "raise weather.fogDownsample");
+            colour.setLabel("particle layer");
+            gl::Framebuffer framebuffer = gl::Framebuffer::create();
+            framebuffer.setLabel("particle layer");
+            framebuffer.attach(GL_COLOR_ATTACHMENT0, colour);
+            framebuffer.checkComplete("particle layer");
+            if (!m_program) {
+                m_program.emplace();
+                m_emptyVao = gl::VertexArray::create();
+            }
+            m_colour = std::move(colour);
+            m_framebuffer = std::move(framebuffer);
+        } catch (const Error& e) {
+            // Per-frame calls never throw: the caller draws at full resolution instead.
+            m_failedFrame = frame;
+            log(LogLevel::Warning, std::string("fog puffs at full resolution: ") + e.what());
+            return false;
+        }
+        m_frame = frame;
+        m_size = size;
+        m_divisor = divisor;
+    }
+    return true;
+}
+
+void LowResolutionLayer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
+    glViewport(0, 0, m_size.width, m_size.height);
+    const float transparent[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, transparent);
+}
+
+glm::vec2 LowResolutionLayer::framePixelsPerTexel() const {
+    return {float(m_frame.width) / float(m_size.width),
+            float(m_frame.height) / float(m_size.height)};
+}
+
+void LowResolutionLayer::composite() const {
+    m_program->program.use();
+    m_program->layer.set(units::kFrame);
+    m_colour.bind(units::kFrame);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    m_emptyVao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
+} // namespace terrain::detail

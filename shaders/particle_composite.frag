@@ -1,0 +1,12 @@
+#version 330 core
+// A low-resolution particle layer (premultiplied colour, coverage in alpha) over the frame, drawn
+// with blend GL_ONE, GL_ONE_MINUS_SRC_ALPHA and filtered bilinearly up to the frame's pixels.
+in vec2 vUv;
+
+uniform sampler2D uLayer;
+
+out vec4 fragColour;
+
+void main() {
+    fragColour = texture(uLayer, vUv);
+}

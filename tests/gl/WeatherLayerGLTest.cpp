@@ -1,0 +1,151 @@
+// WeatherSystem on its own, outside a Scene: soft fog puffs in their low-resolution layer, which
+// draw() blends over the caller's frame itself and drawLeavingFogLayer hands back instead.
+#include "support/GlTest.hpp"
+#include "support/GoldenImage.hpp"
+
+#include "gl/Framebuffer.hpp"
+#include "gl/Texture.hpp"
+
+#include <terrain/Camera.hpp>
+#include <terrain/WeatherSystem.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace terrain::test {
+namespace {
+
+// A frame as Scene makes one for soft particles: a colour target bound alone, and a depth
+// texture (cleared to the far plane: nothing in front of the puffs) bound for them to sample.
+class WeatherLayerGLTest : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        colour = gl::Texture::createStorage2D(width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+        depth = gl::Texture::createDepth(width, height, false);
+        cleared = gl::Framebuffer::create();
+        cleared.attach(GL_COLOR_ATTACHMENT0, colour);
+        cleared.attach(GL_DEPTH_ATTACHMENT, depth);
+        cleared.checkComplete("weather test frame");
+        colourOnly = gl::Framebuffer::create();
+        colourOnly.attach(GL_COLOR_ATTACHMENT0, colour);
+        colourOnly.checkComplete("weather test colour");
+    }
+
+    void TearDown() override {
+        // GL objects go while their context still exists.
+        colourOnly = {};
+        cleared = {};
+        depth = {};
+        colour = {};
+        GlTest::TearDown();
+    }
+
+    static WeatherDesc puffs(int downsample) {
+        WeatherDesc desc;
+        desc.enabled = true;
+        desc.rain.count = 1;
+        desc.fog.prewarm = true;
+        desc.fog.colour = {0.9f, 0.9f, 0.95f, 0.3f};
+        desc.fogDownsample = downsample;
+        return desc;
+    }
+
+    FrameInputs frame() const {
+        Camera camera;
+        camera.setPose(kEye, 30.0f, -5.0f);
+        FrameInputs f;
+        const float aspect = float(width) / float(height);
+        f.view.view = camera.viewMatrix();
+        f.view.projection = camera.projectionMatrix(aspect);
+        f.view.eye = kEye;
+        f.view.viewport = {width, height};
+        f.fog.enabled = false;
+        f.sceneDepth = depth.id();
+        return f;
+    }
+
+    // Clears the frame, lets `draw` draw the particles into its colour alone, reads it back.
+    template <class Draw>
+    Image render(Draw&& draw) {
+        cleared.bind();
+        glViewport(0, 0, width, height);
+        glClearColor(0.2f, 0.3f, 0.5f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        colourOnly.bind();
+        draw();
+        Image image(width, height, 4, PixelType::U8);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, colourOnly.id());
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.u8().data());
+        return image;
+    }
+
+    static constexpr glm::vec3 kEye{0.0f, 0.5f, 0.0f};
+    gl::Texture colour;
+    gl::Texture depth;
+    gl::Framebuffer cleared;
+    gl::Framebuffer colourOnly;
+};
+
+TEST_F(WeatherLayerGLTest, DrawBlendsTheLayerOverTheFrameItselfAndRestoresTheCallersTarget) {
+    const Image nothing = render([] {});
+    const WeatherSystem full(*context, puffs(1), kEye);
+    const Image atFullResolution = render([&] { full.draw(frame()); });
+    const WeatherSystem layered(*context, puffs(4), kEye);
+    GLint bound = 0;
+    GLint viewport[4] = {};
+    const Image inLayer = render([&] {
+        glViewport(0, 0, width, height);
+        layered.draw(frame());
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+        glGetIntegerv(GL_VIEWPORT, viewport);
+    });
+    EXPECT_EQ(GLuint(bound), colourOnly.id());
+    EXPECT_EQ(viewport[2], width);
+    EXPECT_EQ(viewport[3], height);
+    ASSERT_GT(layered.drawnFogPuffs(), 0u);
+    ASSERT_GT(compareImages(atFullResolution, nothing, 6).outlierFraction, 0.3)
+        << "the puffs must show";
+    // Nothing stands in front of the puffs, so the layer's only difference is its resolution.
+    const ImageDifference d = compareImages(inLayer, atFullResolution, 6);
+    EXPECT_LT(d.outlierFraction, 0.01);
+    EXPECT_LT(d.meanDifference, 1.0);
+    // An opaque frame stays opaque under the particles, either way.
+    for (const Image* image : {&inLayer, &atFullResolution}) {
+        int translucent = 0;
+        for (std::size_t i = 3; i < image->u8().size(); i += 4) {
+            translucent += image->u8()[i] < 255 ? 1 : 0;
+        }
+        EXPECT_EQ(translucent, 0);
+    }
+}
+
+TEST_F(WeatherLayerGLTest, DrawLeavingFogLayerHandsTheLayerBackUnblended) {
+    const Image nothing = render([] {});
+    const WeatherSystem layered(*context, puffs(4), kEye);
+    std::uint32_t layer = 0;
+    const Image frameAlone = render([&] { layer = layered.drawLeavingFogLayer(frame()); });
+    ASSERT_NE(layer, 0u);
+    EXPECT_LT(compareImages(frameAlone, nothing, 6).outlierFraction, 0.001)
+        << "the puffs are in the layer, not in the frame";
+    // The layer holds them: coverage in alpha, a quarter of the frame on each side.
+    const gl::Framebuffer reader = gl::Framebuffer::create();
+    reader.bind();
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer, 0);
+    std::vector<float> texels(std::size_t(width / 4) * std::size_t(height / 4) * 4);
+    glReadPixels(0, 0, width / 4, height / 4, GL_RGBA, GL_FLOAT, texels.data());
+    int covered = 0;
+    for (std::size_t i = 3; i < texels.size(); i += 4) {
+        covered += texels[i] > 0.01f ? 1 : 0;
+    }
+    EXPECT_GT(covered, int(texels.size() / 4) / 3);
+    // Without soft particles (no depth texture) there is no layer: everything is drawn.
+    FrameInputs hard = frame();
+    hard.sceneDepth = 0;
+    const Image drawn = render([&] { layer = layered.drawLeavingFogLayer(hard); });
+    EXPECT_EQ(layer, 0u);
+    EXPECT_GT(compareImages(drawn, nothing, 6).outlierFraction, 0.3);
+}
+
+} // namespace
+} // namespace terrain::test
