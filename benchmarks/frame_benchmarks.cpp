@@ -104,6 +104,51 @@ void poseOnPath(Camera& camera, int frame) {
     camera.setPose(eye, glm::degrees(std::atan2(to.z, to.x)), -10.0f);
 }
 
+// Two ways of rendering a frame, timed on the same path: each pose renders both, A first on even
+// frames and B first on odd ones, since the first render after the camera moves pays for more
+// than the second (a few ms here, measured with A and B the same scene) and a burst of load on a
+// shared machine slows a frame or two by far more than the difference being measured.
+struct PairedFrameTimes {
+    double a = 0.0; // median frame ms of each
+    double b = 0.0;
+    // The mean over the two orders of the median difference A - B: the order's bias cancels.
+    double difference = 0.0;
+};
+
+template <class RenderA, class RenderB>
+PairedFrameTimes timePaired(benchmark::State& state, Camera& camera, RenderA&& renderA,
+                            RenderB&& renderB) {
+    using Clock = std::chrono::steady_clock;
+    const auto timed = [](auto&& render) {
+        const Clock::time_point start = Clock::now();
+        render();
+        context().finish();
+        return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    };
+    std::vector<double> a;
+    std::vector<double> b;
+    std::vector<double> aFirst;
+    std::vector<double> bFirst;
+    int frame = 0;
+    for (auto _ : state) {
+        poseOnPath(camera, ++frame);
+        const bool aGoesFirst = frame % 2 == 0;
+        double ta = 0.0;
+        double tb = 0.0;
+        if (aGoesFirst) {
+            ta = timed(renderA);
+            tb = timed(renderB);
+        } else {
+            tb = timed(renderB);
+            ta = timed(renderA);
+        }
+        a.push_back(ta);
+        b.push_back(tb);
+        (aGoesFirst ? aFirst : bFirst).push_back(ta - tb);
+    }
+    return {median(a), median(b), 0.5 * (median(aFirst) + median(bFirst))};
+}
+
 void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
     Camera camera;
     scene.setTimingEnabled(perPass);
@@ -275,35 +320,23 @@ void BM_FrameWeatherBudget(benchmark::State& state) {
     scene.weather().setEnabled(false);
     scene.render(camera);
     context().finish();
-    using Clock = std::chrono::steady_clock;
-    std::vector<double> on;
-    std::vector<double> off;
-    std::vector<double> differences;
     double drops = 0.0;
-    int frame = 0;
-    for (auto _ : state) {
-        poseOnPath(camera, ++frame);
-        for (const bool weather : {true, false}) {
-            scene.weather().setEnabled(weather);
-            const Clock::time_point start = Clock::now();
-            scene.update(camera, 1.0f / 60.0f);
-            scene.render(camera);
-            context().finish();
-            const double ms =
-                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-            (weather ? on : off).push_back(ms);
-            if (weather) {
-                drops += double(scene.weather().drawnRainDrops());
-            }
+    int draws = 0;
+    const auto render = [&](bool weather) {
+        scene.weather().setEnabled(weather);
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+        if (weather) {
+            drops += double(scene.weather().drawnRainDrops());
+            ++draws;
         }
-        differences.push_back(on.back() - off.back());
-    }
-    // Medians: a burst of load on a shared machine slows a frame or two by far more than the
-    // weather costs, which would move a mean by milliseconds.
-    state.counters["weather_on_ms"] = median(on);
-    state.counters["weather_off_ms"] = median(off);
-    state.counters["weather_ms"] = median(differences);
-    state.counters["drops_drawn"] = drops / double(std::max<std::size_t>(on.size(), 1));
+    };
+    const PairedFrameTimes t = timePaired(
+        state, camera, [&] { render(true); }, [&] { render(false); });
+    state.counters["weather_on_ms"] = t.a;
+    state.counters["weather_off_ms"] = t.b;
+    state.counters["weather_ms"] = t.difference;
+    state.counters["drops_drawn"] = drops / double(std::max(draws, 1));
     state.SetLabel(contextLabel());
 }
 BENCHMARK(BM_FrameWeatherBudget)
@@ -315,6 +348,66 @@ BENCHMARK(BM_FrameWeatherBudget)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5.0);
+
+// What each default feature of the modern look costs: the default island with every feature on,
+// and the same scene with one feature off, rendered alternately frame by frame on the same path
+// (so load slows both alike). range(0) picks the feature (kFeatures). Counters: the median frame
+// ms of each, and cost_ms, the median of the pairs' differences.
+struct FeatureSwitch {
+    const char* name;
+    void (*off)(SceneDesc&);
+};
+const FeatureSwitch kFeatures[] = {
+    {"nothing (the same scene twice: the order's own bias)", [](SceneDesc&) {}},
+    {"terrain.fragmentNormals", [](SceneDesc& d) { d.terrain.fragmentNormals = false; }},
+    {"terrain.layerMaps", [](SceneDesc& d) { d.terrain.layerMaps = false; }},
+    {"terrain.layeredMaterial", [](SceneDesc& d) { d.terrain.layeredMaterial = false; }},
+    {"light.skyLight", [](SceneDesc& d) { d.light.skyLight = false; }},
+    {"skybox.aerialPerspective", [](SceneDesc& d) { d.skybox.aerialPerspective = false; }},
+    {"water.refraction", [](SceneDesc& d) { d.water.refraction = false; }},
+    {"water.detailNormals", [](SceneDesc& d) { d.water.detailNormals = false; }},
+    {"water.foam", [](SceneDesc& d) { d.water.foam = false; }},
+    {"water.microfacet", [](SceneDesc& d) { d.water.microfacet = false; }},
+    {"post.fxaa", [](SceneDesc& d) { d.post.fxaa = false; }},
+    {"reflection.enabled", [](SceneDesc& d) { d.reflection.enabled = false; }},
+    {"weather.enabled", [](SceneDesc& d) { d.weather.enabled = false; }},
+    {"shadow.enabled", [](SceneDesc& d) { d.shadow.enabled = false; }},
+    // Not features but the geometry's density: half the vertices on screen each way.
+    {"terrain.lod.vertexSpacingPixels 6 -> 12",
+     [](SceneDesc& d) { d.terrain.lod.vertexSpacingPixels = 12.0f; }},
+    {"water.grid 100 -> 50", [](SceneDesc& d) { d.water.grid = 50; }},
+};
+
+void BM_FrameFeatureCost(benchmark::State& state) {
+    const FeatureSwitch& feature = kFeatures[state.range(0)];
+    const SceneDesc all = allFeatures(SceneDesc());
+    SceneDesc without = all;
+    feature.off(without);
+    Scene with(context(), all);
+    Scene less(context(), without);
+    Camera camera;
+    poseOnPath(camera, 0);
+    for (Scene* scene : {&with, &less}) {
+        scene->render(camera); // warm-up: shaders, first shadow map
+    }
+    context().finish();
+    const auto render = [&](Scene& scene) {
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+    };
+    const PairedFrameTimes t = timePaired(
+        state, camera, [&] { render(with); }, [&] { render(less); });
+    state.counters["with_ms"] = t.a;
+    state.counters["without_ms"] = t.b;
+    state.counters["cost_ms"] = t.difference;
+    state.SetLabel(std::string(feature.name) + " off; " + contextLabel());
+}
+BENCHMARK(BM_FrameFeatureCost)
+    ->DenseRange(0, int(std::size(kFeatures)) - 1)
+    ->ArgName("feature")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 // The same island at growing sample counts, seen from the same camera: LOD keeps the frame cost
 // bounded by the screen. Field generation happens before timing starts.
