@@ -10,6 +10,7 @@ enum class ErrorCode {
     BadData,       // a file's contents are malformed, truncated or of an unsupported kind
     LimitExceeded, // a size beyond a configured or driver limit (maxBytes, GL_MAX_TEXTURE_SIZE)
     Gl,            // the GL context or driver: creation, a missing entry point, a shader's compile
+    ContextLost,   // the driver reset the GL context: remake it and everything made in it
 };
 
 } // namespace terrain

@@ -73,6 +73,20 @@ public:
     // counts them. The context stays usable.
     void checkAllocation(std::string_view what, std::uint64_t bytes, std::string_view remedy);
 
+    // Whether the driver has reset this context (a GPU hang or fault, a driver update, a switch
+    // of GPUs): every object made in it is gone and nothing drawn shows; the context and all
+    // made in it must be made again. Asked of the driver through GL robustness (GL 4.5, ARB or
+    // KHR_robustness), which tells only a context made to be told: EGL and GLFW contexts ask for
+    // that where the driver offers it (detectsContextLoss). Once true, stays true. Makes the
+    // context current.
+    bool contextLost();
+    // Throws Error (ContextLost) naming the back-end and the kind of reset when contextLost().
+    // Scene::render calls it each frame.
+    void checkNotLost();
+    // Whether this context can ever report a loss (false: OSMesa, or a driver without
+    // robustness; a reset then goes unseen).
+    bool detectsContextLoss() const;
+
 protected:
     friend const gl::Functions& gl::functionsOf(const GlContext& context);
     GlContext();
@@ -95,6 +109,7 @@ private:
     ErrorWatch m_errorWatch = ErrorWatch::None;
     std::uint64_t m_glErrors = 0;
     std::string m_lastGlError;
+    std::uint32_t m_resetStatus = 0; // the first reset reported (GL_*_CONTEXT_RESET), or 0
 };
 
 } // namespace terrain

@@ -29,8 +29,9 @@ public:
     // Advances time-dependent state (waves, particles) by dt seconds.
     void update(const Camera& camera, float dt);
     // Draws one frame as seen by `camera` into the context's default framebuffer. Throws Error
-    // only when the context cannot be made current (a lost EGL context); GL errors are counted on
-    // the context (GlContext::glErrorCount), not thrown.
+    // only when the context is lost: the driver reset it (ErrorCode::ContextLost, see
+    // GlContext::contextLost; make a new context and Scene) or it cannot be made current. GL
+    // errors are counted on the context (GlContext::glErrorCount), not thrown.
     void render(const Camera& camera);
 
     // Per-pass timing of render() (glFinish between passes; off by default).

@@ -344,17 +344,28 @@ EglContext::EglContext(const ContextDesc& desc, EglPlatform platform)
             }
             config = EGL_NO_CONFIG_KHR;
         }
-        const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                            3,
-                                            EGL_CONTEXT_MINOR_VERSION,
-                                            3,
-                                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                            EGL_CONTEXT_OPENGL_DEBUG,
-                                            desc.debug ? EGL_TRUE : EGL_FALSE,
-                                            EGL_NONE};
+        // A context the driver tells of resets (GlContext::contextLost) where it can; some
+        // drivers refuse the attribute, so a plain context is the fallback.
+        const bool robustness = hasExtension(extensions, "EGL_EXT_create_context_robustness");
+        EGLint contextAttributes[] = {
+            EGL_CONTEXT_MAJOR_VERSION,
+            3,
+            EGL_CONTEXT_MINOR_VERSION,
+            3,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+            EGL_CONTEXT_OPENGL_DEBUG,
+            desc.debug ? EGL_TRUE : EGL_FALSE,
+            robustness ? EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY_EXT : EGL_NONE,
+            EGL_LOSE_CONTEXT_ON_RESET_EXT,
+            EGL_NONE};
         m_impl->context =
             eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
+        if (m_impl->context == EGL_NO_CONTEXT && robustness) {
+            contextAttributes[8] = EGL_NONE;
+            m_impl->context =
+                eglCreateContext(m_impl->display, config, EGL_NO_CONTEXT, contextAttributes);
+        }
         if (m_impl->context == EGL_NO_CONTEXT) {
             throw Error(ErrorCode::Gl, "EGL: cannot create an OpenGL 3.3 core context (" +
                                            eglErrorName(eglGetError()) + ")");

@@ -122,6 +122,18 @@ void GlContext::finishCreation(bool debugOutput) {
         m_functions.reset();
         throw Error(ErrorCode::Gl, who + ": OpenGL 3.3 core is required, the driver gives " + got);
     }
+    // Resets are reported only to a context made with GL_LOSE_CONTEXT_ON_RESET. The query is an
+    // error on a driver without robustness; it runs before debug output is installed, and its
+    // error is drained here.
+    if (m_functions->robustnessResetStatus != nullptr) {
+        GLint strategy = 0;
+        glGetIntegerv(GL_RESET_NOTIFICATION_STRATEGY, &strategy);
+        while (glGetError() != GL_NO_ERROR) {
+        }
+        if (strategy == GL_LOSE_CONTEXT_ON_RESET) {
+            m_functions->resetStatus = m_functions->robustnessResetStatus;
+        }
+    }
     // TERRAIN_GL_POLL_ERRORS=1 takes the path of a driver without KHR_debug, so tests reach it.
     const char* poll = std::getenv("TERRAIN_GL_POLL_ERRORS");
     const bool forcePolling = poll != nullptr && std::string(poll) == "1";
@@ -178,6 +190,52 @@ void GlContext::checkAllocation(std::string_view what, std::uint64_t bytes,
                                                   std::to_string((bytes + (1u << 20) - 1) >> 20) +
                                                   " MiB); " + std::string(remedy));
     }
+}
+
+namespace {
+
+const char* resetCause(GLenum status) {
+    switch (status) {
+    case GL_GUILTY_CONTEXT_RESET:
+        return "this context caused it";
+    case GL_INNOCENT_CONTEXT_RESET:
+        return "another context caused it";
+    default:
+        return "the driver does not say why";
+    }
+}
+
+} // namespace
+
+bool GlContext::contextLost() {
+    if (m_resetStatus != 0) {
+        return true;
+    }
+    if (!m_functions || m_functions->resetStatus == nullptr) {
+        return false;
+    }
+    makeCurrent();
+    const GLenum status = m_functions->resetStatus();
+    if (status == GL_NO_ERROR) {
+        return false;
+    }
+    m_resetStatus = status;
+    log(LogLevel::Error, std::string("GL context (") + toString(backend()) +
+                             ") was reset by the driver: " + resetCause(status));
+    return true;
+}
+
+void GlContext::checkNotLost() {
+    if (contextLost()) {
+        throw Error(ErrorCode::ContextLost,
+                    std::string("GL context (") + toString(backend()) +
+                        ") was reset by the driver (" + resetCause(m_resetStatus) +
+                        "): everything made in it is gone; make a new context and a new Scene");
+    }
+}
+
+bool GlContext::detectsContextLoss() const {
+    return m_functions && m_functions->resetStatus != nullptr;
 }
 
 void GlContext::finish() {

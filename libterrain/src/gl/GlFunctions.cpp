@@ -25,6 +25,9 @@ std::vector<std::string> loadFunctions(Functions& table, void (*(*load)(const ch
                             table.glBeginQuery != nullptr && table.glEndQuery != nullptr &&
                             table.glGetQueryObjectiv != nullptr &&
                             table.glGetQueryObjectui64v != nullptr;
+    table.robustnessResetStatus = table.glGetGraphicsResetStatus != nullptr
+                                      ? table.glGetGraphicsResetStatus
+                                      : table.glGetGraphicsResetStatusARB;
     table.hasDebugOutput =
         table.glDebugMessageCallback != nullptr && table.glDebugMessageControl != nullptr;
     return missing;

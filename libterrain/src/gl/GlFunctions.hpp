@@ -22,6 +22,12 @@ struct Functions {
     bool hasDebugOutput = false;  // KHR_debug / GL 4.3 entry points resolved
     bool hasObjectLabel = false;  // glObjectLabel resolved
     bool hasTimerQueries = false; // the query entry points GL_TIME_ELAPSED needs resolved
+    // glGetGraphicsResetStatus (GL 4.5) or its ARB form, whichever resolved, or null.
+    PFNGLGETGRAPHICSRESETSTATUSPROC robustnessResetStatus = nullptr;
+    // The same, but only where the context was made to be told of resets
+    // (GL_RESET_NOTIFICATION_STRATEGY is GL_LOSE_CONTEXT_ON_RESET): set by GlContext once the
+    // context is current. Null: resets go unseen.
+    PFNGLGETGRAPHICSRESETSTATUSPROC resetStatus = nullptr;
 };
 
 // Fills `table` through `load`; returns the names of required entry points that did not resolve.

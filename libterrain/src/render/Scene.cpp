@@ -124,6 +124,8 @@ void Scene::update(const Camera& camera, float dt) {
 void Scene::render(const Camera& camera) {
     Impl& s = *m_impl;
     s.context.makeCurrent();
+    // A reset context draws nothing and holds none of the scene's objects: say so, every frame.
+    s.context.checkNotLost();
     using Clock = std::chrono::steady_clock;
     // After each pass: GL errors are looked for (only where the driver has no KHR_debug to report
     // them as they happen), and with timing on the pass is fenced by glFinish so its time is its
