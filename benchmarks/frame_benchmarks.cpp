@@ -376,6 +376,13 @@ const FeatureSwitch kFeatures[] = {
     {"terrain.lod.vertexSpacingPixels 6 -> 12",
      [](SceneDesc& d) { d.terrain.lod.vertexSpacingPixels = 12.0f; }},
     {"water.grid 100 -> 50", [](SceneDesc& d) { d.water.grid = 50; }},
+    // The weather's two particle kinds, each alone (the other and the distance fog stay on).
+    {"weather.rain (count 1)", [](SceneDesc& d) { d.weather.rain.count = 1; }},
+    {"weather.fog puffs (none spawn)",
+     [](SceneDesc& d) {
+         d.weather.fog.spawnRate = 0.0f;
+         d.weather.fog.prewarm = false;
+     }},
 };
 
 void BM_FrameFeatureCost(benchmark::State& state) {
