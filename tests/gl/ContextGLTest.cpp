@@ -1,3 +1,4 @@
+#include "support/ForwardingContext.hpp"
 #include "support/GlTest.hpp"
 
 #include "gl/Gl.hpp"
@@ -16,30 +17,16 @@ namespace {
 using ContextGLTest = GlTest;
 
 // The real context with one entry point hidden, as a driver that lacks it would be.
-class HidingContext final : public GlContext {
+class HidingContext final : public ForwardingContext {
 public:
     HidingContext(GlContext& real, std::string hidden)
-        : m_real(real)
+        : ForwardingContext(real)
         , m_hidden(std::move(hidden)) {}
-    void create() {
-        makeCurrentImpl();
-        finishCreation(false);
-    }
-    ~HidingContext() override { releaseCurrentTable(); }
-    Backend backend() const override { return m_real.backend(); }
     ProcAddress getProcAddress(const char* name) const override {
-        return name == m_hidden ? nullptr : m_real.getProcAddress(name);
+        return name == m_hidden ? nullptr : ForwardingContext::getProcAddress(name);
     }
-    Extent framebufferSize() const override { return m_real.framebufferSize(); }
-    std::uint32_t defaultFramebuffer() const override { return m_real.defaultFramebuffer(); }
-    void swapBuffers() override {}
-    void resize(Extent) override {}
-
-protected:
-    void makeCurrentImpl() override { m_real.makeCurrent(); }
 
 private:
-    GlContext& m_real;
     std::string m_hidden;
 };
 

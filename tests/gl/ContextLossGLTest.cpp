@@ -2,6 +2,7 @@
 // error, every frame, and the process lives on. No driver here can be made to reset on purpose,
 // so the test stands the real context behind a wrapper that answers the two robustness queries
 // as a reset driver would; every other call goes to the real one.
+#include "support/ForwardingContext.hpp"
 #include "support/GlTest.hpp"
 
 #include "gl/Gl.hpp"
@@ -33,17 +34,14 @@ void APIENTRY getIntegervOfAToldContext(GLenum name, GLint* value) {
     g_realGetIntegerv(name, value);
 }
 
-class ResettableContext final : public GlContext {
+class ResettableContext final : public ForwardingContext {
 public:
     explicit ResettableContext(GlContext& real)
-        : m_real(real) {
+        : ForwardingContext(real) {
         g_realGetIntegerv =
             reinterpret_cast<PFNGLGETINTEGERVPROC>(real.getProcAddress("glGetIntegerv"));
-        makeCurrentImpl();
-        finishCreation(false);
+        create();
     }
-    ~ResettableContext() override { releaseCurrentTable(); }
-    Backend backend() const override { return m_real.backend(); }
     ProcAddress getProcAddress(const char* name) const override {
         const std::string n = name;
         if (n == "glGetGraphicsResetStatus" || n == "glGetGraphicsResetStatusARB") {
@@ -52,18 +50,8 @@ public:
         if (n == "glGetIntegerv") {
             return reinterpret_cast<ProcAddress>(&getIntegervOfAToldContext);
         }
-        return m_real.getProcAddress(name);
+        return ForwardingContext::getProcAddress(name);
     }
-    Extent framebufferSize() const override { return m_real.framebufferSize(); }
-    std::uint32_t defaultFramebuffer() const override { return m_real.defaultFramebuffer(); }
-    void swapBuffers() override {}
-    void resize(Extent) override {}
-
-protected:
-    void makeCurrentImpl() override { m_real.makeCurrent(); }
-
-private:
-    GlContext& m_real;
 };
 
 TEST_F(ContextLossGLTest, AResetContextIsAClearErrorEveryFrameAndTheProcessLivesOn) {

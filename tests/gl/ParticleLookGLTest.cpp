@@ -86,20 +86,35 @@ TEST_F(ParticleLookGLTest, RainPastTheEyeFadesInsteadOfCoveringTheView) {
     EXPECT_GT(bars, 0.1) << "the reference's billboards, for contrast";
 }
 
-// Fog puffs sit on the water; soft particles fade each fragment by its distance in front of the
-// scene behind it. A fade distance far longer than the scene hides every puff (the frame without
-// puffs); a vanishing one is the hard-edged frame (soft particles off), up to the puffs' edges.
-TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
-    const Camera camera = cameraAt({-6.0f, 0.2f, -6.0f}, 45.0f, -2.0f);
+// Fog puffs without rain, four times as opaque as the default so they show plainly, there from
+// the first frame (prewarmed).
+SceneDesc puffsOnly() {
     SceneDesc desc;
     desc.weather.enabled = true;
     desc.weather.rain.count = 1;
     desc.weather.fog.prewarm = true;
     desc.weather.fog.colour.a = 0.3f;
-    SceneDesc noPuffs = desc;
-    noPuffs.weather.fog.spawnRate = 0.0f;
-    noPuffs.weather.fog.prewarm = false;
-    const Image without = render(noPuffs, camera);
+    return desc;
+}
+
+SceneDesc withoutPuffs(SceneDesc desc) {
+    desc.weather.fog.spawnRate = 0.0f;
+    desc.weather.fog.prewarm = false;
+    return desc;
+}
+
+// Just over the sea, looking at the island through the puffs.
+Camera puffPose() {
+    return SceneFrameTest::cameraAt({-6.0f, 0.2f, -6.0f}, 45.0f, -2.0f);
+}
+
+// Fog puffs sit on the water; soft particles fade each fragment by its distance in front of the
+// scene behind it. A fade distance far longer than the scene hides every puff (the frame without
+// puffs); a vanishing one is the hard-edged frame (soft particles off), up to the puffs' edges.
+TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
+    const Camera camera = puffPose();
+    SceneDesc desc = puffsOnly();
+    const Image without = render(withoutPuffs(desc), camera);
 
     desc.weather.softParticles = false;
     const Image hard = render(desc, camera);
@@ -124,16 +139,9 @@ TEST_F(ParticleLookGLTest, SoftParticlesFadeByTheDepthBehindThem) {
 // along the island's outline a band of about one layer pixel takes the fog of its neighbour:
 // here 1.1% of the pixels (0.9% with FXAA off), all on the outline.
 TEST_F(ParticleLookGLTest, FogPuffsInALowResolutionLayerLookLikeThePuffsAtFullResolution) {
-    const Camera camera = cameraAt({-6.0f, 0.2f, -6.0f}, 45.0f, -2.0f);
-    SceneDesc desc;
-    desc.weather.enabled = true;
-    desc.weather.rain.count = 1;
-    desc.weather.fog.prewarm = true;
-    desc.weather.fog.colour.a = 0.3f;
-    SceneDesc noPuffs = desc;
-    noPuffs.weather.fog.spawnRate = 0.0f;
-    noPuffs.weather.fog.prewarm = false;
-    const Image without = render(noPuffs, camera);
+    const Camera camera = puffPose();
+    SceneDesc desc = puffsOnly();
+    const Image without = render(withoutPuffs(desc), camera);
     ASSERT_EQ(desc.weather.fogDownsample, 4);
     const Image layered = render(desc, camera);
     desc.weather.fogDownsample = 1;
