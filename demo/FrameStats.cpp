@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <string>
 
 namespace demo {
 namespace {
@@ -120,6 +121,14 @@ std::string FrameStats::json(const terrain::GlContext& context, terrain::Scene& 
     }
     if (streaming.enabled) {
         extras += ", \"streaming\": " + streamingJson(streaming);
+    }
+    if (scene.weather().enabled()) {
+        // What the last frame drew of the particles alive: those that could reach the view.
+        extras += ", \"weather\": {\"rain_alive\": " +
+                  std::to_string(scene.weather().rain().instances().size()) +
+                  ", \"rain_drawn\": " + std::to_string(scene.weather().drawnRainDrops()) +
+                  ", \"fog_alive\": " + std::to_string(scene.weather().fog().instances().size()) +
+                  ", \"fog_drawn\": " + std::to_string(scene.weather().drawnFogPuffs()) + "}";
     }
     auto print = [&](char* buffer, std::size_t capacity) {
         return std::snprintf(buffer, capacity,

@@ -47,6 +47,14 @@ assert set(gpu) == {'shadow', 'reflection', 'terrain', 'water', 'sky', 'particle
 assert gpu['terrain'] > 0 and abs(gpu['total'] - s['median_ms']) < s['median_ms'] * 10, gpu
 assert ('egl_device' in s) == ('$backend' == 'egl'), s
 "
+check "weather stats" expect_exit 0 --headless --backend "$backend" --frames 2 --size 160x120 \
+    --set weather.enabled=true --set weather.fog.prewarm=true --stats
+check "  count what was drawn of what is alive" python3 -c "
+import json
+w = json.loads(open('$work/out.txt').read())['weather']
+assert w['rain_alive'] == 10000 and 0 < w['rain_drawn'] < w['rain_alive'], w
+assert w['fog_alive'] > 0 and w['fog_drawn'] <= w['fog_alive'], w
+"
 if [[ $backend == egl ]]; then
     TERRAIN_EGL_DEVICE=99 "$demo" --headless --size 32x24 --screenshot "$work/nodev.png" \
         2>"$work/nodev.txt"
