@@ -2,6 +2,8 @@
 #include "support/GoldenImage.hpp"
 #include "support/SceneFrameTest.hpp"
 
+#include <terrain/Scene.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -152,6 +154,26 @@ TEST_F(ParticleLookGLTest, FogPuffsInALowResolutionLayerLookLikeThePuffsAtFullRe
     EXPECT_LT(d.outlierFraction, 0.02);
     EXPECT_LT(d.meanDifference, 0.5);
     EXPECT_GT(d.maxDifference, 0) << "not the same pixels: the layer was used";
+}
+
+// The weather's shaders and sprites are made the first time it draws when a scene starts with it
+// off (most do): turned on later, it draws what a scene that started with it on draws.
+TEST_F(ParticleLookGLTest, WeatherTurnedOnLaterDrawsWhatItDrawsFromTheStart) {
+    SceneDesc on;
+    on.weather.enabled = true;
+    on.weather.fog.prewarm = true;
+    on.weather.rain.prewarm = true;
+    const Image fromTheStart = render(on, rainPose());
+    SceneDesc off = on;
+    off.weather.enabled = false;
+    Scene scene(*context, off);
+    scene.render(rainPose());
+    const Image dry = context->readPixels();
+    scene.weather().setEnabled(true);
+    scene.render(rainPose());
+    const Image later = context->readPixels();
+    ASSERT_GT(compareImages(fromTheStart, dry, 8).outlierFraction, 0.02) << "the rain must show";
+    EXPECT_EQ(compareImages(later, fromTheStart, 1).maxDifference, 0);
 }
 
 TEST_F(ParticleLookGLTest, RainAndFogMatchGolden) {

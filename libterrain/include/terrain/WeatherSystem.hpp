@@ -19,6 +19,8 @@ namespace terrain {
 class WeatherSystem {
 public:
     // `ground` lets drops die on the terrain (may be empty). Throws Error naming the file or field.
+    // The shaders and sprites are made now when desc.enabled, else the first time the weather
+    // draws (most scenes start with it off; a failure then is logged and nothing drawn).
     WeatherSystem(GlContext& context, const WeatherDesc& desc, const glm::vec3& cameraPosition,
                   GroundHeightQuery ground = {});
     ~WeatherSystem();

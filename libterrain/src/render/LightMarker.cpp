@@ -1,11 +1,15 @@
 #include "render/LightMarker.hpp"
 
+#include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
+
 #include "gl/Texture.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
+#include <string>
 
 namespace terrain::detail {
 namespace {
@@ -33,7 +37,9 @@ std::vector<float> cube() {
 } // namespace
 
 LightMarker::LightMarker(const LightDesc& light)
-    : m_light(light) {
+    : m_light(light) {}
+
+void LightMarker::makeGlObjects() const {
     m_program.emplace();
     const std::vector<float> vertices = cube();
     m_vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(vertices));
@@ -49,6 +55,18 @@ LightMarker::LightMarker(const LightDesc& light)
 }
 
 void LightMarker::draw(const glm::mat4& viewProjection) const {
+    if (!m_program && !m_failed) {
+        try {
+            makeGlObjects();
+        } catch (const Error& e) {
+            m_failed = true;
+            m_program.reset();
+            log(LogLevel::Error, std::string("light marker: ") + e.what());
+        }
+    }
+    if (m_failed) {
+        return;
+    }
     const MeshProgram& p = *m_program;
     p.program.use();
     p.model.set(glm::scale(glm::translate(glm::mat4(1.0f), m_light.position.value()),

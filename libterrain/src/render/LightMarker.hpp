@@ -13,18 +13,23 @@
 
 namespace terrain::detail {
 
-// The small unlit cube drawn at the light's position (the viewer's M key).
+// The small unlit cube drawn at the light's position (the viewer's M key). Its GL objects are
+// made when it is first drawn: it starts hidden, and a cold start pays for every shader made.
 class LightMarker {
 public:
     explicit LightMarker(const LightDesc& light);
+    // Never throws: objects that cannot be made are logged once and nothing is drawn.
     void draw(const glm::mat4& viewProjection) const;
 
 private:
+    void makeGlObjects() const;
+
     LightDesc m_light;
-    std::optional<MeshProgram> m_program;
-    gl::Buffer m_vertices;
-    gl::VertexArray m_vao;
-    gl::Texture m_white;
+    mutable std::optional<MeshProgram> m_program;
+    mutable gl::Buffer m_vertices;
+    mutable gl::VertexArray m_vao;
+    mutable gl::Texture m_white;
+    mutable bool m_failed = false;
 };
 
 } // namespace terrain::detail

@@ -1,4 +1,5 @@
 #include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
 #include <terrain/WeatherSystem.hpp>
 
 #include "core/ParticleCulling.hpp"
@@ -63,6 +64,13 @@ struct WeatherSystem::Impl {
     RainSimulation rain;
     FogSimulation fog;
     bool enabled;
+    // The sprites the GL objects are made from: the desc's files, read by the constructor (a bad
+    // one is its error), or empty for the procedural ones.
+    Image rainImage;
+    Image fogImage;
+    // The GL objects are made the first time the weather draws (or at once when it starts on):
+    // most scenes start with it off, and a shader compile is most of a cold start's time.
+    bool glFailed = false;
     std::optional<detail::ParticleProgram> program;
     detail::FrameBlock frameBlock;
     gl::Buffer corners;
@@ -80,6 +88,32 @@ struct WeatherSystem::Impl {
         , fog(d.fog, eye)
         , enabled(d.enabled)
         , lowResolution(context) {}
+
+    void makeGlObjects() {
+        program.emplace();
+        const float quad[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
+        corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(quad));
+        rainLayer = makeLayer(corners, rainImage.empty() ? detail::rainSprite(64) : rainImage);
+        fogLayer = makeLayer(corners, fogImage.empty() ? detail::fogSprite(128, 11) : fogImage);
+        rainImage = Image();
+        fogImage = Image();
+    }
+
+    // Makes the GL objects the first time they are needed; false when that failed (said once:
+    // per-frame calls never throw).
+    bool haveGlObjects() {
+        if (program || glFailed) {
+            return !glFailed;
+        }
+        try {
+            makeGlObjects();
+        } catch (const Error& e) {
+            glFailed = true;
+            program.reset();
+            log(LogLevel::Error, std::string("weather: cannot draw the particles: ") + e.what());
+        }
+        return !glFailed;
+    }
 
     // Keeps the particles of `all` whose billboards, at most `reachPixels` from their centres,
     // can reach the view (in `visible`); returns how many.
@@ -124,13 +158,15 @@ WeatherSystem::WeatherSystem(GlContext& context, const WeatherDesc& desc,
     context.makeCurrent();
     m_impl = std::make_unique<Impl>(context, desc, cameraPosition, std::move(ground));
     Impl& s = *m_impl;
-    s.program.emplace();
-    const float corners[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
-    s.corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(corners));
-    s.rainLayer = makeLayer(s.corners, desc.rainTexture.empty() ? detail::rainSprite(64)
-                                                                : Image::load(desc.rainTexture));
-    s.fogLayer = makeLayer(s.corners, desc.fogTexture.empty() ? detail::fogSprite(128, 11)
-                                                              : Image::load(desc.fogTexture));
+    if (!desc.rainTexture.empty()) {
+        s.rainImage = Image::load(desc.rainTexture);
+    }
+    if (!desc.fogTexture.empty()) {
+        s.fogImage = Image::load(desc.fogTexture);
+    }
+    if (desc.enabled) {
+        s.makeGlObjects(); // on from the start: any failure is the constructor's error
+    }
 }
 
 WeatherSystem::~WeatherSystem() = default;
@@ -162,7 +198,7 @@ std::uint32_t WeatherSystem::drawLeavingFogLayer(const FrameInputs& frame) const
 std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLayer) {
     drawnRain = 0;
     drawnFog = 0;
-    if (!enabled) {
+    if (!enabled || !haveGlObjects()) {
         return 0;
     }
     const detail::ParticleProgram& p = *program;
