@@ -6,11 +6,11 @@
 # (TerrainMesh*), the layer maps, one thread a layer (TerrainLayerMaps*), the glTF export's chunk
 # workers (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
 # pyramids left out: under TSan they take minutes and run the same workers as the others; and its
-# two forking tests, below). Any report fails the run. Extra arguments go to the test binary
-# (e.g. --gtest_filter=TileExport.*).
+# two forking tests, below); then the GL tests of the streamed terrain and of Scene (below). Any
+# report fails the run. Extra arguments go to the test binaries (e.g. --gtest_filter=TileExport.*).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
-configure_and_build tsan terrain_threaded_tests
+configure_and_build tsan terrain_threaded_tests terrain_threaded_gl_tests
 cd "$ROOT"
 filter='HeightfieldTest.*:HeightTileSource.*:HeightTileCache.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
 slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
@@ -25,3 +25,9 @@ slow+=':TileExport.AFullDiskPartWayLeavesNoIndex:TileExport.AFailedExportIntoAnE
 # explained, are in tests/sanitizers/tsan.supp.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tests/sanitizers/tsan.supp"
 build/tsan/tests/terrain_threaded_tests --gtest_filter="$filter-$slow" "$@"
+# The GL tests whose scenes run threads beside the GL thread: the streamed terrain's tile workers
+# (StreamingGLTest) and Scene's heightfield load (SceneGLTest), on both headless back-ends. Mesa's
+# own threads are not ours (tests/sanitizers/tsan.supp).
+for backend in egl osmesa; do
+    TERRAIN_GL_BACKEND=$backend build/tsan/tests/terrain_threaded_gl_tests --gtest_brief=1 "$@"
+done

@@ -118,6 +118,10 @@ list(TRANSFORM TERRAIN_THREADED_TESTS APPEND .cpp)
 add_executable(terrain_threaded_tests EXCLUDE_FROM_ALL ${TERRAIN_THREADED_TESTS})
 target_link_libraries(terrain_threaded_tests PRIVATE terrain_test_support GTest::gtest_main
     TinyGLTF::TinyGLTF)
+# The GL tests whose scenes run threads beside the GL thread (the streamed terrain's tile
+# workers; Scene's heightfield load), alone for the same reason (scripts/tsan.sh).
+add_executable(terrain_threaded_gl_tests EXCLUDE_FROM_ALL gl/StreamingGLTest.cpp gl/SceneGLTest.cpp)
+target_link_libraries(terrain_threaded_gl_tests PRIVATE terrain_test_support GTest::gtest_main)
 
 # terrain-demo end to end, once per headless back-end.
 if(TERRAIN_BUILD_APPS)
