@@ -247,8 +247,9 @@ BENCHMARK(BM_FrameReferenceScene)
 // The modern look's cost against the reference look's, every other feature on: the two scenes
 // render alternately, frame by frame, on the same path, so a loaded machine slows both alike and
 // the ratio holds. range(0): 0 the island, 1 the reference engine's own scene (its photo sky
-// stays, so there the new look is the HDR target, tone mapping, FXAA and the sun). Counters:
-// each look's mean frame ms and modern / reference.
+// stays, so there the new look is the HDR target, tone mapping, FXAA and the sun). Each pose
+// renders both looks in alternating order (timePaired). Counters: each look's median frame ms,
+// their ratio and the modern look's extra ms.
 void BM_FrameLookBudget(benchmark::State& state) {
     SceneDesc modern;
     if (state.range(0) == 1 && !referenceDesc(modern, /*modernLook=*/true)) {
@@ -264,26 +265,17 @@ void BM_FrameLookBudget(benchmark::State& state) {
         scene->render(camera); // warm-up: shaders, first shadow map
     }
     context().finish();
-    using Clock = std::chrono::steady_clock;
-    double referenceMs = 0.0;
-    double modernMs = 0.0;
-    int frame = 0;
-    for (auto _ : state) {
-        poseOnPath(camera, ++frame);
-        for (Scene* scene : {&reference, &current}) {
-            const Clock::time_point start = Clock::now();
-            scene->update(camera, 1.0f / 60.0f);
-            scene->render(camera);
-            context().finish();
-            const double ms =
-                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-            (scene == &reference ? referenceMs : modernMs) += ms;
-        }
-    }
-    const double n = double(state.iterations());
-    state.counters["reference_ms"] = referenceMs / n;
-    state.counters["modern_ms"] = modernMs / n;
-    state.counters["modern_over_reference"] = modernMs / std::max(referenceMs, 1e-9);
+    const auto render = [&](Scene& scene) {
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+    };
+    const PairedFrameTimes t = timePaired(
+        state, camera, [&] { render(current); }, [&] { render(reference); });
+    state.counters["reference_ms"] = t.b;
+    state.counters["modern_ms"] = t.a;
+    // The ratio of the medians, and the modern look's extra time, order-corrected.
+    state.counters["modern_over_reference"] = t.a / std::max(t.b, 1e-9);
+    state.counters["modern_extra_ms"] = t.difference;
 }
 BENCHMARK(BM_FrameLookBudget)
     ->ArgName("referenceScene")
