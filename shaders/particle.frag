@@ -24,7 +24,8 @@ void main() {
     vec4 sprite = texture(uSprite, vUv);
     float alpha = sprite.a * uColour.a * vAlpha;
     if (uSoft) {
-        float behind = viewDepthOf(texelFetch(uSceneDepth, ivec2(gl_FragCoord.xy * uSceneDepthTexel), 0).r);
+        float behind =
+            viewDepthOf(texelFetch(uSceneDepth, ivec2(gl_FragCoord.xy * uSceneDepthTexel), 0).r);
         alpha *= clamp((behind - vViewDepth) / uSoftDistance, 0.0, 1.0);
     }
     if (alpha < 0.004) {
