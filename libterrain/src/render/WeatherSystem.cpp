@@ -76,11 +76,11 @@ struct WeatherSystem::Impl {
     gl::Buffer corners;
     Layer rainLayer;
     Layer fogLayer;
-    mutable detail::LowResolutionLayer lowResolution;
+    detail::LowResolutionLayer lowResolution;
     // The particles of the frame being drawn that can reach the view (cullParticles), reused.
-    mutable std::vector<ParticleInstance> visible;
-    mutable std::size_t drawnRain = 0;
-    mutable std::size_t drawnFog = 0;
+    std::vector<ParticleInstance> visible;
+    std::size_t drawnRain = 0;
+    std::size_t drawnFog = 0;
 
     Impl(GlContext& context, const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
         : desc(d)
@@ -118,7 +118,7 @@ struct WeatherSystem::Impl {
     // Keeps the particles of `all` whose billboards, at most `reachPixels` from their centres,
     // can reach the view (in `visible`); returns how many.
     std::size_t cull(std::span<const ParticleInstance> all, const RenderView& view,
-                     float reachPixels) const {
+                     float reachPixels) {
         detail::cullParticles(all, view.viewProjection(), view.viewport, reachPixels, visible);
         return visible.size();
     }
@@ -138,7 +138,7 @@ struct WeatherSystem::Impl {
 
     // Draws the fog puffs cull() kept into the low-resolution layer (resized already); the
     // frame's framebuffer and viewport are bound again after.
-    void drawFogIntoLayer() const {
+    void drawFogIntoLayer() {
         const detail::GlStateGuard frameTarget;
         lowResolution.bind();
         // The same blend as into the frame: the layer accumulates colour and coverage.
