@@ -34,10 +34,6 @@ bool LowResolutionLayer::resize(Extent frame, int divisor) {
             framebuffer.setLabel("particle layer");
             framebuffer.attach(GL_COLOR_ATTACHMENT0, colour);
             framebuffer.checkComplete("particle layer");
-            if (!m_program) {
-                m_program.emplace();
-                m_emptyVao = gl::VertexArray::create();
-            }
             m_colour = std::move(colour);
             m_framebuffer = std::move(framebuffer);
         } catch (const Error& e) {
@@ -65,7 +61,23 @@ glm::vec2 LowResolutionLayer::framePixelsPerTexel() const {
             float(m_frame.height) / float(m_size.height)};
 }
 
-void LowResolutionLayer::composite() const {
+void LowResolutionLayer::composite() {
+    // Its program is made only here: a caller blending the layer in a pass of its own (Scene's
+    // post pass) never compiles it.
+    if (!m_program) {
+        if (m_compositeFailed) {
+            return;
+        }
+        try {
+            m_program.emplace();
+            m_emptyVao = gl::VertexArray::create();
+        } catch (const Error& e) {
+            m_program.reset();
+            m_compositeFailed = true;
+            log(LogLevel::Error, std::string("fog puffs not blended: ") + e.what());
+            return;
+        }
+    }
     m_program->program.use();
     m_program->layer.set(units::kFrame);
     m_colour.bind(units::kFrame);

@@ -26,11 +26,10 @@ class LowResolutionLayer {
 public:
     explicit LowResolutionLayer(GlContext& context);
 
-    // Makes or remakes the layer for a frame of `frame` pixels divided by `divisor` (and its
-    // program, the first time). Call it before binding the textures a draw needs: making a
-    // texture binds it on the active unit. Returns false when the driver cannot hold a target of
-    // that size: it says why once (a warning) and is not tried again until the size changes.
-    // Never throws.
+    // Makes or remakes the layer for a frame of `frame` pixels divided by `divisor`. Call it before
+    // binding the textures a draw needs: making a texture binds it on the active unit. Returns
+    // false when the driver cannot hold a target of that size: it says why once (a warning) and is
+    // not tried again until the size changes. Never throws.
     bool resize(Extent frame, int divisor);
     // Binds the layer (as resized) for drawing, cleared to transparent, its viewport set.
     void bind() const;
@@ -39,8 +38,9 @@ public:
     // The layer's colour texture (GL name), as last drawn.
     std::uint32_t texture() const { return m_colour.id(); }
     // Blends the layer over the framebuffer and viewport bound now (the frame's); leaves the
-    // blend state set to the layer's and depth testing off.
-    void composite() const;
+    // blend state set to the layer's and depth testing off. Never throws (a program that cannot
+    // be made is logged once, and nothing blended).
+    void composite();
 
 private:
     GlContext& m_context;
@@ -51,6 +51,7 @@ private:
     gl::Texture m_colour;
     gl::Framebuffer m_framebuffer;
     std::optional<ParticleCompositeProgram> m_program;
+    bool m_compositeFailed = false;
     gl::VertexArray m_emptyVao; // the fullscreen triangle needs no buffers
 };
 
