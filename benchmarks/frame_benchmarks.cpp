@@ -149,6 +149,23 @@ PairedFrameTimes timePaired(benchmark::State& state, Camera& camera, RenderA&& r
     return {median(a), median(b), 0.5 * (median(aFirst) + median(bFirst))};
 }
 
+// Two scenes on the same path through timePaired, each warmed up first (shaders, first shadow
+// map) and stepped by 1/60 s before each of its frames.
+PairedFrameTimes timeTwoScenes(benchmark::State& state, Scene& a, Scene& b) {
+    Camera camera;
+    poseOnPath(camera, 0);
+    for (Scene* scene : {&a, &b}) {
+        scene->render(camera);
+    }
+    context().finish();
+    const auto render = [&](Scene& scene) {
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+    };
+    return timePaired(
+        state, camera, [&] { render(a); }, [&] { render(b); });
+}
+
 void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
     Camera camera;
     scene.setTimingEnabled(perPass);
@@ -259,18 +276,7 @@ void BM_FrameLookBudget(benchmark::State& state) {
     modern = allFeatures(modern);
     Scene reference(context(), modern.withReferenceLook());
     Scene current(context(), modern);
-    Camera camera;
-    poseOnPath(camera, 0);
-    for (Scene* scene : {&reference, &current}) {
-        scene->render(camera); // warm-up: shaders, first shadow map
-    }
-    context().finish();
-    const auto render = [&](Scene& scene) {
-        scene.update(camera, 1.0f / 60.0f);
-        scene.render(camera);
-    };
-    const PairedFrameTimes t = timePaired(
-        state, camera, [&] { render(current); }, [&] { render(reference); });
+    const PairedFrameTimes t = timeTwoScenes(state, current, reference);
     state.counters["reference_ms"] = t.b;
     state.counters["modern_ms"] = t.a;
     // The ratio of the medians, and the modern look's extra time, order-corrected.
@@ -384,18 +390,7 @@ void BM_FrameFeatureCost(benchmark::State& state) {
     feature.off(without);
     Scene with(context(), all);
     Scene less(context(), without);
-    Camera camera;
-    poseOnPath(camera, 0);
-    for (Scene* scene : {&with, &less}) {
-        scene->render(camera); // warm-up: shaders, first shadow map
-    }
-    context().finish();
-    const auto render = [&](Scene& scene) {
-        scene.update(camera, 1.0f / 60.0f);
-        scene.render(camera);
-    };
-    const PairedFrameTimes t = timePaired(
-        state, camera, [&] { render(with); }, [&] { render(less); });
+    const PairedFrameTimes t = timeTwoScenes(state, with, less);
     state.counters["with_ms"] = t.a;
     state.counters["without_ms"] = t.b;
     state.counters["cost_ms"] = t.difference;

@@ -78,7 +78,7 @@ public:
     // made in it must be made again. Asked of the driver through GL robustness (GL 4.5, ARB or
     // KHR_robustness), which tells only a context made to be told: EGL and GLFW contexts ask for
     // that where the driver offers it (detectsContextLoss). Once true, stays true. Makes the
-    // context current.
+    // context current if another GlContext was made current since.
     bool contextLost();
     // Throws Error (ContextLost) naming the back-end and the kind of reset when contextLost().
     // Scene::render calls it each frame.

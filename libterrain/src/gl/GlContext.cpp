@@ -214,7 +214,9 @@ bool GlContext::contextLost() {
     if (!m_functions || m_functions->resetStatus == nullptr) {
         return false;
     }
-    makeCurrent();
+    if (!wasLastCurrent()) {
+        makeCurrent(); // Scene::render asks right after making it current
+    }
     const GLenum status = m_functions->resetStatus();
     if (status == GL_NO_ERROR) {
         return false;

@@ -39,7 +39,7 @@ std::vector<float> cube() {
 LightMarker::LightMarker(const LightDesc& light)
     : m_light(light) {}
 
-void LightMarker::makeGlObjects() const {
+void LightMarker::makeGlObjects() {
     m_program.emplace();
     const std::vector<float> vertices = cube();
     m_vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(vertices));
@@ -54,7 +54,7 @@ void LightMarker::makeGlObjects() const {
     m_white = gl::Texture::create2D(white, {.mipmaps = false});
 }
 
-void LightMarker::draw(const glm::mat4& viewProjection) const {
+void LightMarker::draw(const glm::mat4& viewProjection) {
     if (!m_program && !m_failed) {
         try {
             makeGlObjects();

@@ -19,17 +19,17 @@ class LightMarker {
 public:
     explicit LightMarker(const LightDesc& light);
     // Never throws: objects that cannot be made are logged once and nothing is drawn.
-    void draw(const glm::mat4& viewProjection) const;
+    void draw(const glm::mat4& viewProjection);
 
 private:
-    void makeGlObjects() const;
+    void makeGlObjects();
 
     LightDesc m_light;
-    mutable std::optional<MeshProgram> m_program;
-    mutable gl::Buffer m_vertices;
-    mutable gl::VertexArray m_vao;
-    mutable gl::Texture m_white;
-    mutable bool m_failed = false;
+    std::optional<MeshProgram> m_program;
+    gl::Buffer m_vertices;
+    gl::VertexArray m_vao;
+    gl::Texture m_white;
+    bool m_failed = false;
 };
 
 } // namespace terrain::detail
