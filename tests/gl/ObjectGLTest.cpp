@@ -1,5 +1,6 @@
 #include "support/GlTest.hpp"
 
+#include "core/MipChain.hpp"
 #include "gl/Buffer.hpp"
 #include "gl/Framebuffer.hpp"
 #include "gl/Program.hpp"
@@ -9,6 +10,12 @@
 
 #include <terrain/Error.hpp>
 #include <terrain/GlObjectCount.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+#include <string>
 
 namespace terrain::test {
 namespace {
@@ -102,6 +109,68 @@ TEST_F(ObjectGLTest, TexturesKeepThePixelType) {
         EXPECT_EQ(f.internalFormat, type == PixelType::U8    ? GLenum(GL_R8)
                                     : type == PixelType::U16 ? GLenum(GL_R16)
                                                              : GLenum(GL_R32F));
+        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    }
+}
+
+// create2D and create2DArray filter their mipmap levels on the CPU. Each is what the driver's own
+// glGenerateMipmap makes of the level above it, within one step of rounding (linear and sRGB),
+// and every level down to 1x1 is uploaded (so the texture is complete).
+Image readLevel(GLenum target, GLuint texture, int level, int width, int height) {
+    Image out(width, height, 4, PixelType::U8);
+    glBindTexture(target, texture);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(target, level, GL_RGBA, GL_UNSIGNED_BYTE, out.bytes().data());
+    return out;
+}
+
+int largestDifference(const Image& a, const Image& b) {
+    int largest = 0;
+    for (std::size_t i = 0; i < a.u8().size(); ++i) {
+        largest = std::max(largest, std::abs(int(a.u8()[i]) - int(b.u8()[i])));
+    }
+    return largest;
+}
+
+TEST_F(ObjectGLTest, MipmapsBuiltOnTheCpuMatchTheDriversGenerateMipmap) {
+    ASSERT_NE(glGetTexImage, nullptr);
+    Image image(64, 32, 4, PixelType::U8);
+    std::uint32_t state = 12345u;
+    for (std::uint8_t& byte : image.u8()) {
+        state = state * 1664525u + 1013904223u;
+        byte = std::uint8_t(state >> 24);
+    }
+    for (const bool srgb : {false, true}) {
+        SCOPED_TRACE(srgb ? "sRGB" : "linear");
+        const gl::Texture ours = gl::Texture::create2D(image, {.srgb = srgb});
+        const gl::Texture array = gl::Texture::create2DArray(std::span(&image, 1), {.srgb = srgb});
+        GLuint driver = 0;
+        glGenTextures(1, &driver);
+        glBindTexture(GL_TEXTURE_2D, driver);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GLint(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8), 64, 32, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, image.bytes().data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        Image driverAbove = image;
+        Image oursAbove = image;
+        for (int level = 1; level <= 6; ++level) {
+            SCOPED_TRACE("level " + std::to_string(level));
+            const int w = std::max(1, driverAbove.width() / 2);
+            const int h = std::max(1, driverAbove.height() / 2);
+            const Image driverLevel = readLevel(GL_TEXTURE_2D, driver, level, w, h);
+            EXPECT_LE(
+                largestDifference(terrain::detail::nextMipLevel(driverAbove, srgb), driverLevel),
+                1);
+            const Image oursLevel = readLevel(GL_TEXTURE_2D, ours.id(), level, w, h);
+            EXPECT_EQ(largestDifference(terrain::detail::nextMipLevel(oursAbove, srgb), oursLevel),
+                      0);
+            EXPECT_EQ(largestDifference(readLevel(GL_TEXTURE_2D_ARRAY, array.id(), level, w, h),
+                                        oursLevel),
+                      0);
+            driverAbove = driverLevel;
+            oursAbove = oursLevel;
+        }
+        glDeleteTextures(1, &driver);
         EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     }
 }

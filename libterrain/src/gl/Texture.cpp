@@ -2,7 +2,10 @@
 
 #include <terrain/Error.hpp>
 
+#include "core/MipChain.hpp"
+
 #include <string>
+#include <vector>
 
 namespace terrain::gl {
 
@@ -65,8 +68,14 @@ Texture Texture::create2D(const Image& image, const TextureOptions& options) {
     glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internalFormat), image.width(), image.height(), 0,
                  f.format, f.type, image.bytes().data());
     applyOptions(GL_TEXTURE_2D, options);
+    // The chain is filtered on the CPU rather than by glGenerateMipmap: see MipChain.hpp.
     if (options.mipmaps) {
-        glGenerateMipmap(GL_TEXTURE_2D);
+        const std::vector<Image> levels = terrain::detail::mipChainBelow(image, options.srgb);
+        for (std::size_t i = 0; i < levels.size(); ++i) {
+            const Image& level = levels[i];
+            glTexImage2D(GL_TEXTURE_2D, GLint(i + 1), GLint(f.internalFormat), level.width(),
+                         level.height(), 0, f.format, f.type, level.bytes().data());
+        }
     }
     return texture;
 }
@@ -91,15 +100,28 @@ Texture Texture::create2DArray(std::span<const Image> layers, const TextureOptio
     Texture texture(generate(GL_TEXTURE_2D_ARRAY), GL_TEXTURE_2D_ARRAY, first.width(),
                     first.height());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(f.internalFormat), first.width(), first.height(),
-                 GLsizei(layers.size()), 0, f.format, f.type, nullptr);
-    for (std::size_t i = 0; i < layers.size(); ++i) {
-        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, GLint(i), first.width(), first.height(), 1,
-                        f.format, f.type, layers[i].bytes().data());
-    }
+    // Level 0 of every layer, then (as in create2D, on the CPU) the levels below it.
+    auto upload = [&](GLint level, int width, int height, auto&& layerImage) {
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, level, GLint(f.internalFormat), width, height,
+                     GLsizei(layers.size()), 0, f.format, f.type, nullptr);
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            glTexSubImage3D(GL_TEXTURE_2D_ARRAY, level, 0, 0, GLint(i), width, height, 1, f.format,
+                            f.type, layerImage(i).bytes().data());
+        }
+    };
+    upload(0, first.width(), first.height(),
+           [&](std::size_t i) -> const Image& { return layers[i]; });
     applyOptions(GL_TEXTURE_2D_ARRAY, options);
     if (options.mipmaps) {
-        glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+        std::vector<std::vector<Image>> chains;
+        for (const Image& layer : layers) {
+            chains.push_back(terrain::detail::mipChainBelow(layer, options.srgb));
+        }
+        for (std::size_t level = 0; level < chains[0].size(); ++level) {
+            const Image& size = chains[0][level];
+            upload(GLint(level + 1), size.width(), size.height(),
+                   [&](std::size_t i) -> const Image& { return chains[i][level]; });
+        }
     }
     return texture;
 }
