@@ -64,7 +64,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     VSIFCloseL(file);
     terrain::HeightfieldDesc desc;
-    desc.maxBytes = std::size_t(16) << 20;
+    // 1 MiB (262144 samples): every path a raster takes (blocks, tiles, overviews, the warp into
+    // metres) shows at that size. A larger limit only let the fuzzer keep inputs such as a
+    // 6 x 63739 geographic strip in 12748 blocks, seconds each under the sanitizers, and the
+    // run's rate fell twentyfold as they filled the corpus.
+    desc.maxBytes = std::size_t(1) << 20;
     try {
         checkField(terrain::Heightfield::load(path, desc));
     } catch (const terrain::Error&) {
