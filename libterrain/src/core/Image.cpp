@@ -2,6 +2,7 @@
 #include <terrain/Image.hpp>
 
 #include "core/AtomicFile.hpp"
+#include "core/BmpStructure.hpp"
 #include "core/ByteReader.hpp"
 #include "core/ExrStructure.hpp"
 #include "core/MemoryReadProxy.hpp"
@@ -13,8 +14,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
 #include <limits>
+#include <new>
 #include <unistd.h>
 
 namespace terrain {
@@ -77,6 +80,24 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
 void checkStructure(const detail::ByteReader& bytes, const std::string& name,
                     const ImageLoadOptions& options);
 
+// Runs `read` (the OpenImageIO part of a load) so that what a reader throws is an Error naming
+// the image: the readers are third-party code, and one that throws (std::length_error from a
+// header our walks do not know, std::bad_alloc) must not escape as anything else.
+template <class Read>
+Image readingWith(const std::string& name, Read&& read) {
+    try {
+        return read();
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw Error(ErrorCode::LimitExceeded,
+                    "image '" + name + "': out of memory while its reader decoded it");
+    } catch (const std::exception& e) {
+        throw Error(ErrorCode::BadData,
+                    "image '" + name + "': its reader failed (corrupt file?): " + e.what());
+    }
+}
+
 } // namespace
 
 const char* toString(PixelType type) {
@@ -121,15 +142,18 @@ Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& opt
         throw Error(ErrorCode::BadData, "image '" + name + "': file is empty (0 bytes)");
     }
     checkStructure(detail::ByteReader(path), name, options);
-    // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change colours.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(name, &config);
-    if (!input) {
-        throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
-                                            describeOiioError(OIIO::geterror()));
-    }
-    return readOpenImage(input.get(), name, options);
+    return readingWith(name, [&] {
+        // Keep alpha as stored: by default OpenImageIO premultiplies it, which would change
+        // colours.
+        OIIO::ImageSpec config;
+        config.attribute("oiio:UnassociatedAlpha", 1);
+        auto input = OIIO::ImageInput::open(name, &config);
+        if (!input) {
+            throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
+                                                describeOiioError(OIIO::geterror()));
+        }
+        return readOpenImage(input.get(), name, options);
+    });
 }
 
 Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view format,
@@ -158,14 +182,16 @@ Image Image::loadFromMemory(std::span<const std::byte> bytes, std::string_view f
                         " reader reads files only, not memory; use Image::load");
     }
     detail::MemoryReadProxy memory(bytes);
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1); // as in load()
-    OIIO::ImageSpec opened;
-    if (!input->set_ioproxy(&memory) || !input->open(extension, opened, config)) {
-        throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
-                                            describeOiioError(input->geterror()));
-    }
-    return readOpenImage(input.get(), name, options);
+    return readingWith(name, [&] {
+        OIIO::ImageSpec config;
+        config.attribute("oiio:UnassociatedAlpha", 1); // as in load()
+        OIIO::ImageSpec opened;
+        if (!input->set_ioproxy(&memory) || !input->open(extension, opened, config)) {
+            throw Error(ErrorCode::BadData, "image '" + name + "': cannot be read as an image: " +
+                                                describeOiioError(input->geterror()));
+        }
+        return readOpenImage(input.get(), name, options);
+    });
 }
 
 namespace {
@@ -184,19 +210,28 @@ void checkStructure(const detail::ByteReader& bytes, const std::string& name,
     const detail::ExrStructure exr =
         problem.empty() ? detail::exrStructure(bytes) : detail::ExrStructure{};
     problem = problem.empty() ? exr.problem : problem;
+    const detail::BmpStructure bmp =
+        problem.empty() ? detail::bmpStructure(bytes) : detail::BmpStructure{};
+    problem = problem.empty() ? bmp.problem : problem;
     if (!problem.empty()) {
         throw Error(ErrorCode::BadData,
                     "image '" + name +
                         "': pixel data cannot be read (truncated or corrupt?): " + problem);
     }
-    if (exr.bufferBytes > options.maxBytes) {
-        throw Error(ErrorCode::LimitExceeded,
-                    "image '" + name + "': its EXR headers need a buffer of " +
-                        std::to_string(exr.bufferBytes >> 20) +
-                        " MiB (the image in all its channels, or one tile or block of lines), " +
-                        "over the limit of " + std::to_string(options.maxBytes >> 20) + " MiB (" +
-                        limitText(options, "ImageLoadOptions::maxBytes") + ")");
-    }
+    // A header's claim over the limit is refused; its message reads `before` <n> MiB `after`.
+    auto refuseOver = [&](std::uint64_t claimed, const std::string& before,
+                          const std::string& after) {
+        if (claimed > options.maxBytes) {
+            throw Error(ErrorCode::LimitExceeded,
+                        "image '" + name + "': " + before + std::to_string(claimed >> 20) + " MiB" +
+                            after + ", over the limit of " +
+                            std::to_string(options.maxBytes >> 20) + " MiB (" +
+                            limitText(options, "ImageLoadOptions::maxBytes") + ")");
+        }
+    };
+    refuseOver(exr.bufferBytes, "its EXR headers need a buffer of ",
+               " (the image in all its channels, or one tile or block of lines)");
+    refuseOver(bmp.bufferBytes, "its BMP header claims ", " of pixels");
 }
 
 // The header checks and the pixels of an opened reader (on a file or on memory).

@@ -1,0 +1,76 @@
+#include "core/BmpStructure.hpp"
+
+#include "core/ByteReader.hpp"
+
+#include <array>
+#include <cstdlib>
+
+namespace terrain::detail {
+
+namespace {
+
+constexpr std::uint64_t kFileHeaderBytes = 14;
+constexpr std::uint32_t kCoreHeaderBytes = 12; // BITMAPCOREHEADER: 16-bit width and height
+constexpr std::uint32_t kInfoHeaderBytes = 40; // BITMAPINFOHEADER and every later version
+
+std::uint32_t littleEndian(const std::array<unsigned char, 4>& b, int n) {
+    std::uint32_t v = 0;
+    for (int i = n - 1; i >= 0; --i) {
+        v = (v << 8) | b[std::size_t(i)];
+    }
+    return v;
+}
+
+// n (2 or 4) bytes at `at`, little-endian; false past the end.
+bool readField(const ByteReader& bytes, std::uint64_t at, int n, std::uint32_t& out) {
+    std::array<unsigned char, 4> b{};
+    if (!bytes.read(at, b.data(), std::size_t(n))) {
+        return false;
+    }
+    out = littleEndian(b, n);
+    return true;
+}
+
+} // namespace
+
+BmpStructure bmpStructure(const ByteReader& bytes) {
+    BmpStructure out;
+    std::array<unsigned char, 2> magic{};
+    if (!bytes.read(0, magic.data(), magic.size()) || magic[0] != 'B' || magic[1] != 'M') {
+        return out; // not a BMP
+    }
+    std::uint32_t dibBytes = 0;
+    if (!readField(bytes, kFileHeaderBytes, 4, dibBytes)) {
+        out.problem = "its BMP file header ends before the DIB header's size (" +
+                      std::to_string(bytes.size()) + " bytes)";
+        return out;
+    }
+    const bool core = dibBytes == kCoreHeaderBytes;
+    if (!core && dibBytes < kInfoHeaderBytes) {
+        out.problem = "its BMP DIB header claims " + std::to_string(dibBytes) +
+                      " bytes, which is no known header (12, or 40 and more)";
+        return out;
+    }
+    const std::uint64_t at = kFileHeaderBytes + 4;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    const int field = core ? 2 : 4;
+    if (!readField(bytes, at, field, width) ||
+        !readField(bytes, at + std::uint64_t(field), field, height)) {
+        out.problem = "its BMP DIB header ends before the image size (" +
+                      std::to_string(bytes.size()) + " bytes)";
+        return out;
+    }
+    // BITMAPINFOHEADER's sizes are signed: a negative height means rows stored top-down.
+    const std::int64_t w = core ? std::int64_t(width) : std::int64_t(std::int32_t(width));
+    const std::int64_t h = core ? std::int64_t(height) : std::int64_t(std::int32_t(height));
+    if (w <= 0 || h == 0) {
+        out.problem =
+            "its BMP header gives a size of " + std::to_string(w) + "x" + std::to_string(h);
+        return out;
+    }
+    out.bufferBytes = std::uint64_t(w) * std::uint64_t(std::llabs(h)) * 4;
+    return out;
+}
+
+} // namespace terrain::detail
