@@ -254,12 +254,17 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
     }
     const int channels = std::min(spec.nchannels, 4);
     const PixelType type = fromOiio(spec.format);
-    const double bytes =
-        double(spec.width) * double(spec.height) * double(channels) * double(bytesPerChannel(type));
+    // Every channel the file stores counts, not only the four kept: the readers decode whole
+    // pixels into scratch buffers (a 473-byte TIFF claiming 297 channels made OpenImageIO copy
+    // 311 MB through one, seconds under the fuzzers' sanitizers).
+    const double bytes = double(spec.width) * double(spec.height) * double(spec.nchannels) *
+                         double(bytesPerChannel(type));
     if (bytes > double(options.maxBytes)) {
+        const std::string all =
+            spec.nchannels > 4 ? " (all " + std::to_string(spec.nchannels) + " channels)" : "";
         throw Error(ErrorCode::LimitExceeded,
                     "image '" + name + "': " + std::to_string(spec.width) + "x" +
-                        std::to_string(spec.height) + " would need " +
+                        std::to_string(spec.height) + all + " would need " +
                         std::to_string(std::uint64_t(bytes / (1 << 20))) +
                         " MiB, over the limit of " + std::to_string(options.maxBytes >> 20) +
                         " MiB (" + limitText(options, "ImageLoadOptions::maxBytes") + ")");
