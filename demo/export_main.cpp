@@ -118,11 +118,13 @@ void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneD
             level = int(l);
         }
     }
+    const std::string holes =
+        stats.holeSamples ? std::to_string(*stats.holeSamples) + " hole samples, " : "";
     std::printf("terrain-export: wrote %zu tiles (levels 0..%d) to %s: %zu vertices, %zu "
-                "triangles, %zu hole samples, %zu bytes%s, %.2f s; largest error %.3g m of "
+                "triangles, %s%zu bytes%s, %.2f s; largest error %.3g m of "
                 "%.3g m announced (level %d)\n",
                 stats.tiles, stats.maxLevel, options.tiles.string().c_str(), stats.vertices,
-                stats.triangles, stats.holeSamples, stats.bytes,
+                stats.triangles, holes.c_str(), stats.bytes,
                 stats.wroteIndex ? "" : " (index left to the last shard)", stats.seconds,
                 stats.measuredError.empty() ? 0.0 : stats.measuredError[std::size_t(level)],
                 stats.announcedError.empty() ? 0.0 : stats.announcedError[std::size_t(level)],

@@ -8,6 +8,7 @@
 namespace terrain {
 
 class Heightfield;
+class HeightTileSource;
 
 // Writes `field` as a tile pyramid into `directory` (created if missing) in desc.format:
 // 3D Tiles 1.1 (tileset.json, subtrees/, tiles/) or quantized-mesh-1.0 (layer.json,
@@ -18,6 +19,15 @@ class Heightfield;
 // so a failed or interrupted export never leaves an index that names a missing tile. Throws Error
 // naming the directory, file or field at fault.
 TileExportStats exportTiles(const std::filesystem::path& directory, const Heightfield& field,
+                            const TileExportDesc& desc = {});
+
+// The same from a tile source, for a raster bigger than memory: each tile reads only the
+// window of the source it covers, at the coarsest of the source's levels (its overviews) whose
+// samples are no farther apart than the tile's grid points, and is measured against those
+// samples. The finest tiles read full resolution; neighbours read the same level, so they still
+// share their edge vertices exactly. Memory stays at a few windows per thread whatever the
+// raster's size. Its stats leave holeSamples unknown (counting them would read every sample).
+TileExportStats exportTiles(const std::filesystem::path& directory, const HeightTileSource& source,
                             const TileExportDesc& desc = {});
 
 } // namespace terrain

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace terrain {
@@ -15,8 +16,9 @@ struct TileExportStats {
     std::size_t tiles = 0;
     std::size_t vertices = 0;
     std::size_t triangles = 0;
-    // Hole (nodata) samples of the source.
-    std::size_t holeSamples = 0;
+    // Hole (nodata) samples of the source's region; unknown for a tile source, whose every
+    // sample is never read.
+    std::optional<std::size_t> holeSamples;
     // Per level: the geometric error announced for it, and the largest error measured against
     // the source samples over its tiles (metres, vertical).
     std::vector<double> announcedError;

@@ -6,7 +6,6 @@
 #include "export/TilesetJson.hpp"
 
 #include <terrain/Error.hpp>
-#include <terrain/Heightfield.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -58,8 +57,7 @@ nlohmann::json readGlbJson(const fs::path& path) {
 
 class ThreeDTilesFormat final : public TileFormat {
 public:
-    ThreeDTilesFormat(const TileScheme& scheme, const Heightfield& field,
-                      const TileExportDesc& desc)
+    ThreeDTilesFormat(const TileScheme& scheme, const FieldFrame& field, const TileExportDesc& desc)
         : m_scheme(scheme)
         , m_desc(desc)
         , m_waterLevel(desc.scene.water.level)
@@ -203,7 +201,7 @@ public:
         TilesetJsonDesc tileset;
         tileset.generator = "libterrain";
         tileset.rootGeometricError = errors[0];
-        tileset.box = rootBox();
+        tileset.box = rootBox(inputs);
         // The error of drawing none of the tileset: at least the whole terrain's size (the
         // root box's half-diagonal), or viewers drop it from sight at a few kilometres
         // (CesiumJS at its default screen-space error of 16 did, with twice the root's error).
@@ -230,10 +228,12 @@ private:
     // The root rectangle from the lowest to the highest point the tiles can have: the data's
     // height range (and the water's), over the ground, which falls away from the origin on the
     // globe.
-    std::array<double, 12> rootBox() const {
+    std::array<double, 12> rootBox(const TileIndexInputs& inputs) const {
         const SchemeRect& r = m_scheme.rootRect();
-        const double low = std::min<double>(m_minHeight, m_waterLevel);
-        const double high = std::max<double>(m_maxHeight, m_waterLevel);
+        const double low =
+            std::min({double(m_minHeight), double(m_waterLevel), inputs.lowestHeight});
+        const double high =
+            std::max({double(m_maxHeight), double(m_waterLevel), inputs.highestHeight});
         double bottom = std::numeric_limits<double>::max();
         double top = -std::numeric_limits<double>::max();
         for (const glm::dvec2 p : {glm::dvec2(r.west, r.south), glm::dvec2(r.east, r.south),
@@ -287,7 +287,7 @@ private:
 } // namespace
 
 std::unique_ptr<TileFormat> TileFormat::threeDTiles(const TileScheme& scheme,
-                                                    const Heightfield& field,
+                                                    const FieldFrame& field,
                                                     const TileExportDesc& desc) {
     return std::make_unique<ThreeDTilesFormat>(scheme, field, desc);
 }

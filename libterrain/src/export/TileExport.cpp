@@ -1,18 +1,24 @@
 #include <terrain/Error.hpp>
+#include <terrain/HeightTileSource.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/Log.hpp>
 #include <terrain/TileExport.hpp>
 
+#include "export/FieldFrame.hpp"
 #include "export/TileFormat.hpp"
 #include "export/TileOutput.hpp"
+#include "export/TileSamples.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace terrain {
@@ -22,7 +28,7 @@ using namespace detail;
 namespace fs = std::filesystem;
 
 // The desc's sample rectangle, checked against the field.
-SampleRegion regionOf(const Heightfield& field, const TileExportDesc& desc) {
+SampleRegion regionOf(const FieldFrame& field, const TileExportDesc& desc) {
     SampleRegion r;
     r.i0 = desc.firstRow;
     r.j0 = desc.firstColumn;
@@ -84,7 +90,19 @@ void runParallel(std::size_t count, int threads, Work&& work,
     }
 }
 
-TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
+// The samples a placed tile grid is made from (the field in memory, or a window of a tile
+// source read for it).
+using SamplesFor = std::function<TileSamples(const TileGrid& placed)>;
+
+// The grid of tile `id`, sampled; `samples` receives what it was sampled from.
+void sampledGrid(const TileScheme& scheme, const TileId& id, const SamplesFor& samplesFor,
+                 TileGrid& grid, std::optional<TileSamples>& samples) {
+    placeTileGrid(scheme, scheme.tileRect(id), TileExportDesc::kTileCells, grid);
+    samples = samplesFor(grid);
+    sampleTileHeights(scheme, *samples, grid);
+}
+
+TileExportStats writePyramid(TileOutput& output, const SamplesFor& samplesFor,
                              const TileExportDesc& desc, const TileScheme& scheme,
                              const TilePyramidPlan& plan, const TileFormat& format, int threads,
                              std::chrono::steady_clock::time_point start) {
@@ -92,29 +110,32 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
     TileExportStats stats;
     stats.maxLevel = plan.maxLevel;
     stats.finestLevel = plan.finestLevel;
-    const SampleRegion& region = scheme.region();
-    if (field.holeCount() > 0) {
-        for (int i = region.i0; i <= region.i1; ++i) {
-            for (int j = region.j0; j <= region.j1; ++j) {
-                stats.holeSamples += field.isHole(i, j) ? 1 : 0;
-            }
-        }
-    }
 
     // Every tile's contents first, from its grid alone: what every shard agrees on, what the
     // index and quantized-mesh's child availability are made of.
     TileIndexInputs inputs;
     inputs.plan = &plan;
     inputs.contents.resize(plan.tiles.size());
+    std::vector<double> lowest(plan.tiles.size(), std::numeric_limits<double>::max());
+    std::vector<double> highest(plan.tiles.size(), std::numeric_limits<double>::lowest());
     runParallel(plan.tiles.size(), threads,
                 [&](std::size_t k) {
                     thread_local TileGrid grid;
-                    const TileId id = plan.tiles[k];
-                    sampleTileGrid(scheme, field, scheme.tileRect(id), TileExportDesc::kTileCells,
-                                   grid);
+                    std::optional<TileSamples> samples;
+                    sampledGrid(scheme, plan.tiles[k], samplesFor, grid, samples);
                     inputs.contents[k] = format.contentOf(grid);
+                    for (std::size_t p = 0; p < grid.state.size(); ++p) {
+                        if (grid.state[p] == GridPoint::Valid) {
+                            lowest[k] = std::min(lowest[k], grid.height[p]);
+                            highest[k] = std::max(highest[k], grid.height[p]);
+                        }
+                    }
                 },
                 {});
+    for (std::size_t k = 0; k < plan.tiles.size(); ++k) {
+        inputs.lowestHeight = std::min(inputs.lowestHeight, lowest[k]);
+        inputs.highestHeight = std::max(inputs.highestHeight, highest[k]);
+    }
 
     // This shard's tiles with content: sample, mesh, encode, write.
     std::vector<double> tileError(plan.tiles.size(), 0.0);
@@ -132,8 +153,9 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
         thread_local TileMesh mesh;
         const std::size_t k = mine[m];
         const TileId id = plan.tiles[k];
-        sampleTileGrid(scheme, field, scheme.tileRect(id), TileExportDesc::kTileCells, grid);
-        meshTile(grid, scheme, field, format.meshOptions(plan, id.level), mesh);
+        std::optional<TileSamples> samples;
+        sampledGrid(scheme, id, samplesFor, grid, samples);
+        meshTile(grid, scheme, *samples, format.meshOptions(plan, id.level), mesh);
         tileError[k] = mesh.measuredError;
         std::size_t bytes = 0;
         for (const TileFile& file : format.encode(id, grid, mesh, inputs.contents[k], inputs)) {
@@ -188,6 +210,37 @@ TileExportStats writePyramid(TileOutput& output, const Heightfield& field,
     return stats;
 }
 
+// What both entry points share once the field's frame and where its samples come from are
+// known: the scheme, the plan, the format, then the files.
+TileExportStats exportPyramid(const fs::path& directory, const FieldFrame& frame,
+                              const SamplesFor& samplesFor, std::optional<std::size_t> holes,
+                              const TileExportDesc& desc,
+                              std::chrono::steady_clock::time_point start) {
+    const bool quantized = desc.format == TileExportDesc::Format::QuantizedMesh;
+    const SampleRegion region = regionOf(frame, desc);
+    const std::unique_ptr<TileScheme> scheme =
+        quantized ? TileScheme::geodetic(frame, region, "the heightfield")
+                  : TileScheme::localFrame(frame, region);
+    const TilePyramidPlan plan = planTilePyramid(*scheme, frame, desc);
+    const std::unique_ptr<TileFormat> format = quantized
+                                                   ? TileFormat::quantizedMesh(*scheme, desc)
+                                                   : TileFormat::threeDTiles(*scheme, frame, desc);
+    const int threads =
+        desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+
+    // Only now, with the options and the plan known good, is anything created.
+    TileOutput output(directory, desc.syncToDisk);
+    try {
+        TileExportStats stats =
+            writePyramid(output, samplesFor, desc, *scheme, plan, *format, threads, start);
+        stats.holeSamples = holes;
+        return stats;
+    } catch (...) {
+        output.rollback();
+        throw;
+    }
+}
+
 } // namespace
 
 TileExportStats exportTiles(const fs::path& directory, const Heightfield& field,
@@ -197,26 +250,30 @@ TileExportStats exportTiles(const fs::path& directory, const Heightfield& field,
     if (field.empty()) {
         throw Error(ErrorCode::InvalidValue, "tiles: the heightfield is empty");
     }
-    const bool quantized = desc.format == TileExportDesc::Format::QuantizedMesh;
-    const SampleRegion region = regionOf(field, desc);
-    const std::unique_ptr<TileScheme> scheme =
-        quantized ? TileScheme::geodetic(field, region, "the heightfield")
-                  : TileScheme::localFrame(field, region);
-    const TilePyramidPlan plan = planTilePyramid(*scheme, field, desc);
-    const std::unique_ptr<TileFormat> format = quantized
-                                                   ? TileFormat::quantizedMesh(*scheme, desc)
-                                                   : TileFormat::threeDTiles(*scheme, field, desc);
-    const int threads =
-        desc.threads > 0 ? desc.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-
-    // Only now, with the options and the plan known good, is anything created.
-    TileOutput output(directory, desc.syncToDisk);
-    try {
-        return writePyramid(output, field, desc, *scheme, plan, *format, threads, start);
-    } catch (...) {
-        output.rollback();
-        throw;
+    const FieldFrame frame(field);
+    const SampleRegion region = regionOf(frame, desc);
+    std::size_t holes = 0;
+    if (field.holeCount() > 0) {
+        for (int i = region.i0; i <= region.i1; ++i) {
+            for (int j = region.j0; j <= region.j1; ++j) {
+                holes += field.isHole(i, j) ? 1 : 0;
+            }
+        }
     }
+    const SamplesFor whole = [&field](const TileGrid&) { return TileSamples(field); };
+    return exportPyramid(directory, frame, whole, holes, desc, start);
+}
+
+TileExportStats exportTiles(const fs::path& directory, const HeightTileSource& source,
+                            const TileExportDesc& desc) {
+    const auto start = std::chrono::steady_clock::now();
+    desc.validate();
+    const FieldFrame frame(source.info());
+    // Each tile reads the window of the level its grid needs, around its points.
+    const SamplesFor window = [&source](const TileGrid& grid) {
+        return tileSourceSamples(source, grid);
+    };
+    return exportPyramid(directory, frame, window, std::nullopt, desc, start);
 }
 
 } // namespace terrain

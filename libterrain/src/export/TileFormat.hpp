@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,11 +28,16 @@ struct TileFile {
 };
 
 // What the index files are made from: the plan, each planned tile's contents (same order as
-// plan.tiles), and per level the largest error measured.
+// plan.tiles), per level the largest error measured, and the heights the tiles' grids reach.
 struct TileIndexInputs {
     const TilePyramidPlan* plan = nullptr;
     std::vector<TileContent> contents;
     std::vector<double> measuredError;
+    // Lowest and highest valid grid height over every planned tile (highest below lowest when
+    // none has data): with the field's known range, what bounding volumes must hold. A tile
+    // source knows its range only roughly before its tiles are read.
+    double lowestHeight = std::numeric_limits<double>::max();
+    double highestHeight = std::numeric_limits<double>::lowest();
 };
 
 class TileFormat {
@@ -39,7 +45,7 @@ public:
     virtual ~TileFormat() = default;
 
     static std::unique_ptr<TileFormat>
-    threeDTiles(const TileScheme& scheme, const Heightfield& field, const TileExportDesc& desc);
+    threeDTiles(const TileScheme& scheme, const FieldFrame& field, const TileExportDesc& desc);
     static std::unique_ptr<TileFormat> quantizedMesh(const TileScheme& scheme,
                                                      const TileExportDesc& desc);
 

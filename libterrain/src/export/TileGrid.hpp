@@ -4,6 +4,7 @@
 // Neighbouring tiles compute their shared side's points from the same doubles, so they get the
 // same heights bit for bit: what makes their edges match.
 
+#include "export/TileSamples.hpp"
 #include "export/TileScheme.hpp"
 
 #include <cstdint>
@@ -11,7 +12,8 @@
 
 namespace terrain {
 class Heightfield;
-}
+class HeightTileSource;
+} // namespace terrain
 
 namespace terrain::detail {
 
@@ -34,7 +36,18 @@ struct TileGrid {
     bool anyValid() const;
 };
 
-// Samples `rect` of `scheme` on `field` (bilinear in double precision) into `out` (reused).
+// The grid's points over `rect` of `scheme` and where they lie in the world, into `out`
+// (reused): what decides which source samples the tile needs.
+void placeTileGrid(const TileScheme& scheme, const SchemeRect& rect, int cells, TileGrid& out);
+// The placed grid's heights and states from `samples` (bilinear in double precision between
+// the points samples holds), inside the scheme's region of samples.
+void sampleTileHeights(const TileScheme& scheme, const TileSamples& samples, TileGrid& out);
+// What a placed grid is sampled from when the field is a tile source: the window around its
+// points of the coarsest level whose points are no farther apart than the grid's (so the tile
+// loses nothing its cells could show), never so coarse that the level has fewer than 2 x 2
+// points inside the field. Neighbouring tiles of one level read the same level.
+TileSamples tileSourceSamples(const HeightTileSource& source, const TileGrid& placed);
+// Both, from a heightfield in memory.
 void sampleTileGrid(const TileScheme& scheme, const Heightfield& field, const SchemeRect& rect,
                     int cells, TileGrid& out);
 

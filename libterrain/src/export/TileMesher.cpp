@@ -12,13 +12,16 @@ namespace terrain::detail {
 
 double measureMeshError(const std::vector<glm::dvec2>& world, const std::vector<double>& height,
                         const std::vector<std::uint32_t>& indices, const std::vector<bool>& skip,
-                        const Heightfield& field) {
-    const double ox = field.origin().x;
-    const double oz = field.origin().y;
-    const double sx = field.spacing().x;
-    const double sz = field.spacing().y;
-    const int w = field.width();
-    const int h = field.height();
+                        const TileSamples& samples) {
+    const double ox = samples.origin().x;
+    const double oz = samples.origin().y;
+    const double sx = samples.spacing().x;
+    const double sz = samples.spacing().y;
+    const int w = samples.width();
+    const int h = samples.height();
+    // The samples held: every step-th one (those inside the field).
+    const int step = samples.step();
+    auto up = [step](int k) { return (k + step - 1) / step * step; };
     double worst = 0.0;
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
         const std::uint32_t a = indices[t];
@@ -35,27 +38,33 @@ double measureMeshError(const std::vector<glm::dvec2>& world, const std::vector<
         if (area == 0.0) {
             continue;
         }
-        const int u0 = std::max(0, int(std::ceil(std::min({pa.x, pb.x, pc.x}) - 1e-9)));
+        const int u0 = up(std::max(0, int(std::ceil(std::min({pa.x, pb.x, pc.x}) - 1e-9))));
         const int u1 = std::min(w - 1, int(std::floor(std::max({pa.x, pb.x, pc.x}) + 1e-9)));
-        const int v0 = std::max(0, int(std::ceil(std::min({pa.y, pb.y, pc.y}) - 1e-9)));
+        const int v0 = up(std::max(0, int(std::ceil(std::min({pa.y, pb.y, pc.y}) - 1e-9))));
         const int v1 = std::min(h - 1, int(std::floor(std::max({pa.y, pb.y, pc.y}) + 1e-9)));
         // Points on an edge belong to both triangles; the relative tolerance keeps samples that
         // lie on a side exactly from falling between them by rounding.
         constexpr double kInside = -1e-9;
-        for (int v = v0; v <= v1; ++v) {
-            for (int u = u0; u <= u1; ++u) {
+        for (int v = v0; v <= v1; v += step) {
+            for (int u = u0; u <= u1; u += step) {
                 const double wa = ((pb.x - u) * (pc.y - v) - (pc.x - u) * (pb.y - v)) / area;
                 const double wb = ((pc.x - u) * (pa.y - v) - (pa.x - u) * (pc.y - v)) / area;
                 const double wc = 1.0 - wa - wb;
-                if (wa < kInside || wb < kInside || wc < kInside || field.isHole(v, u)) {
+                if (wa < kInside || wb < kInside || wc < kInside || samples.isHole(v, u)) {
                     continue;
                 }
                 const double mesh = wa * height[a] + wb * height[b] + wc * height[c];
-                worst = std::max(worst, std::abs(mesh - double(field.sample(v, u))));
+                worst = std::max(worst, std::abs(mesh - samples.sample(v, u)));
             }
         }
     }
     return worst;
+}
+
+double measureMeshError(const std::vector<glm::dvec2>& world, const std::vector<double>& height,
+                        const std::vector<std::uint32_t>& indices, const std::vector<bool>& skip,
+                        const Heightfield& field) {
+    return measureMeshError(world, height, indices, skip, TileSamples(field));
 }
 
 namespace {
@@ -82,6 +91,11 @@ std::vector<std::uint32_t> gridTriangles(const TileGrid& grid, const std::vector
 } // namespace
 
 void meshTile(const TileGrid& grid, const TileScheme& scheme, const Heightfield& field,
+              const TileMeshOptions& options, TileMesh& out) {
+    meshTile(grid, scheme, TileSamples(field), options, out);
+}
+
+void meshTile(const TileGrid& grid, const TileScheme& scheme, const TileSamples& samples,
               const TileMeshOptions& options, TileMesh& out) {
     out = TileMesh{};
     const std::size_t points = grid.state.size();
@@ -111,7 +125,7 @@ void meshTile(const TileGrid& grid, const TileScheme& scheme, const Heightfield&
         }
     }
     std::vector<std::uint32_t> kept = full;
-    double error = measureMeshError(grid.world, grid.height, full, ground, field);
+    double error = measureMeshError(grid.world, grid.height, full, ground, samples);
     if (options.errorBudget > 0.0) {
         const float scale = meshopt_simplifyScale(positions.data(), points, 3 * sizeof(float));
         std::vector<std::uint32_t> simplified(full.size());
@@ -128,7 +142,7 @@ void meshTile(const TileGrid& grid, const TileScheme& scheme, const Heightfield&
                                  meshopt_SimplifyLockBorder, &resultError);
             simplified.resize(count);
             const double measured =
-                measureMeshError(grid.world, grid.height, simplified, ground, field);
+                measureMeshError(grid.world, grid.height, simplified, ground, samples);
             if (measured <= options.errorBudget || measured <= error) {
                 kept = simplified;
                 error = std::max(measured, 0.0);
@@ -151,7 +165,7 @@ void meshTile(const TileGrid& grid, const TileScheme& scheme, const Heightfield&
             out.output.push_back(scheme.outputPosition(grid.scheme[k], grid.height[k]));
             const glm::dvec2 p = grid.world[k];
             out.normals.push_back(grid.state[k] == GridPoint::Valid
-                                      ? field.normalAt(float(p.x), float(p.y))
+                                      ? samples.normalAt(float(p.x), float(p.y))
                                       : glm::vec3(0.0f, 1.0f, 0.0f));
         }
         out.indices.push_back(remap[k]);

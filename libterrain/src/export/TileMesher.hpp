@@ -33,13 +33,18 @@ struct TileMeshOptions {
     bool outsideIsGround = false;
 };
 
-// Meshes `grid` (sampled from `field` through `scheme`) into `out`.
+// Meshes `grid` (sampled from `samples` through `scheme`) into `out`.
+void meshTile(const TileGrid& grid, const TileScheme& scheme, const TileSamples& samples,
+              const TileMeshOptions& options, TileMesh& out);
 void meshTile(const TileGrid& grid, const TileScheme& scheme, const Heightfield& field,
               const TileMeshOptions& options, TileMesh& out);
 
 // The error measure on its own: the largest vertical distance between the triangles (world x, z
-// and height per vertex, indices) and the source samples inside them. Triangles with a vertex
-// flagged in `skip` (may be empty) are left out.
+// and height per vertex, indices) and the source samples inside them (those samples holds: at
+// its step). Triangles with a vertex flagged in `skip` (may be empty) are left out.
+double measureMeshError(const std::vector<glm::dvec2>& world, const std::vector<double>& height,
+                        const std::vector<std::uint32_t>& indices, const std::vector<bool>& skip,
+                        const TileSamples& samples);
 double measureMeshError(const std::vector<glm::dvec2>& world, const std::vector<double>& height,
                         const std::vector<std::uint32_t>& indices, const std::vector<bool>& skip,
                         const Heightfield& field);

@@ -1,7 +1,6 @@
 #include "export/TilePyramid.hpp"
 
 #include <terrain/Error.hpp>
-#include <terrain/Heightfield.hpp>
 
 #include "core/DescCheck.hpp"
 #include "export/Ellipsoid.hpp"
@@ -30,7 +29,7 @@ long TilePyramidPlan::indexOf(const TileId& id) const {
     return long(firstOfLevel[std::size_t(id.level)]) + long(id.y - r.y0) * columns + (id.x - r.x0);
 }
 
-TilePyramidPlan planTilePyramid(const TileScheme& scheme, const Heightfield& field,
+TilePyramidPlan planTilePyramid(const TileScheme& scheme, const FieldFrame& field,
                                 const TileExportDesc& desc) {
     TilePyramidPlan plan;
     const double spacing = std::min(field.spacing().x, field.spacing().y);

@@ -32,7 +32,7 @@ struct TilePyramidPlan {
 double quantizedMeshLevelError(int level);
 
 // Throws Error naming tiles.maxLevel when it asks for more detail than the source has.
-TilePyramidPlan planTilePyramid(const TileScheme& scheme, const Heightfield& field,
+TilePyramidPlan planTilePyramid(const TileScheme& scheme, const FieldFrame& field,
                                 const TileExportDesc& desc);
 
 // Whether the k-th tile of the plan belongs to shard `index` of `count`: round robin, so each

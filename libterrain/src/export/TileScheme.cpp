@@ -1,7 +1,6 @@
 #include "export/TileScheme.hpp"
 
 #include <terrain/Error.hpp>
-#include <terrain/Heightfield.hpp>
 
 #include "core/Gdal.hpp"
 #include "export/Ellipsoid.hpp"
@@ -93,7 +92,7 @@ struct GridFrame {
 
 // Points along the boundary of the field's samples, world (x, z): what the data rectangle of
 // a scheme is the bounding box of (a projected rectangle's edges bend on the globe).
-std::vector<glm::dvec2> boundaryPoints(const Heightfield& field, const SampleRegion& region) {
+std::vector<glm::dvec2> boundaryPoints(const FieldFrame& field, const SampleRegion& region) {
     constexpr int kPerSide = 64;
     const glm::dvec2 origin{field.origin()};
     const glm::dvec2 spacing{field.spacing()};
@@ -124,7 +123,7 @@ SchemeRect boundsOf(const std::vector<glm::dvec2>& points) {
 // A plain image: the local frame is the world frame itself, east = x, north = -z.
 class PlainLocalScheme final : public TileScheme {
 public:
-    PlainLocalScheme(const Heightfield& field, const SampleRegion& region) {
+    PlainLocalScheme(const FieldFrame& field, const SampleRegion& region) {
         m_region = region;
         const std::vector<glm::dvec2> corners = boundaryPoints(field, region);
         const SchemeRect world = boundsOf(corners); // x and z
@@ -150,8 +149,7 @@ public:
 // high d metres from the origin leans by h * d / R (2.4 m for 1 km at 15 km).
 class GlobeLocalScheme final : public TileScheme {
 public:
-    GlobeLocalScheme(const Heightfield& field, const SampleRegion& region,
-                     const std::string& name) {
+    GlobeLocalScheme(const FieldFrame& field, const SampleRegion& region, const std::string& name) {
         m_region = region;
         const Georeference& geo = *field.georeference();
         m_grid = {geo.originInGrid, geo.gridUnitMetres};
@@ -247,7 +245,7 @@ private:
 // quantized-mesh's geodetic scheme: longitude and latitude in degrees on WGS84.
 class GeodeticScheme final : public TileScheme {
 public:
-    GeodeticScheme(const Heightfield& field, const SampleRegion& region, const std::string& name) {
+    GeodeticScheme(const FieldFrame& field, const SampleRegion& region, const std::string& name) {
         m_region = region;
         if (!field.georeference()) {
             throw Error(ErrorCode::InvalidValue,
@@ -314,11 +312,11 @@ private:
 
 } // namespace
 
-SampleRegion SampleRegion::whole(const Heightfield& field) {
+SampleRegion SampleRegion::whole(const FieldFrame& field) {
     return {0, 0, field.height() - 1, field.width() - 1};
 }
 
-std::unique_ptr<TileScheme> TileScheme::localFrame(const Heightfield& field,
+std::unique_ptr<TileScheme> TileScheme::localFrame(const FieldFrame& field,
                                                    const SampleRegion& region) {
     if (field.georeference() && !field.georeference()->gridCrsWkt.empty()) {
         return std::make_unique<GlobeLocalScheme>(field, region, "the heightfield");
@@ -326,9 +324,8 @@ std::unique_ptr<TileScheme> TileScheme::localFrame(const Heightfield& field,
     return std::make_unique<PlainLocalScheme>(field, region);
 }
 
-std::unique_ptr<TileScheme> TileScheme::geodetic(const Heightfield& field,
-                                                 const SampleRegion& region,
-                                                 const std::string& name) {
+std::unique_ptr<TileScheme>
+TileScheme::geodetic(const FieldFrame& field, const SampleRegion& region, const std::string& name) {
     return std::make_unique<GeodeticScheme>(field, region, name);
 }
 

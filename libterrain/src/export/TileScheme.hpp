@@ -5,6 +5,8 @@
 // Tile (level, x, y) is column x (from the west) and row y (from the south) of the 2^level x
 // 2^level (times rootColumns along x) grid over the scheme's root rectangle.
 
+#include "export/FieldFrame.hpp"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -14,7 +16,6 @@
 #include <string>
 
 namespace terrain {
-class Heightfield;
 struct Georeference;
 } // namespace terrain
 
@@ -43,7 +44,7 @@ struct SampleRegion {
     int j0 = 0;
     int i1 = 0;
     int j1 = 0;
-    static SampleRegion whole(const Heightfield& field);
+    static SampleRegion whole(const FieldFrame& field);
 };
 
 class TileScheme {
@@ -55,12 +56,12 @@ public:
     // frame for a plain image). The root rectangle is the field's extent in that frame.
     // `region` (default: the whole field) is the part of the field the tiles cover; the frame is
     // the field's either way, so a region's tiles line up with the whole field's.
-    static std::unique_ptr<TileScheme> localFrame(const Heightfield& field,
+    static std::unique_ptr<TileScheme> localFrame(const FieldFrame& field,
                                                   const SampleRegion& region);
     // quantized-mesh's geodetic TMS scheme (EPSG:4326, two root tiles) over a georeferenced
     // field; throws Error naming `name` when the field has no CRS.
-    static std::unique_ptr<TileScheme>
-    geodetic(const Heightfield& field, const SampleRegion& region, const std::string& name);
+    static std::unique_ptr<TileScheme> geodetic(const FieldFrame& field, const SampleRegion& region,
+                                                const std::string& name);
 
     // The samples the tiles cover.
     const SampleRegion& region() const { return m_region; }
