@@ -4,9 +4,11 @@
 
 #include <terrain/Error.hpp>
 #include <terrain/GltfExport.hpp>
+#include <terrain/HeightTileSource.hpp>
 #include <terrain/Heightfield.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/SceneDesc.hpp>
+#include <terrain/Terrain.hpp>
 #include <terrain/TerrainMesh.hpp>
 #include <terrain/TileExport.hpp>
 
@@ -14,6 +16,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 
@@ -58,36 +62,56 @@ private:
     Clock::time_point m_start;
 };
 
-terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const terrain::Heightfield& f) {
+// Where a field's samples lie, whether it is loaded or read a tile at a time.
+struct SampleGrid {
+    int width = 0;
+    int height = 0;
+    glm::vec2 origin{0.0f};
+    glm::vec2 spacing{1.0f};
+    bool georeferenced = false;
+
+    static SampleGrid of(const terrain::Heightfield& f) {
+        return {f.width(), f.height(), f.origin(), f.spacing(), f.georeference().has_value()};
+    }
+    static SampleGrid of(const terrain::HeightTileSourceInfo& i) {
+        return {i.width, i.height, i.origin, i.spacing, i.georeference.has_value()};
+    }
+};
+
+terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const SampleGrid& f) {
     if (!o.region) {
         return {};
     }
     const auto& r = *o.region;
-    const glm::vec2 a = f.sampleAt(r[0], r[1]);
-    const glm::vec2 b = f.sampleAt(r[2], r[3]);
+    auto sampleAt = [&f](float x, float z) { return (glm::vec2(x, z) - f.origin) / f.spacing; };
+    const glm::vec2 a = sampleAt(r[0], r[1]);
+    const glm::vec2 b = sampleAt(r[2], r[3]);
     const int j0 = int(std::lround(a.x));
     const int i0 = int(std::lround(a.y));
     const int j1 = int(std::lround(b.x));
     const int i1 = int(std::lround(b.y));
-    if (j0 < 0 || i0 < 0 || j1 > f.width() - 1 || i1 > f.height() - 1 || j1 - j0 < 1 ||
+    if (j0 < 0 || i0 < 0 || j1 > f.width - 1 || i1 > f.height - 1 || j1 - j0 < 1 ||
         i1 - i0 < 1) {
-        const glm::vec3 lo = f.worldMin();
-        const glm::vec3 hi = f.worldMax();
+        const glm::vec2 lo = f.origin;
+        const glm::vec2 hi = f.origin + f.spacing * glm::vec2(f.width - 1, f.height - 1);
         auto text = [](float v) {
             std::ostringstream out;
             out << v;
             return out.str();
         };
         throw terrain::Error("--region: the terrain spans x " + text(lo.x) + ".." + text(hi.x) +
-                             ", z " + text(lo.z) + ".." + text(hi.z) +
+                             ", z " + text(lo.y) + ".." + text(hi.y) +
                              "; the region must lie inside and cover at least one sample step");
     }
     return {.firstRow = i0, .firstColumn = j0, .rows = i1 - i0 + 1, .columns = j1 - j0 + 1};
 }
 
-// --tiles: the pyramid of the whole field; prints one line of totals.
-void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneDesc& scene,
-                       const terrain::Heightfield& field, ProgressBar& bar) {
+// --tiles: the pyramid of the whole field (`write` runs the export, from the field in memory or
+// from its tile source); prints one line of totals.
+void exportTilePyramid(
+    const demo::ExportOptions& options, const terrain::SceneDesc& scene, const SampleGrid& field,
+    const std::function<terrain::TileExportStats(const terrain::TileExportDesc&)>& write,
+    ProgressBar& bar) {
     terrain::TileExportDesc desc = demo::tileExportDescFor(options);
     desc.scene = scene;
     const terrain::TerrainMeshDesc region = regionOf(options, field);
@@ -96,7 +120,7 @@ void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneD
     desc.rows = region.rows;
     desc.columns = region.columns;
     desc.progress = [&bar](double f) { bar.update(f); };
-    if (desc.format == terrain::TileExportDesc::Format::QuantizedMesh && !field.georeference()) {
+    if (desc.format == terrain::TileExportDesc::Format::QuantizedMesh && !field.georeferenced) {
         const std::string source = scene.terrain.heightmap.empty()
                                        ? std::string("the procedural island")
                                        : "'" + scene.terrain.heightmap.string() + "'";
@@ -106,7 +130,7 @@ void exportTilePyramid(const demo::ExportOptions& options, const terrain::SceneD
                                  "georeferenced raster (GeoTIFF, COG, .hgt, ...), or use "
                                  "--format 3dtiles");
     }
-    const terrain::TileExportStats stats = terrain::exportTiles(options.tiles, field, desc);
+    const terrain::TileExportStats stats = write(desc);
     bar.finish();
     // The level whose measured error comes closest to (or goes past) what it announces.
     double ratio = 0.0;
@@ -152,16 +176,38 @@ int main(int argc, char** argv) {
         desc.scene = demo::sceneDescFor(options.scene);
         desc.scene.validate();
         const terrain::TerrainDesc& t = desc.scene.terrain;
+        if (!options.tiles.empty() && t.streaming.enabled) {
+            // A raster bigger than memory: the tiles read it a window at a time. The scene is
+            // fitted to the resident levels' coarse copy, as the viewer's streamed terrain is.
+            desc.scene = desc.scene.fittedTo(terrain::Terrain::loadHeightfield(t));
+            const std::unique_ptr<terrain::HeightTileSource> source =
+                t.heightmap.empty()
+                    ? terrain::HeightTileSource::island(t.island, t.streaming.tileSize)
+                    : terrain::HeightTileSource::open(t.heightmap, t.heightfield,
+                                                      t.streaming.tileSize);
+            exportTilePyramid(
+                options, desc.scene, SampleGrid::of(source->info()),
+                [&](const terrain::TileExportDesc& d) {
+                    return terrain::exportTiles(options.tiles, *source, d);
+                },
+                bar);
+            return 0;
+        }
         const terrain::Heightfield field =
             t.heightmap.empty() ? terrain::generateIsland(t.island)
                                 : terrain::Heightfield::load(t.heightmap, t.heightfield);
         // The water's extent and level follow the terrain as in the viewer.
         desc.scene = desc.scene.fittedTo(field);
         if (!options.tiles.empty()) {
-            exportTilePyramid(options, desc.scene, field, bar);
+            exportTilePyramid(
+                options, desc.scene, SampleGrid::of(field),
+                [&](const terrain::TileExportDesc& d) {
+                    return terrain::exportTiles(options.tiles, field, d);
+                },
+                bar);
             return 0;
         }
-        const terrain::TerrainMesh mesh(field, regionOf(options, field));
+        const terrain::TerrainMesh mesh(field, regionOf(options, SampleGrid::of(field)));
         desc.water = options.water;
         desc.time = options.time;
         desc.lodLevel = options.lod;

@@ -52,7 +52,20 @@ if [[ -f $in/dem.tif ]]; then
     good "tiles: 3D Tiles of a DEM" --heightmap "$in/dem.tif" --tiles "$out/tiles3d" --water
     good "tiles: quantized-mesh of a DEM" --heightmap "$in/dem.tif" --tiles "$out/tilesqm" \
         --format quantized-mesh --water
+    # A DEM over terrain.heightfield.maxBytes: refused whole, exported from its tiles.
+    small=(--set terrain.heightfield.maxBytes=512) # the 16 x 12 floats take 768 bytes
+    bad "tiles: a DEM over maxBytes, in memory" "terrain.heightfield.maxBytes" "more than the limit" -- \
+        --heightmap "$in/dem.tif" --tiles "$out/tiles" "${small[@]}"
+    streamed=(--set terrain.streaming.enabled=true)
+    good "tiles: a DEM over maxBytes, streamed" --heightmap "$in/dem.tif" --tiles "$out/streamed" \
+        "${small[@]}" "${streamed[@]}"
+    runner=("${full_disk_runner[@]}")
+    bad "tiles on a full disk, streamed" "$out/tiles/" "is the disk full" -- \
+        --heightmap "$in/dem.tif" --tiles "$out/tiles" "${streamed[@]}"
+    runner=()
 fi
+bad "tiles: a missing DEM, streamed" "missing.tif" "does not exist|cannot" -- \
+    --heightmap "$in/missing.tif" --tiles "$out/tiles" --set terrain.streaming.enabled=true
 if [[ -f $in/odd-33x17.png ]]; then
     bad "tiles: quantized-mesh of a plain image" "$in/odd-33x17.png" "plain image.*needs a georeferenced raster" -- \
         --heightmap "$in/odd-33x17.png" --tiles "$out/tiles" --format quantized-mesh

@@ -35,12 +35,22 @@ run("${MAKE_DEM}" --size 700 --pixel 30 --relief 1400 --nodata-below -300 dem.ti
 run("${EXPORT}" --heightmap dem.tif --tiles qm --format quantized-mesh --water)
 run("${EXPORT}" --heightmap dem.tif --tiles 3dtiles --water)
 run("${EXPORT}" --heightmap dem.tif --tiles 3dtiles-compressed --compress --max-level 1)
+# The same DEM read a window at a time from its tiles and overviews, as a raster bigger than
+# memory is (terrain.streaming.enabled): its files go through the same decoder and validator
+# (the height check compares with full-resolution samples, which coarse streamed levels are not
+# made from, so it reads the in-memory export only).
+set(streamed --set terrain.streaming.enabled=true)
+run("${EXPORT}" --heightmap dem.tif --tiles qm-streamed --format quantized-mesh --water ${streamed})
+run("${EXPORT}" --heightmap dem.tif --tiles 3dtiles-streamed --water ${streamed})
 
 run("${CMAKE_COMMAND}" -E env "QUANTIZED_MESH_DECODER_DIR=${NODE_DIR}"
     "${NODE}" "${SOURCE_DIR}/tiles/decode_quantized_mesh.mjs" qm decoded.json)
 run("${CHECK}" decoded.json dem.tif)
+run("${CMAKE_COMMAND}" -E env "QUANTIZED_MESH_DECODER_DIR=${NODE_DIR}"
+    "${NODE}" "${SOURCE_DIR}/tiles/decode_quantized_mesh.mjs" qm-streamed decoded-streamed.json)
 
-file(GLOB_RECURSE glbs "${WORK_DIR}/3dtiles/*.glb" "${WORK_DIR}/3dtiles-compressed/*.glb")
+file(GLOB_RECURSE glbs "${WORK_DIR}/3dtiles/*.glb" "${WORK_DIR}/3dtiles-compressed/*.glb"
+     "${WORK_DIR}/3dtiles-streamed/*.glb")
 list(LENGTH glbs count)
 if(count LESS 10)
     message(FATAL_ERROR "expected the 3D Tiles exports to hold at least 10 glb tiles, found ${count}")
