@@ -2,8 +2,7 @@
 // window of the source level its grid needs. Its finest tiles are the in-memory export's byte for
 // byte, coarse tiles read overviews, neighbours still share their edges exactly, every level
 // stays within its announced error, and shards add up to one run.
-#include "BadInputSupport.hpp"
-#include "support/GdalRaster.hpp"
+#include "TileTestSupport.hpp"
 
 #include <terrain/Error.hpp>
 #include <terrain/HeightTileSource.hpp>
@@ -27,47 +26,10 @@
 namespace terrain::test {
 namespace {
 
-// 600 x 520 samples of 30 m in UTM 32N (about 45 N, 9 E), a hill with ridges from -4 m to
-// 900 m, tiled and deflated with overviews 2, 4 and 8 as a COG would have them; `holes` adds a
-// block of nodata. `half`: 300 x 260.
-fs::path writeDem(const ScratchDir& scratch, bool holes, bool half = false) {
-    RasterSpec spec;
-    spec.width = half ? 300 : 600;
-    spec.height = half ? 260 : 520;
-    spec.samples = hillSamples(spec.width, spec.height, -4.0f, 900.0f);
-    for (int i = 0; i < spec.height; ++i) {
-        for (int j = 0; j < spec.width; ++j) {
-            float& s = spec.samples[std::size_t(i) * spec.width + j];
-            s += 25.0f * std::sin(float(j) * 0.05f) * std::cos(float(i) * 0.037f);
-            if (holes && i >= 100 && i < 140 && j >= 220 && j < 270) {
-                s = -9999.0f;
-            }
-        }
-    }
-    spec.nodata = -9999.0;
-    spec.geotransform = {480000.0, 30.0, 0.0, 4990000.0, 0.0, -30.0};
-    spec.crs = "EPSG:32632";
-    spec.creationOptions = {"TILED=YES", "COMPRESS=DEFLATE"};
-    spec.overviews = {2, 4, 8};
-    const fs::path path = scratch / (holes ? "dem-holes.tif" : "dem.tif");
-    writeRaster(path, spec);
-    return path;
-}
-
-std::map<std::string, std::string> filesUnder(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-        if (entry.is_regular_file()) {
-            files[fs::relative(entry.path(), dir).string()] = readBytes(entry.path());
-        }
-    }
-    return files;
-}
-
 TEST(TileExportFromSource, TheFinestTilesAreTheInMemoryExportsByteForByte) {
     ScratchDir scratch;
-    const auto field =
-        std::make_shared<const Heightfield>(Heightfield::load(writeDem(scratch, false)));
+    const auto field = std::make_shared<const Heightfield>(
+        Heightfield::load(writeHillDem(scratch, {.holes = false, .tiled = true})));
     const auto source = HeightTileSource::fromHeightfield(field);
     for (const auto format :
          {TileExportDesc::Format::ThreeDTiles, TileExportDesc::Format::QuantizedMesh}) {
@@ -97,7 +59,7 @@ TEST(TileExportFromSource, TheFinestTilesAreTheInMemoryExportsByteForByte) {
 
 TEST(TileExportFromSource, ARasterOverTheMemoryLimitExportsWithinEveryLevelsAnnouncedError) {
     ScratchDir scratch;
-    const fs::path dem = writeDem(scratch, true);
+    const fs::path dem = writeHillDem(scratch, {.tiled = true});
     HeightfieldDesc small;
     small.maxBytes = 256 << 10; // the 600 x 520 floats take 1.2 MB
     EXPECT_THROW((void)Heightfield::load(dem, small), Error);
@@ -153,7 +115,8 @@ SourceTile sourceTile(const HeightTileSource& source, const detail::TileScheme& 
 
 TEST(TileExportFromSource, CoarseTilesReadAnOverviewWindowAndFineTilesFullResolution) {
     ScratchDir scratch;
-    const auto source = HeightTileSource::open(writeDem(scratch, false));
+    const auto source =
+        HeightTileSource::open(writeHillDem(scratch, {.holes = false, .tiled = true}));
     const detail::FieldFrame frame(source->info());
     const auto scheme = detail::TileScheme::localFrame(frame, detail::SampleRegion::whole(frame));
     const detail::TilePyramidPlan plan = detail::planTilePyramid(*scheme, frame, TileExportDesc{});
@@ -173,7 +136,7 @@ TEST(TileExportFromSource, CoarseTilesReadAnOverviewWindowAndFineTilesFullResolu
 
 TEST(TileExportFromSource, NeighbouringTilesShareTheirEdgeVerticesExactlyAtEveryLevel) {
     ScratchDir scratch;
-    const auto source = HeightTileSource::open(writeDem(scratch, true));
+    const auto source = HeightTileSource::open(writeHillDem(scratch, {.tiled = true}));
     const detail::FieldFrame frame(source->info());
     for (const bool geodetic : {false, true}) {
         const auto whole = detail::SampleRegion::whole(frame);
@@ -183,16 +146,6 @@ TEST(TileExportFromSource, NeighbouringTilesShareTheirEdgeVerticesExactlyAtEvery
         desc.format =
             geodetic ? TileExportDesc::Format::QuantizedMesh : TileExportDesc::Format::ThreeDTiles;
         const detail::TilePyramidPlan plan = detail::planTilePyramid(*scheme, frame, desc);
-        // Vertices of `m` on the side where the scheme coordinate `axis` equals `value`.
-        auto side = [](const detail::TileMesh& m, int axis, double value) {
-            std::set<std::array<double, 3>> points;
-            for (std::size_t k = 0; k < m.output.size(); ++k) {
-                if (m.scheme[k][axis] == value) {
-                    points.insert({m.output[k].x, m.output[k].y, m.output[k].z});
-                }
-            }
-            return points;
-        };
         std::set<int> steps;
         // The finest level and a coarser one whose tiles read an overview.
         for (const int level : {plan.maxLevel, plan.maxLevel - 1}) {
@@ -209,10 +162,10 @@ TEST(TileExportFromSource, NeighbouringTilesShareTheirEdgeVerticesExactlyAtEvery
             EXPECT_EQ(a.step, east.step);
             steps.insert(a.step);
             const auto rect = scheme->tileRect({level, x, y});
-            const auto aEast = side(a.mesh, 0, rect.east);
+            const auto aEast = sideVertices(a.mesh, 0, rect.east);
             EXPECT_GT(aEast.size(), 10u) << "geodetic " << geodetic << " level " << level;
-            EXPECT_EQ(aEast, side(east.mesh, 0, rect.east)) << "level " << level;
-            EXPECT_EQ(side(a.mesh, 1, rect.north), side(north.mesh, 1, rect.north))
+            EXPECT_EQ(aEast, sideVertices(east.mesh, 0, rect.east)) << "level " << level;
+            EXPECT_EQ(sideVertices(a.mesh, 1, rect.north), sideVertices(north.mesh, 1, rect.north))
                 << "level " << level;
         }
         EXPECT_TRUE(steps.count(1) == 1) << "the finest level reads full resolution";
@@ -221,7 +174,8 @@ TEST(TileExportFromSource, NeighbouringTilesShareTheirEdgeVerticesExactlyAtEvery
 
 TEST(TileExportFromSource, ShardsTogetherWriteExactlyWhatOneRunWrites) {
     ScratchDir scratch;
-    const auto source = HeightTileSource::open(writeDem(scratch, true, true));
+    const auto source =
+        HeightTileSource::open(writeHillDem(scratch, {.half = true, .tiled = true}));
     TileExportDesc desc;
     desc.threads = 2;
     desc.water = true;

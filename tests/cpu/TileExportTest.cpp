@@ -2,8 +2,7 @@
 // neighbouring tiles share their edges, every tile's error against the source samples stays
 // within what its level announces, shards add up to one whole run byte for byte, and bad
 // options or a full disk leave no index naming a missing tile.
-#include "BadInputSupport.hpp"
-#include "support/GdalRaster.hpp"
+#include "TileTestSupport.hpp"
 
 #include <terrain/Heightfield.hpp>
 #include <terrain/TileExport.hpp>
@@ -25,39 +24,9 @@ namespace {
 
 using detail::TileId;
 
-// 600 x 520 samples of 30 m in UTM 32N (about 45 N, 9 E): a hill from -4 m (a shore under the
-// default water) to 900 m, ridges on it, and a block of nodata. `half`: 300 x 260 samples, for
-// the tests that export many times.
+// The hill DEM with its block of nodata, loaded; `half` for the tests that export many times.
 Heightfield demWithHole(const ScratchDir& scratch, bool half = false) {
-    RasterSpec spec;
-    spec.width = half ? 300 : 600;
-    spec.height = half ? 260 : 520;
-    spec.samples = hillSamples(spec.width, spec.height, -4.0f, 900.0f);
-    for (int i = 0; i < spec.height; ++i) {
-        for (int j = 0; j < spec.width; ++j) {
-            float& s = spec.samples[std::size_t(i) * spec.width + j];
-            s += 25.0f * std::sin(float(j) * 0.05f) * std::cos(float(i) * 0.037f);
-            if (i >= 100 && i < 140 && j >= (half ? 220 : 420) && j < (half ? 270 : 470)) {
-                s = -9999.0f;
-            }
-        }
-    }
-    spec.nodata = -9999.0;
-    spec.geotransform = {480000.0, 30.0, 0.0, 4990000.0, 0.0, -30.0};
-    spec.crs = "EPSG:32632";
-    const fs::path path = scratch / "dem.tif";
-    writeRaster(path, spec);
-    return Heightfield::load(path);
-}
-
-std::map<std::string, std::string> allFiles(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-        if (entry.is_regular_file()) {
-            files[fs::relative(entry.path(), dir).string()] = readBytes(entry.path());
-        }
-    }
-    return files;
+    return Heightfield::load(writeHillDem(scratch, {.half = half}));
 }
 
 TEST(TileExport, ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableContent) {
@@ -98,7 +67,7 @@ TEST(TileExport, ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableCo
         }
     }
     // Nothing but the pyramid: no temporary file left behind.
-    for (const auto& [name, bytes] : allFiles(scratch / "3dtiles")) {
+    for (const auto& [name, bytes] : filesUnder(scratch / "3dtiles")) {
         EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
     }
 }
@@ -167,16 +136,6 @@ TEST(TileExport, NeighbouringTilesShareTheirEdgeVerticesExactly) {
             detail::meshTile(grid, *scheme, field, {plan.budget[std::size_t(level)], geodetic}, m);
             return m;
         };
-        // Vertices of `m` on the side where the scheme coordinate `axis` equals `value`.
-        auto side = [](const detail::TileMesh& m, int axis, double value) {
-            std::set<std::array<double, 3>> points;
-            for (std::size_t k = 0; k < m.output.size(); ++k) {
-                if (m.scheme[k][axis] == value) {
-                    points.insert({m.output[k].x, m.output[k].y, m.output[k].z});
-                }
-            }
-            return points;
-        };
         const int x = range.x0;
         const int y = range.y0;
         const detail::TileMesh a = mesh(x, y);
@@ -184,11 +143,11 @@ TEST(TileExport, NeighbouringTilesShareTheirEdgeVerticesExactly) {
         const detail::TileMesh north = mesh(x, y + 1);
         const double eastSide = scheme->tileRect({level, x, y}).east;
         const double northSide = scheme->tileRect({level, x, y}).north;
-        const auto aEast = side(a, 0, eastSide);
-        const auto aNorth = side(a, 1, northSide);
+        const auto aEast = sideVertices(a, 0, eastSide);
+        const auto aNorth = sideVertices(a, 1, northSide);
         EXPECT_GT(aEast.size(), 100u) << "geodetic " << geodetic;
-        EXPECT_EQ(aEast, side(east, 0, eastSide)) << "geodetic " << geodetic;
-        EXPECT_EQ(aNorth, side(north, 1, northSide)) << "geodetic " << geodetic;
+        EXPECT_EQ(aEast, sideVertices(east, 0, eastSide)) << "geodetic " << geodetic;
+        EXPECT_EQ(aNorth, sideVertices(north, 1, northSide)) << "geodetic " << geodetic;
         // The simplification did remove vertices inside, or locking the border proves little.
         EXPECT_LT(a.output.size(), 257u * 257u);
     }
@@ -219,8 +178,8 @@ TEST(TileExport, ShardsTogetherWriteExactlyWhatOneRunWrites) {
             EXPECT_EQ(fs::exists(scratch / "sharded" / index), shard == 2);
             EXPECT_GT(stats.tiles, 0u);
         }
-        const auto whole = allFiles(scratch / "whole");
-        const auto sharded = allFiles(scratch / "sharded");
+        const auto whole = filesUnder(scratch / "whole");
+        const auto sharded = filesUnder(scratch / "sharded");
         EXPECT_GT(whole.size(), 6u);
         EXPECT_EQ(whole.size(), sharded.size());
         EXPECT_TRUE(whole == sharded) << "the shards' files differ from one run's";
@@ -338,7 +297,7 @@ TEST(TileExport, AFailedExportIntoAnExistingFolderLeavesWhatWasThere) {
     const std::string message =
         errorUnderFileSizeLimit(16 * 1024, [&] { exportTiles(scratch / "out", field, {}); });
     EXPECT_NE(message.find("is the disk full?"), std::string::npos) << message;
-    const auto left = allFiles(scratch / "out");
+    const auto left = filesUnder(scratch / "out");
     ASSERT_EQ(left.size(), 1u) << left.begin()->first;
     EXPECT_EQ(left.at("notes.txt"), "kept");
     EXPECT_EQ(std::distance(fs::recursive_directory_iterator(scratch / "out"),

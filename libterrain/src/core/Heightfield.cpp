@@ -4,6 +4,7 @@
 #include <terrain/Image.hpp>
 
 #include "core/DescCheck.hpp"
+#include "core/GridNormal.hpp"
 #include "core/HeightMapping.hpp"
 #include "core/HoleFill.hpp"
 #include "core/ImageHeightSource.hpp"
@@ -239,21 +240,8 @@ Heightfield Heightfield::fromWorldGrid(int width, int height, std::vector<float>
 
 glm::vec3 Heightfield::normal(int i, int j) const {
     // The arithmetic is exactly detail::writeVertexRows', so mesh normals equal these bit for bit.
-    const float invDx1 = 1.0f / m_spacing.x;
-    const int iu = i > 0 ? i - 1 : i;
-    const int id = i < m_height - 1 ? i + 1 : i;
-    const float invDz = 1.0f / (float(id - iu) * m_spacing.y);
-    float dx = 0.0f;
-    if (j == 0) {
-        dx = (sample(i, 1) - sample(i, 0)) * invDx1;
-    } else if (j == m_width - 1) {
-        dx = (sample(i, j) - sample(i, j - 1)) * invDx1;
-    } else {
-        dx = (sample(i, j + 1) - sample(i, j - 1)) * (0.5f * invDx1);
-    }
-    const float dz = (sample(id, j) - sample(iu, j)) * invDz;
-    const float inv = 1.0f / std::sqrt(dx * dx + dz * dz + 1.0f);
-    return {-dx * inv, inv, -dz * inv};
+    return detail::gridNormal(i, j, m_width, m_height, m_spacing.x, m_spacing.y,
+                              [this](int a, int b) { return sample(a, b); });
 }
 
 namespace {

@@ -10,11 +10,6 @@
 #include <cstdint>
 #include <vector>
 
-namespace terrain {
-class Heightfield;
-class HeightTileSource;
-} // namespace terrain
-
 namespace terrain::detail {
 
 enum class GridPoint : std::uint8_t {

@@ -3,6 +3,8 @@
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/Heightfield.hpp>
 
+#include "core/GridNormal.hpp"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -80,33 +82,17 @@ double TileSamples::sample(int i, int j) const {
 }
 
 glm::vec3 TileSamples::pointNormal(int i, int j) const {
-    // Heightfield::normal's arithmetic on the level's points (its spacing 2^level samples), so
-    // level 0 gives the field's own normals bit for bit; a hole tap reads the point itself.
-    const int w = m_lastColumn + 1;
-    const int h = m_lastRow + 1;
+    // Heightfield::normal on the level's points (2^level samples apart), so level 0 gives the
+    // field's own normals bit for bit; a hole tap reads the point itself.
     const float centre = at(i, j);
     if (std::isnan(centre)) {
         return {0.0f, 1.0f, 0.0f};
     }
-    auto s = [&](int a, int b) {
-        const float v = at(a, b);
-        return std::isnan(v) ? centre : v;
-    };
-    const float invDx1 = 1.0f / (float(m_spacing.x) * float(m_step));
-    const int iu = i > 0 ? i - 1 : i;
-    const int id = i < h - 1 ? i + 1 : i;
-    const float invDz = 1.0f / (float(id - iu) * (float(m_spacing.y) * float(m_step)));
-    float dx = 0.0f;
-    if (j == 0) {
-        dx = (s(i, 1) - s(i, 0)) * invDx1;
-    } else if (j == w - 1) {
-        dx = (s(i, j) - s(i, j - 1)) * invDx1;
-    } else {
-        dx = (s(i, j + 1) - s(i, j - 1)) * (0.5f * invDx1);
-    }
-    const float dz = (s(id, j) - s(iu, j)) * invDz;
-    const float inv = 1.0f / std::sqrt(dx * dx + dz * dz + 1.0f);
-    return {-dx * inv, inv, -dz * inv};
+    return gridNormal(i, j, m_lastColumn + 1, m_lastRow + 1, float(m_spacing.x) * float(m_step),
+                      float(m_spacing.y) * float(m_step), [&](int a, int b) {
+                          const float v = at(a, b);
+                          return std::isnan(v) ? centre : v;
+                      });
 }
 
 glm::vec3 TileSamples::normalAt(float x, float z) const {
