@@ -13,6 +13,7 @@ in vec3 vWorld;
 in vec4 vLightClip;
 in vec3 vNormal;
 in vec2 vUv;
+in float vHole;
 flat in float vLevel;
 
 uniform bool uTextured;         // colour + detail textures, or height/slope colouring
@@ -49,7 +50,7 @@ vec3 proceduralColour(float height, float slope) {
 }
 
 void main() {
-    if (inHole(vWorld)) {
+    if (inHole(vWorld, vHole)) {
         discard;
     }
     vec3 n = uFragmentNormals ? fieldNormalAt(vWorld.xz) : normalize(vNormal);

@@ -8,6 +8,7 @@ out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;
 flat out float vLevel;
+out float vHole;
 
 void main() {
     PatchVertex v = patchVertex();
@@ -15,6 +16,7 @@ void main() {
     vNormal = v.normal;
     vUv = v.uv;
     vLevel = v.level;
+    vHole = v.hole;
     passLightClip(v.world);
     gl_ClipDistance[0] = dot(vec4(v.world, 1.0), uClipPlane);
     gl_Position = uViewProjection * vec4(v.world, 1.0);

@@ -4,9 +4,10 @@
 #include "terrain_holes.glsl"
 
 in vec3 vWorld;
+in float vHole;
 
 void main() {
-    if (inHole(vWorld)) {
+    if (inHole(vWorld, vHole)) {
         discard;
     }
 }

@@ -5,8 +5,11 @@
 uniform mat4 uDepthViewProjection; // the shadow pass's light view
 
 out vec3 vWorld;
+out float vHole;
 
 void main() {
-    vWorld = patchVertex().world;
+    PatchVertex v = patchVertex();
+    vWorld = v.world;
+    vHole = v.hole;
     gl_Position = uDepthViewProjection * vec4(vWorld, 1.0);
 }

@@ -14,6 +14,7 @@ uniform vec2 uLodLast;         // index of the last LOD grid cell (points per si
 uniform float uLodVerticalWeight; // LodQuadtree::kLodVerticalWeight
 uniform bool uStreamed;            // heights from uTiles (per patch) instead of uHeights
 uniform sampler2DArray uTiles;     // R32F tiles of (uTileSize + 3)^2 samples, GL_LINEAR
+uniform sampler2DArray uTileHoles; // R8, layer for layer with uTiles: 1 where a sample is a hole
 uniform float uTileSize;           // quads per tile side
 
 // The height at grid position g (samples) from the tile at `layer` of level `level` that holds
@@ -25,6 +26,15 @@ float tileHeight(vec2 g, float layer, float level, vec2 origin) {
     vec2 tileOrigin = floor(origin / span) * span;
     vec2 local = (g - tileOrigin) / step + 1.0;
     return texture(uTiles, vec3((local + 0.5) / (uTileSize + 3.0), layer)).r;
+}
+
+// Whether the tile's grid point nearest g is a hole (its height in uTiles is filled).
+bool tileHole(vec2 g, float layer, float level, vec2 origin) {
+    float step = exp2(level);
+    float span = uTileSize * step;
+    vec2 tileOrigin = floor(origin / span) * span;
+    ivec2 local = ivec2(floor((g - tileOrigin) / step + 0.5)) + 1;
+    return texelFetch(uTileHoles, ivec3(local, int(layer)), 0).r > 0.5;
 }
 
 // Height and normal (central differences one grid point apart) from one tile.
@@ -61,6 +71,7 @@ struct PatchVertex {
     vec2 uv;
     float morph;
     float level;
+    float hole; // 1 at a streamed tile's hole sample, else 0 (in memory: terrain_holes.glsl's cells)
 };
 
 PatchVertex patchVertex() {
@@ -88,6 +99,8 @@ PatchVertex patchVertex() {
         v.uv = mc / uFieldMax;
         v.morph = k;
         v.level = aPatch.w;
+        // The vertex's own sample in the tile it reads: a triangle touching a hole is dropped.
+        v.hole = tileHole(g0, aTiles.x, aTiles.y, origin) ? 1.0 : 0.0;
         return v;
     }
     float h = texture(uHeights, (mc + 0.5) / (uFieldMax + 1.0)).r;
@@ -106,5 +119,6 @@ PatchVertex patchVertex() {
     v.uv = mc / uFieldMax;
     v.morph = k;
     v.level = aPatch.w;
+    v.hole = 0.0;
     return v;
 }

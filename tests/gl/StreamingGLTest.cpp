@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 namespace terrain::test {
 namespace {
@@ -152,8 +153,8 @@ TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {
     Terrain whole(*context, Heightfield(*field), fitted.terrain);
     const std::size_t expected = terrainPixels(frameOf(whole, camera));
     TerrainDesc tiny = fitted.terrain;
-    // The 5 resident tiles and 3 more, of 67^2 floats.
-    tiny.streaming.gpuBytes = 8 * 67 * 67 * 4;
+    // The 5 resident tiles and 3 more, of 67^2 floats and as many bytes of hole mask.
+    tiny.streaming.gpuBytes = 8 * 67 * 67 * 5;
     Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), tiny);
     Image last;
     for (int k = 0; k < 10; ++k) {
@@ -165,6 +166,41 @@ TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {
     const TerrainStreamingStats s = streamed.streamingStats();
     EXPECT_LE(s.gpuTiles, 8u);
     EXPECT_GT(s.gpuEvicted + s.coarserFrames, 0u);
+}
+
+// Holes are cut, not filled: a block of NaN in front of the eye shows the background through a
+// streamed terrain as it does through the field in memory (which drops whole cells; the
+// streamed one drops the triangles touching a hole sample, so the outlines differ by a little).
+TEST_F(StreamingGLTest, AStreamedFieldCutsItsHolesAsTheFieldInMemoryDoes) {
+    std::vector<float> samples(field->heights().begin(), field->heights().end());
+    const int w = field->width();
+    for (int i = 230; i < 290; ++i) {
+        for (int j = 150; j < 230; ++j) {
+            samples[std::size_t(i) * std::size_t(w) + std::size_t(j)] = std::nanf("");
+        }
+    }
+    const auto holed = std::make_shared<Heightfield>(
+        Heightfield::fromWorldGrid(w, field->height(), std::move(samples), field->spacing(),
+                                   field->origin(), std::nullopt, "island with a hole"));
+    ASSERT_EQ(holed->holeCount(), 60u * 80u);
+    const Camera camera = nearCamera();
+    Terrain whole(*context, Heightfield(*field), fitted.terrain);
+    const std::size_t solid = terrainPixels(frameOf(whole, camera));
+    Terrain cut(*context, Heightfield(*holed), fitted.terrain);
+    const Image expected = frameOf(cut, camera);
+    writeTestOutput(expected, "streamed_hole_expected." + tag() + ".png");
+    const std::size_t inMemory = terrainPixels(expected);
+    ASSERT_LT(inMemory + 500, solid) << "the hole is in view";
+    Terrain streamed(*context, HeightTileSource::fromHeightfield(holed, 64), fitted.terrain);
+    const Image actual = converged(streamed, camera);
+    writeTestOutput(actual, "streamed_hole." + tag() + ".png");
+    // Filled, the hole would show terrain (about `solid` pixels); cut, about as many pixels as
+    // in memory are missing.
+    const double missing = double(solid) - double(terrainPixels(actual));
+    EXPECT_NEAR(missing, double(solid - inMemory), 0.15 * double(solid - inMemory));
+    const ImageDifference d = compareImages(expected, actual, 32);
+    EXPECT_LT(d.outlierFraction, 0.03)
+        << writeTestOutput(d.diff, "streamed_hole_diff." + tag() + ".png");
 }
 
 TEST_F(StreamingGLTest, AfterAJumpTheFrameConvergesToAStaticRenderOfThePose) {
@@ -235,7 +271,8 @@ TEST_F(StreamingGLTest, AGpuBudgetBelowTheResidentLevelsIsAnErrorNamingIt) {
 
 // A GPU budget the driver cannot hold is an error naming it, not frames drawn from a texture
 // without storage, and the context draws on. llvmpipe refuses ("image too large") the 2048
-// layers of 515^2 floats (2.2 GB) that a 4 GiB budget asks for, without allocating them (it held
+// layers of 515^2 floats (2.2 GB, and their 0.5 GB of hole masks) that a 4 GiB budget asks for,
+// without allocating them (it held
 // a 1.5 GB texture here, so its limit is about 2 GiB); a GPU that holds them has nothing for this
 // test to check.
 TEST_F(StreamingGLTest, AGpuBudgetTheDriverCannotHoldIsAnErrorAndTheContextDrawsOn) {
@@ -256,7 +293,7 @@ TEST_F(StreamingGLTest, AGpuBudgetTheDriverCannotHoldIsAnErrorAndTheContextDraws
         EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
         const std::string message = e.what();
         EXPECT_NE(message.find("out of memory for the streamed height tiles (2048 layers of "
-                               "515^2 R32F) (2073 MiB)"),
+                               "515^2 R32F and R8) (2591 MiB)"),
                   std::string::npos)
             << message;
         EXPECT_NE(message.find("terrain.streaming.gpuBytes"), std::string::npos) << message;

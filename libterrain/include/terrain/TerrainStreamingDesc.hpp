@@ -12,7 +12,8 @@ struct TerrainStreamingDesc {
     bool enabled = false;
     // Most bytes of height tiles in memory, the coarsest levels included (default 256 MiB).
     std::size_t cpuBytes = std::size_t(256) << 20;
-    // Most bytes of height tiles on the GPU (default 64 MiB: 978 tiles of 131^2 floats).
+    // Most bytes of height tiles on the GPU (default 64 MiB: 782 tiles of 131^2 floats and as
+    // many bytes of hole mask).
     std::size_t gpuBytes = std::size_t(64) << 20;
     // Quads per tile side, a power of two in 16..1024 (0: 128); a multiple of
     // terrain.lodTree.patchSize.

@@ -46,6 +46,7 @@ TerrainFieldUniforms::TerrainFieldUniforms(const gl::Program& p)
     , m_cellHoles(p["uCellHoles"])
     , m_streamed(p["uStreamed"])
     , m_tiles(p["uTiles"])
+    , m_tileHoles(p["uTileHoles"])
     , m_tileSize(p["uTileSize"]) {}
 
 void TerrainFieldUniforms::set(const LodQuadtree& tree, const glm::vec3& lodEye, bool hasHoles,
@@ -63,6 +64,7 @@ void TerrainFieldUniforms::set(const LodQuadtree& tree, const glm::vec3& lodEye,
     m_cellHoles.set(units::kCellHoles);
     m_streamed.set(streamedTileSize > 0);
     m_tiles.set(units::kHeightTiles);
+    m_tileHoles.set(units::kHeightTileHoles);
     m_tileSize.set(float(streamedTileSize));
 }
 

@@ -55,6 +55,7 @@ private:
     gl::Sampler m_cellHoles;
     gl::Uniform<bool> m_streamed;
     gl::Sampler m_tiles;
+    gl::Sampler m_tileHoles;
     gl::Uniform<float> m_tileSize;
 };
 

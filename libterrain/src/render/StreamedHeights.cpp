@@ -15,10 +15,10 @@ namespace terrain::detail {
 
 namespace {
 
-// Bytes of one GPU tile: (tileSize + 3)^2 floats.
+// Bytes of one GPU tile: (tileSize + 3)^2 floats and as many bytes of its hole mask.
 std::size_t layerBytes(int tileSize) {
     const auto s = std::size_t(tileSize + 3);
-    return s * s * sizeof(float);
+    return s * s * (sizeof(float) + 1);
 }
 
 } // namespace
@@ -53,11 +53,21 @@ StreamedHeights::StreamedHeights(GlContext& context, std::shared_ptr<const Heigh
                                                  .wrap = GL_CLAMP_TO_EDGE,
                                                  .minFilter = GL_LINEAR,
                                                  .magFilter = GL_LINEAR});
+    // Where a tile's samples are holes: the heights are filled there (the GPU filters between
+    // samples, and a NaN would spread into every triangle that touches it), and the mask lets
+    // the fragments over them be dropped.
+    m_holes =
+        gl::Texture::createStorage2DArray(samples, samples, layers, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
+                                          {.mipmaps = false,
+                                           .wrap = GL_CLAMP_TO_EDGE,
+                                           .minFilter = GL_NEAREST,
+                                           .magFilter = GL_NEAREST});
     context.checkAllocation("the streamed height tiles (" + std::to_string(layers) + " layers of " +
-                                std::to_string(samples) + "^2 R32F)",
+                                std::to_string(samples) + "^2 R32F and R8)",
                             std::uint64_t(layers) * bytes,
                             "lower terrain.streaming.gpuBytes to what the GPU holds");
     m_tiles.setLabel("terrain height tiles");
+    m_holes.setLabel("terrain height tile holes");
     for (int layer = layers - 1; layer >= 0; --layer) {
         m_freeLayers.push_back(layer);
     }
@@ -130,16 +140,24 @@ bool StreamedHeights::upload(const HeightTile& tile, bool pinned) {
         m_slots.erase(oldest);
         ++m_gpuEvicted;
     }
-    // Holes take the tile's lowest height: the GPU filters between samples, and a NaN would
-    // spread into every triangle that touches it.
+    // Holes take the tile's lowest height, and are marked in the mask.
     m_staging.assign(tile.heights.begin(), tile.heights.end());
-    for (float& h : m_staging) {
-        h = std::isnan(h) ? tile.minHeight : h;
+    m_holeStaging.assign(m_staging.size(), 0);
+    for (std::size_t k = 0; k < m_staging.size(); ++k) {
+        if (std::isnan(m_staging[k])) {
+            m_staging[k] = tile.minHeight;
+            m_holeStaging[k] = 255;
+        }
     }
     m_tiles.bind(units::kHeightTiles);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, tile.samples, tile.samples, 1, GL_RED,
                     GL_FLOAT, m_staging.data());
+    m_holes.bind(units::kHeightTileHoles);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, tile.samples, tile.samples, 1, GL_RED,
+                    GL_UNSIGNED_BYTE, m_holeStaging.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     m_slots[tile.key] = Slot{layer, m_frame, pinned};
     ++m_uploaded;
     return true;

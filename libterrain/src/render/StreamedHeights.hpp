@@ -11,6 +11,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -53,6 +54,8 @@ public:
     void countCoarser() { ++m_coarserPatches; }
 
     const gl::Texture& tiles() const { return m_tiles; }
+    // R8, layer for layer with tiles(): 255 where a sample is a hole (its height filled).
+    const gl::Texture& holes() const { return m_holes; }
     TerrainStreamingStats stats() const;
     // Blocks until every requested tile is read (tests, a converged view).
     void waitForReads() const { m_cache->waitIdle(); }
@@ -73,9 +76,11 @@ private:
     std::unique_ptr<HeightTileCache> m_cache;
     Heightfield m_coarse;
     gl::Texture m_tiles;
+    gl::Texture m_holes;
     std::unordered_map<HeightTileKey, Slot> m_slots;
     std::vector<int> m_freeLayers;
     std::vector<float> m_staging;
+    std::vector<std::uint8_t> m_holeStaging;
     std::uint64_t m_frame = 0;
     int m_uploadsThisFrame = 0;
     std::uint64_t m_uploaded = 0;

@@ -223,6 +223,7 @@ struct Terrain::Impl {
         uniforms.set(*tree, lodEye, bool(cellHoles), streamed ? streamed->info().tileSize : 0);
         if (streamed) {
             streamed->tiles().bind(detail::units::kHeightTiles);
+            streamed->holes().bind(detail::units::kHeightTileHoles);
         }
         heights.bind(detail::units::kHeights);
         lodHeights.bind(detail::units::kLodHeights);
@@ -281,7 +282,8 @@ struct Terrain::Impl {
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
         lodHeights.setLabel("terrain LOD heights");
-        // A streamed terrain's holes are filled (its coarse copy's cells are not the patches').
+        // A streamed terrain cuts its holes from its tiles' masks (its coarse copy's cells are
+        // not the patches').
         if (field.holeCount() > 0 && !streamed) {
             cellHoles = cellHoleTexture(field);
             cellHoles.setLabel("terrain cell holes");

@@ -23,6 +23,10 @@ inline constexpr gl::TextureUnit kSplat{12};         // the terrain's splat map
 inline constexpr gl::TextureUnit kLayerMaps{13};     // the terrain's per-layer detail maps (array)
 inline constexpr gl::TextureUnit kHeightTiles{14};   // a streamed terrain's GPU tile cache (array)
 inline constexpr gl::TextureUnit kParticleLayer{15}; // low-resolution fog puffs, for the post pass
+// Past the 16 units one stage may sample in GL 3.3, which is allowed: that limit counts the
+// samplers a stage uses (the terrain's vertex stage uses four), and binding points go up to
+// GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (at least 48).
+inline constexpr gl::TextureUnit kHeightTileHoles{16}; // a streamed terrain's hole masks (array)
 } // namespace units
 
 } // namespace terrain::detail
