@@ -4,11 +4,19 @@
 #include <terrain/Heightfield.hpp>
 #include <terrain/Image.hpp>
 
+#include "core/ByteReader.hpp"
+#include "core/TiffStructure.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <span>
 #include <vector>
 
 namespace terrain {
@@ -51,6 +59,39 @@ TEST(FuzzRegressionHeightfield, EveryStoredChannelCountsAgainstTheByteLimit) {
         EXPECT_THAT(e.what(),
                     ::testing::HasSubstr("2x131072 (all 297 channels) would need 297 MiB"));
     }
+}
+
+// fuzz_heightfield_image oom-tiff-rows-per-strip-claims-5.8gb.tif: a 162-byte deflated TIFF of
+// 2 x 1026 floats whose RowsPerStrip is 721420389. OpenImageIO 2.4 rounds its scanline chunk up
+// to whole strips without clamping to the image and allocated 721420389 rows of 8 bytes. The
+// TIFF walk (core/TiffStructure) refuses the claim against maxBytes first; RowsPerStrip within
+// the image, or the "one strip" default 2^32 - 1, claims nothing.
+TEST(FuzzRegressionHeightfield, ATiffsRowsPerStripPastItsImageIsHeldAgainstTheByteLimit) {
+    const std::filesystem::path file = std::filesystem::path(TERRAIN_SOURCE_DIR) / "tests" /
+                                       "fuzz" / "corpus" / "fuzz_heightfield_image" /
+                                       "oom-tiff-rows-per-strip-claims-5.8gb.tif";
+    try {
+        (void)Image::load(file);
+        FAIL() << "the TIFF loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("its TIFF directory's RowsPerStrip, past the "
+                                                   "image's rows, sizes a 5504 MiB read buffer"));
+    }
+    std::ifstream in(file, std::ios::binary);
+    std::vector<char> chars{std::istreambuf_iterator<char>(in), {}};
+    auto claimWith = [&](std::uint32_t rowsPerStrip) {
+        // RowsPerStrip is the 8th entry of the directory at byte 8: its value at 8 + 2 + 7*12 + 8.
+        std::vector<char> edited = chars;
+        std::memcpy(edited.data() + 8 + 2 + 7 * 12 + 8, &rowsPerStrip, 4);
+        return detail::tiffStructure(detail::ByteReader(std::as_bytes(std::span(edited))))
+            .bufferBytes;
+    };
+    EXPECT_EQ(claimWith(721420389u), 721420389ull * 8);
+    EXPECT_EQ(claimWith(2000u), 2000u * 8); // past the image, but small
+    EXPECT_EQ(claimWith(1026u), 0u);        // the image in one strip
+    EXPECT_EQ(claimWith(64u), 0u);
+    EXPECT_EQ(claimWith(0xFFFFFFFFu), 0u); // the TIFF default: one strip
 }
 
 } // namespace

@@ -33,8 +33,8 @@ bool readField(const ByteReader& bytes, std::uint64_t at, int n, std::uint32_t& 
 
 } // namespace
 
-BmpStructure bmpStructure(const ByteReader& bytes) {
-    BmpStructure out;
+HeaderClaims bmpStructure(const ByteReader& bytes) {
+    HeaderClaims out;
     std::array<unsigned char, 2> magic{};
     if (!bytes.read(0, magic.data(), magic.size()) || magic[0] != 'B' || magic[1] != 'M') {
         return out; // not a BMP

@@ -1,20 +1,15 @@
 #pragma once
 
-#include <cstdint>
-#include <string>
+#include "core/HeaderClaims.hpp"
 
 namespace terrain::detail {
 
 class ByteReader;
 
-// What an OpenEXR file's headers say before a decoder allocates anything for them.
-struct ExrStructure {
-    // What is wrong with the headers, "" when they are whole or the bytes are not an EXR.
-    std::string problem;
-    // The largest buffer a reader sizes from the headers: the whole image in all its channels,
-    // one block of scan lines as its compression groups them, or one tile.
-    std::uint64_t bufferBytes = 0;
-};
+// What an OpenEXR file's headers say before a decoder allocates anything for them; bufferBytes:
+// the largest buffer a reader sizes from them (the whole image in all its channels, one block of
+// scan lines as its compression groups them, or one tile).
+using ExrStructure = HeaderClaims;
 
 // Walks an EXR file's headers (attributes: name, type, size, value) and the size of its chunk
 // offset tables without decoding pixels. OpenEXR allocates what a header claims (an opaque

@@ -7,6 +7,7 @@
 #include "core/ExrStructure.hpp"
 #include "core/MemoryReadProxy.hpp"
 #include "core/PngStructure.hpp"
+#include "core/TiffStructure.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -207,12 +208,13 @@ std::string limitText(const ImageLoadOptions& options, const char* field) {
 void checkStructure(const detail::ByteReader& bytes, const std::string& name,
                     const ImageLoadOptions& options) {
     std::string problem = detail::pngStructureProblem(bytes);
-    const detail::ExrStructure exr =
-        problem.empty() ? detail::exrStructure(bytes) : detail::ExrStructure{};
+    const detail::HeaderClaims exr =
+        problem.empty() ? detail::exrStructure(bytes) : detail::HeaderClaims{};
     problem = problem.empty() ? exr.problem : problem;
-    const detail::BmpStructure bmp =
-        problem.empty() ? detail::bmpStructure(bytes) : detail::BmpStructure{};
+    const detail::HeaderClaims bmp =
+        problem.empty() ? detail::bmpStructure(bytes) : detail::HeaderClaims{};
     problem = problem.empty() ? bmp.problem : problem;
+    const detail::HeaderClaims tiff = detail::tiffStructure(bytes);
     if (!problem.empty()) {
         throw Error(ErrorCode::BadData,
                     "image '" + name +
@@ -232,6 +234,9 @@ void checkStructure(const detail::ByteReader& bytes, const std::string& name,
     refuseOver(exr.bufferBytes, "its EXR headers need a buffer of ",
                " (the image in all its channels, or one tile or block of lines)");
     refuseOver(bmp.bufferBytes, "its BMP header claims ", " of pixels");
+    refuseOver(tiff.bufferBytes,
+               "its TIFF directory's RowsPerStrip, past the image's rows, sizes a ",
+               " read buffer");
 }
 
 // The header checks and the pixels of an opened reader (on a file or on memory).
