@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace terrain {
@@ -92,6 +93,24 @@ TEST(FuzzRegressionHeightfield, ATiffsRowsPerStripPastItsImageIsHeldAgainstTheBy
     EXPECT_EQ(claimWith(1026u), 0u);        // the image in one strip
     EXPECT_EQ(claimWith(64u), 0u);
     EXPECT_EQ(claimWith(0xFFFFFFFFu), 0u); // the TIFF default: one strip
+}
+
+// fuzz_heightfield_image crash-tiff-row-errors-pass-16mb.tif: a 143-byte TIFF of 2 x 590082
+// pixels in strips of 2 rows, compressed by a scheme libtiff does not know. Read whole, every
+// strip failed and OpenImageIO appended a message for each until they passed 16 MB, where it
+// aborts the process. Read in bands, the first broken band ends it with an Error.
+TEST(FuzzRegressionHeightfield, AnImageOfManyBrokenRowsIsAnErrorNotAnAbort) {
+    const std::filesystem::path file = std::filesystem::path(TERRAIN_SOURCE_DIR) / "tests" /
+                                       "fuzz" / "corpus" / "fuzz_heightfield_image" /
+                                       "crash-tiff-row-errors-pass-16mb.tif";
+    try {
+        (void)Image::load(file);
+        FAIL() << "the TIFF loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::BadData);
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("pixel data cannot be read"));
+        EXPECT_LT(std::string(e.what()).size(), std::size_t(1) << 20);
+    }
 }
 
 } // namespace

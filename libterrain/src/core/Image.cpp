@@ -280,13 +280,32 @@ Image readOpenImage(OIIO::ImageInput* input, const std::string& name,
     // UNKNOWN (the file's own type) lets OpenImageIO read straight into our buffer; naming a type,
     // even the same one, makes it convert through a new 64 MB scratch buffer on every call.
     const bool native = toOiio(type) == spec.format && spec.channelformats.empty();
-    const bool read = input->read_image(
-        0, 0, 0, channels, native ? OIIO::TypeDesc::UNKNOWN : toOiio(type), image.bytes().data());
-    const std::string readError = input->geterror();
-    if (!read || !readError.empty()) {
-        throw Error(ErrorCode::BadData,
-                    "image '" + name + "': pixel data cannot be read (truncated or corrupt?): " +
-                        describeOiioError(readError));
+    const OIIO::TypeDesc format = native ? OIIO::TypeDesc::UNKNOWN : toOiio(type);
+    // In bands of rows, the reader's errors taken after each: OpenImageIO's TIFF reader appends
+    // one message per failing scanline and aborts the process once they pass 16 MB (a 143-byte
+    // TIFF of many broken rows did), so the first broken band ends the read instead.
+    const std::size_t rowBytes =
+        std::size_t(spec.width) * std::size_t(channels) * bytesPerChannel(type);
+    const int tileRows = spec.tile_width > 0 ? std::max(1, spec.tile_height) : 1;
+    int bandRows = int(std::clamp<std::size_t>(
+        (std::size_t(8) << 20) / std::max<std::size_t>(rowBytes, 1), 1, 4096));
+    bandRows = std::max(tileRows, bandRows / tileRows * tileRows);
+    for (int row = 0; row < spec.height; row += bandRows) {
+        const int y0 = spec.y + row;
+        const int y1 = spec.y + std::min(spec.height, row + bandRows);
+        std::byte* out = image.bytes().data() + std::size_t(row) * rowBytes;
+        const bool read =
+            spec.tile_width > 0
+                ? input->read_tiles(0, 0, spec.x, spec.x + spec.width, y0, y1, spec.z,
+                                    spec.z + std::max(1, spec.depth), 0, channels, format, out)
+                : input->read_scanlines(0, 0, y0, y1, spec.z, 0, channels, format, out);
+        const std::string readError = input->geterror();
+        if (!read || !readError.empty()) {
+            throw Error(ErrorCode::BadData,
+                        "image '" + name +
+                            "': pixel data cannot be read (truncated or corrupt?): " +
+                            describeOiioError(readError));
+        }
     }
     input->close();
     return image;
