@@ -6,16 +6,21 @@
 # (TerrainMesh*), the layer maps, one thread a layer (TerrainLayerMaps*), the glTF export's chunk
 # workers (GltfExportTest) and the tiled export's tile workers (TileExport, its four slowest
 # pyramids left out: under TSan they take minutes and run the same workers as the others; and its
-# two forking tests, below); then the GL tests of the streamed terrain and of Scene (below). Any
+# two forking tests, below; TileExportFromSource, whose workers read a tile source at once, its
+# two whole-pyramid tests left out likewise); then the GL tests of the streamed terrain and of
+# Scene (below). Any
 # report fails the run. Extra arguments go to the test binaries (e.g. --gtest_filter=TileExport.*).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_packages
 configure_and_build tsan terrain_threaded_tests terrain_threaded_gl_tests
 cd "$ROOT"
 filter='HeightfieldTest.*:HeightTileSource.*:HeightTileCache.*:GdalHeightfield.*:TerrainMesh*:TerrainLayerMaps*:GltfExportTest.*:TileExport.*'
+filter+=':TileExportFromSource.*'
 slow='TileExport.EveryLevelsMeasuredErrorIsWithinWhatItAnnounces:TileExport.QuantizedMeshLayerListsWhatIsWritten'
 slow+=':TileExport.ThreeDTilesPyramidHasAnIndexSubtreesAndATileForEveryAvailableContent'
 slow+=':TileExport.ShardsTogetherWriteExactlyWhatOneRunWrites'
+slow+=':TileExportFromSource.TheFinestTilesAreTheInMemoryExportsByteForByte'
+slow+=':TileExportFromSource.ARasterOverTheMemoryLimitExportsWithinEveryLevelsAnnouncedError'
 # The tiled export's two full-disk tests fork a child under a file-size limit whose export starts
 # worker threads: TSan's runtime cannot follow threads started after a fork of a threaded
 # process (it dies, or loses track of thread ids). The same workers are checked by the other

@@ -109,10 +109,11 @@ if(TARGET terrain_demo_options)
 endif()
 
 # The CPU tests whose code runs threads, alone: scripts/tsan.sh builds this program under
-# ThreadSanitizer, so that build compiles these eight files rather than every CPU test and the
+# ThreadSanitizer, so that build compiles these nine files rather than every CPU test and the
 # command-line parsers. Not built by default: terrain_cpu_tests holds the same tests.
 set(TERRAIN_THREADED_TESTS GdalHeightfieldTest GltfExportTest HeightTileCacheTest
-    HeightTileSourceTest HeightfieldTest TerrainLayerMapsTest TerrainMeshTest TileExportTest)
+    HeightTileSourceTest HeightfieldTest TerrainLayerMapsTest TerrainMeshTest TileExportTest
+    TileExportFromSourceTest)
 list(TRANSFORM TERRAIN_THREADED_TESTS PREPEND cpu/)
 list(TRANSFORM TERRAIN_THREADED_TESTS APPEND .cpp)
 add_executable(terrain_threaded_tests EXCLUDE_FROM_ALL ${TERRAIN_THREADED_TESTS})
