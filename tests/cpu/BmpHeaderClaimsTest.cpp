@@ -128,5 +128,20 @@ TEST(BmpHeaderClaims, BrokenHeadersAreNamed) {
     }
 }
 
+// fuzz_heightfield_image crash-bmp-rle8-of-24-bit-pixels.bmp: a 131-byte BMP of 16131 x 2
+// 24-bit pixels "compressed" with RLE8; OpenImageIO's reader decoded 8-bit runs and read them
+// as 24-bit pixels far past its buffer (ASan: SEGV). Formats it would misread are refused.
+TEST(BmpHeaderClaims, APixelFormatTheReaderWouldMisreadIsRefused) {
+    const Error e = loadError(readBytes(kCorpus / "crash-bmp-rle8-of-24-bit-pixels.bmp"));
+    EXPECT_EQ(e.code(), ErrorCode::BadData);
+    EXPECT_THAT(e.what(), HasSubstr("run-length encoding RLE8 for 24-bit pixels"));
+    std::vector<std::byte> bytes = readBytes(kCorpus / "bmp-u8-palette-4x4.bmp");
+    put<std::uint16_t>(bytes, 28, 7); // bits a pixel
+    EXPECT_THAT(loadError(bytes).what(), HasSubstr("gives 7 bits a pixel"));
+    bytes = readBytes(kCorpus / "bmp-u8-palette-4x4.bmp");
+    put<std::uint32_t>(bytes, 46, 4000); // colours used
+    EXPECT_THAT(loadError(bytes).what(), HasSubstr("a palette of 4000 colours"));
+}
+
 } // namespace
 } // namespace terrain

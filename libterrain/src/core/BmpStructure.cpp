@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <string>
 
 namespace terrain::detail {
 
@@ -67,6 +68,39 @@ HeaderClaims bmpStructure(const ByteReader& bytes) {
     if (w <= 0 || h == 0) {
         out.problem =
             "its BMP header gives a size of " + std::to_string(w) + "x" + std::to_string(h);
+        return out;
+    }
+    // What OpenImageIO's reader trusts without checking: run-length encoding of the depth it
+    // is made for (RLE8 of a 24-bit image made it read far past its buffer), one of the depths
+    // BMP has, and a palette no larger than an 8-bit index reaches.
+    std::uint32_t bits = 0;
+    std::uint32_t compression = 0;
+    std::uint32_t colours = 0;
+    const std::uint64_t fields = kFileHeaderBytes + 4 + (core ? 6 : 10);
+    const bool readable = readField(bytes, fields, 2, bits) &&
+                          (core || (readField(bytes, fields + 2, 4, compression) &&
+                                    readField(bytes, fields + 18, 4, colours)));
+    if (!readable) {
+        out.problem = "its BMP DIB header ends before the pixel format (" +
+                      std::to_string(bytes.size()) + " bytes)";
+        return out;
+    }
+    constexpr std::uint32_t kRle8 = 1;
+    constexpr std::uint32_t kRle4 = 2;
+    if (bits != 1 && bits != 4 && bits != 8 && bits != 16 && bits != 24 && bits != 32) {
+        out.problem = "its BMP header gives " + std::to_string(bits) +
+                      " bits a pixel (1, 4, 8, 16, 24 or 32)";
+        return out;
+    }
+    if ((compression == kRle8 && bits != 8) || (compression == kRle4 && bits != 4)) {
+        out.problem = "its BMP header gives run-length encoding " +
+                      std::string(compression == kRle8 ? "RLE8" : "RLE4") + " for " +
+                      std::to_string(bits) + "-bit pixels";
+        return out;
+    }
+    if (colours > 256) {
+        out.problem = "its BMP header gives a palette of " + std::to_string(colours) +
+                      " colours (at most 256)";
         return out;
     }
     out.bufferBytes = std::uint64_t(w) * std::uint64_t(std::llabs(h)) * 4;
