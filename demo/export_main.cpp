@@ -90,8 +90,7 @@ terrain::TerrainMeshDesc regionOf(const demo::ExportOptions& o, const SampleGrid
     const int i0 = int(std::lround(a.y));
     const int j1 = int(std::lround(b.x));
     const int i1 = int(std::lround(b.y));
-    if (j0 < 0 || i0 < 0 || j1 > f.width - 1 || i1 > f.height - 1 || j1 - j0 < 1 ||
-        i1 - i0 < 1) {
+    if (j0 < 0 || i0 < 0 || j1 > f.width - 1 || i1 > f.height - 1 || j1 - j0 < 1 || i1 - i0 < 1) {
         const glm::vec2 lo = f.origin;
         const glm::vec2 hi = f.origin + f.spacing * glm::vec2(f.width - 1, f.height - 1);
         auto text = [](float v) {
