@@ -17,23 +17,25 @@ uniform sampler2DArray uTiles;     // R32F tiles of (uTileSize + 3)^2 samples, G
 uniform sampler2DArray uTileHoles; // R8, layer for layer with uTiles: 1 where a sample is a hole
 uniform float uTileSize;           // quads per tile side
 
-// The height at grid position g (samples) from the tile at `layer` of level `level` that holds
-// the patch whose vertex (0, 0) is `origin`: its grid points are 2^level samples apart, with one
-// sample of apron before the first.
-float tileHeight(vec2 g, float layer, float level, vec2 origin) {
+// Grid position g (samples) in the samples of the level-`level` tile that holds the patch whose
+// vertex (0, 0) is `origin`: its grid points are 2^level samples apart, with one sample of apron
+// before the first, so its samples lie at the integers.
+vec2 tileLocal(vec2 g, float level, vec2 origin) {
     float step = exp2(level);
     float span = uTileSize * step;
     vec2 tileOrigin = floor(origin / span) * span;
-    vec2 local = (g - tileOrigin) / step + 1.0;
+    return (g - tileOrigin) / step + 1.0;
+}
+
+// The height at grid position g from that tile, at array layer `layer`.
+float tileHeight(vec2 g, float layer, float level, vec2 origin) {
+    vec2 local = tileLocal(g, level, origin);
     return texture(uTiles, vec3((local + 0.5) / (uTileSize + 3.0), layer)).r;
 }
 
-// Whether the tile's grid point nearest g is a hole (its height in uTiles is filled).
+// Whether that tile's sample nearest g is a hole (its height in uTiles is filled).
 bool tileHole(vec2 g, float layer, float level, vec2 origin) {
-    float step = exp2(level);
-    float span = uTileSize * step;
-    vec2 tileOrigin = floor(origin / span) * span;
-    ivec2 local = ivec2(floor((g - tileOrigin) / step + 0.5)) + 1;
+    ivec2 local = ivec2(floor(tileLocal(g, level, origin) + 0.5));
     return texelFetch(uTileHoles, ivec3(local, int(layer)), 0).r > 0.5;
 }
 

@@ -14,22 +14,9 @@ constexpr std::uint64_t kFileHeaderBytes = 14;
 constexpr std::uint32_t kCoreHeaderBytes = 12; // BITMAPCOREHEADER: 16-bit width and height
 constexpr std::uint32_t kInfoHeaderBytes = 40; // BITMAPINFOHEADER and every later version
 
-std::uint32_t littleEndian(const std::array<unsigned char, 4>& b, int n) {
-    std::uint32_t v = 0;
-    for (int i = n - 1; i >= 0; --i) {
-        v = (v << 8) | b[std::size_t(i)];
-    }
-    return v;
-}
-
-// n (2 or 4) bytes at `at`, little-endian; false past the end.
+// n (2 or 4) bytes at `at`: BMP stores its integers little-endian.
 bool readField(const ByteReader& bytes, std::uint64_t at, int n, std::uint32_t& out) {
-    std::array<unsigned char, 4> b{};
-    if (!bytes.read(at, b.data(), std::size_t(n))) {
-        return false;
-    }
-    out = littleEndian(b, n);
-    return true;
+    return bytes.readUnsigned(at, n, true, out);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "core/ByteReader.hpp"
 
+#include <array>
 #include <cstring>
 
 namespace terrain::detail {
@@ -30,6 +31,20 @@ bool ByteReader::read(std::uint64_t at, void* out, std::size_t n) const {
     m_file.clear();
     m_file.seekg(std::streamoff(at));
     return bool(m_file.read(static_cast<char*>(out), std::streamsize(n)));
+}
+
+bool ByteReader::readUnsigned(std::uint64_t at, int n, bool littleEndian,
+                              std::uint32_t& out) const {
+    std::array<unsigned char, 4> b{};
+    if (n < 1 || n > 4 || !read(at, b.data(), std::size_t(n))) {
+        return false;
+    }
+    std::uint32_t v = 0;
+    for (int i = 0; i < n; ++i) {
+        v = (v << 8) | b[std::size_t(littleEndian ? n - 1 - i : i)];
+    }
+    out = v;
+    return true;
 }
 
 } // namespace terrain::detail

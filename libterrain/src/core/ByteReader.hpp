@@ -20,6 +20,9 @@ public:
     std::uint64_t size() const { return m_size; }
     // Copies n bytes from offset `at`; false (and nothing copied) when they pass the end.
     bool read(std::uint64_t at, void* out, std::size_t n) const;
+    // An unsigned integer of n bytes (1 to 4) at `at`, little- or big-endian as the format stores
+    // it; false (out untouched) when the bytes pass the end.
+    bool readUnsigned(std::uint64_t at, int n, bool littleEndian, std::uint32_t& out) const;
 
 private:
     std::span<const std::byte> m_bytes;

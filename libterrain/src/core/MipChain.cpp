@@ -44,19 +44,14 @@ float srgbToLinear(float c) {
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-// Stored values to the values averaged (linear light for sRGB colour) and back.
-template <typename T>
-struct Channels {
-    int channels;
-    bool srgb;                       // 8-bit only
+// sRGB bytes to linear light and back, made once.
+struct SrgbTables {
     std::array<float, 256> decode{}; // sRGB byte -> linear
     // encode[k]: the linear value halfway (in sRGB) between bytes k and k + 1, so a linear value
     // encodes to the number of thresholds at or below it: round(sRGB(v) * 255), without a pow.
     std::array<float, 255> encode{};
 
-    Channels(int c, bool s)
-        : channels(c)
-        , srgb(s) {
+    SrgbTables() {
         for (int v = 0; v < 256; ++v) {
             decode[std::size_t(v)] = srgbToLinear(float(v) / 255.0f);
         }
@@ -64,11 +59,25 @@ struct Channels {
             encode[std::size_t(k)] = srgbToLinear((float(k) + 0.5f) / 255.0f);
         }
     }
+};
+
+const SrgbTables& srgbTables() {
+    static const SrgbTables tables;
+    return tables;
+}
+
+// Stored values to the values averaged (linear light for sRGB colour) and back.
+template <typename T>
+struct Channels {
+    int channels;
+    bool srgb; // 8-bit only
+    const SrgbTables& tables = srgbTables();
+
     bool isColour(int c) const { return srgb && c < 3; }
     float toAveraged(T v, int c) const {
         if constexpr (sizeof(T) == 1) {
             if (isColour(c)) {
-                return decode[v];
+                return tables.decode[v];
             }
         }
         return float(v);
@@ -78,7 +87,8 @@ struct Channels {
             return v;
         } else {
             if (sizeof(T) == 1 && isColour(c)) {
-                return T(std::upper_bound(encode.begin(), encode.end(), v) - encode.begin());
+                const auto& e = tables.encode;
+                return T(std::upper_bound(e.begin(), e.end(), v) - e.begin());
             }
             constexpr float kMax = float(std::numeric_limits<T>::max());
             return T(std::clamp(std::lround(v), 0L, long(kMax)));
@@ -135,15 +145,15 @@ Image nextMipLevel(const Image& level, bool srgb) {
     switch (level.pixelType()) {
     case PixelType::U8:
         filter(level.u8(), level.width(), level.height(), next.u8(), w, h,
-               Channels<std::uint8_t>(level.channels(), srgb));
+               Channels<std::uint8_t>{level.channels(), srgb});
         break;
     case PixelType::U16:
         filter(level.u16(), level.width(), level.height(), next.u16(), w, h,
-               Channels<std::uint16_t>(level.channels(), false));
+               Channels<std::uint16_t>{level.channels(), false});
         break;
     case PixelType::F32:
         filter(level.f32(), level.width(), level.height(), next.f32(), w, h,
-               Channels<float>(level.channels(), false));
+               Channels<float>{level.channels(), false});
         break;
     }
     return next;

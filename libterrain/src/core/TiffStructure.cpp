@@ -22,21 +22,13 @@ constexpr std::uint16_t kShort = 3;
 constexpr std::uint16_t kLong = 4;
 constexpr std::uint64_t kOneStrip = 0xFFFFFFFFu; // RowsPerStrip's default: the whole image
 
+// The file's integers in its own byte order.
 struct Reader {
     const ByteReader& bytes;
     bool little;
 
     bool read(std::uint64_t at, int n, std::uint32_t& out) const {
-        std::array<unsigned char, 4> b{};
-        if (!bytes.read(at, b.data(), std::size_t(n))) {
-            return false;
-        }
-        out = 0;
-        for (int i = 0; i < n; ++i) {
-            const int k = little ? n - 1 - i : i;
-            out = (out << 8) | b[std::size_t(k)];
-        }
-        return true;
+        return bytes.readUnsigned(at, n, little, out);
     }
 };
 
