@@ -567,41 +567,138 @@ TEST(LodTest, InvalidDescAndSettingsAreErrors) {
 namespace terrain {
 namespace {
 
-// A tree over a field known only through a coarse copy (a streamed terrain's): its boxes hold the
-// true heights of the nodes they stand for, so frustum culling never drops a patch in view.
-TEST(LodTest, ATreeFromACoarseCopyHasBoxesThatHoldTheTrueHeights) {
-    const Heightfield field = generateIsland({.seed = 4, .width = 1025});
-    // Every 16th sample, as the resident levels of a 1025^2 field in 128-quad tiles hold it.
+// Every `every`-th sample of field (which must be every * k + 1 samples a side), as the resident
+// levels of a streamed terrain hold it.
+Heightfield coarseCopy(const Heightfield& field, int every) {
     std::vector<float> coarse;
-    for (int i = 0; i < field.height(); i += 16) {
-        for (int j = 0; j < field.width(); j += 16) {
+    for (int i = 0; i < field.height(); i += every) {
+        for (int j = 0; j < field.width(); j += every) {
             coarse.push_back(field.sample(i, j));
         }
     }
-    const Heightfield copy = Heightfield::fromWorldGrid(
-        65, 65, std::move(coarse), field.spacing() * 16.0f, field.origin(), std::nullopt, "copy");
-    const LodQuadtree tree(field.width(), field.height(), field.spacing(), copy);
-    const LodQuadtree exact(field);
+    return Heightfield::fromWorldGrid(
+        (field.width() - 1) / every + 1, (field.height() - 1) / every + 1, std::move(coarse),
+        field.spacing() * float(every), field.origin(), std::nullopt, "copy");
+}
+
+// Every node box of `tree` (from a coarse copy) holds the true heights `exact` stores for it.
+void expectBoxesHoldTheTrueHeights(const LodQuadtree& tree, const LodQuadtree& exact) {
     ASSERT_EQ(tree.levels(), exact.levels());
-    EXPECT_EQ(tree.width(), 1025);
-    EXPECT_EQ(tree.spacing(), field.spacing());
-    EXPECT_EQ(tree.origin(), field.origin());
     for (int level = 0; level < tree.levels(); ++level) {
         ASSERT_EQ(tree.nodesX(level), exact.nodesX(level));
         for (int z = 0; z < tree.nodesZ(level); ++z) {
             for (int x = 0; x < tree.nodesX(level); ++x) {
                 const glm::vec2 box = tree.nodeHeights(level, x, z);
                 const glm::vec2 truth = exact.nodeHeights(level, x, z);
-                EXPECT_LE(box.x, truth.x) << "level " << level << " node " << x << ", " << z;
-                EXPECT_GE(box.y, truth.y) << "level " << level << " node " << x << ", " << z;
+                ASSERT_LE(box.x, truth.x) << "level " << level << " node " << x << ", " << z;
+                ASSERT_GE(box.y, truth.y) << "level " << level << " node " << x << ", " << z;
             }
         }
     }
+}
+
+// A tree over a field known only through a coarse copy (a streamed terrain's): its boxes hold the
+// true heights of the nodes they stand for, so frustum culling never drops a patch in view.
+TEST(LodTest, ATreeFromACoarseCopyHasBoxesThatHoldTheTrueHeights) {
+    const Heightfield field = generateIsland({.seed = 4, .width = 1025});
+    // Every 16th sample, as the resident levels of a 1025^2 field in 128-quad tiles hold it.
+    const Heightfield copy = coarseCopy(field, 16);
+    const LodQuadtree tree(field.width(), field.height(), field.spacing(), copy);
+    const LodQuadtree exact(field);
+    EXPECT_EQ(tree.width(), 1025);
+    EXPECT_EQ(tree.spacing(), field.spacing());
+    EXPECT_EQ(tree.origin(), field.origin());
+    EXPECT_EQ(tree.firstStoredLevel(), 0); // a leaf spans two cells of the copy
+    expectBoxesHoldTheTrueHeights(tree, exact);
     // The distance reference follows the field: within a tenth of its relief everywhere.
     const float relief = field.maxHeight() - field.minHeight();
     for (float g = 0.0f; g <= 1024.0f; g += 64.0f) {
         EXPECT_NEAR(tree.lodHeight({g, g}), exact.lodHeight({g, g}), 0.1f * relief) << g;
     }
+}
+
+// A copy coarser than the leaves: the levels whose nodes are smaller than its cells are not
+// stored (their boxes are their ancestors'), and their diagonals are bounded from the LOD grid,
+// so the ranges still close every crack.
+TEST(LodTest, ATreeFromACopyCoarserThanItsLeavesStoresOnlyWhatTheCopyKnows) {
+    const Heightfield field = generateIsland({.seed = 4, .width = 1025, .octaves = 5});
+    const Heightfield copy = coarseCopy(field, 128); // 9 x 9
+    const LodQuadtree tree(field.width(), field.height(), field.spacing(), copy, {.patchSize = 16});
+    ASSERT_EQ(tree.firstStoredLevel(), 3); // 16 << 3 = 128 samples: one cell of the copy
+    EXPECT_EQ(tree.lodSpacing(), 128);
+    expectBoxesHoldTheTrueHeights(tree, LodQuadtree(field, {.patchSize = 16}));
+    for (int level = 0; level < tree.firstStoredLevel(); ++level) {
+        const int size = tree.nodeSize(level);
+        float largest = 0.0f;
+        for (int z = 0; z < tree.nodesZ(level); ++z) {
+            for (int x = 0; x < tree.nodesX(level); ++x) {
+                // The node's box is its ancestor's; its LOD heights its own.
+                EXPECT_EQ(tree.nodeHeights(level, x, z),
+                          tree.nodeHeights(3, x >> (3 - level), z >> (3 - level)));
+                const glm::vec2 lod = tree.nodeLodHeights(level, x, z);
+                const glm::vec3 extent(float(size) * field.spacing().x,
+                                       LodQuadtree::kLodVerticalWeight * (lod.y - lod.x),
+                                       float(size) * field.spacing().y);
+                largest = std::max(largest, glm::length(extent));
+            }
+        }
+        EXPECT_GE(tree.maxDiagonal(level), largest) << "level " << level;
+        EXPECT_LE(tree.maxDiagonal(level), 1.5f * largest) << "level " << level;
+    }
+    CrackStats stats;
+    LodSelection sel;
+    for (const Pose& pose : kPoses) {
+        for (int pixels : {96, 1080}) {
+            tree.select(viewProjection(pose), pose.eye, {}, sel, screenOf(pixels));
+            ASSERT_FALSE(sel.patches.empty());
+            expectNoCracks(field, tree, sel, pose.eye, stats);
+        }
+    }
+    EXPECT_GT(stats.levelTransitions, 50);
+    EXPECT_GT(stats.wouldCrackWithoutMorph, 20);
+}
+
+// What makes a raster of any size streamable: the tree over it holds what its coarse copy knows,
+// not a box for every leaf (at 432000^2 that would be 182 million of them, 2.9 GB).
+TEST(LodTest, ATreeOverA432000SquareRasterHoldsAboutWhatA32769SquareOneDoes) {
+    const Heightfield island = generateIsland({.seed = 4, .width = 257});
+    constexpr float kPixel = 30.0f; // metres
+    auto treeOver = [&](int samples) {
+        const float cell = float(samples - 1) * kPixel / 256.0f;
+        std::vector<float> heights(island.heights().begin(), island.heights().end());
+        for (float& h : heights) {
+            h *= 1000.0f; // about 1 km of relief
+        }
+        const Heightfield copy = Heightfield::fromWorldGrid(
+            257, 257, std::move(heights), glm::vec2(cell), glm::vec2(0.0f), std::nullopt, "copy");
+        return std::make_pair(LodQuadtree(samples, samples, glm::vec2(kPixel), copy), copy);
+    };
+    const auto [small, smallCopy] = treeOver(32769);
+    const auto [big, bigCopy] = treeOver(432001);
+    EXPECT_EQ(big.levels(), 15);
+    EXPECT_LT(big.memoryBytes(), 4u << 20);
+    EXPECT_LE(big.memoryBytes(), 2 * small.memoryBytes());
+    // Seen from 1.5 km above the middle, 800 x 600: full detail under the eye, a bounded number of
+    // patches, and drawn plus culled patches cover the raster's area exactly.
+    const glm::vec2 centre(432000.0f * kPixel / 2.0f);
+    const glm::vec3 eye(centre.x, bigCopy.heightAt(centre.x, centre.y) + 1500.0f, centre.y);
+    const glm::mat4 projection = glm::perspective(glm::radians(45.0f), 4.0f / 3.0f, 1.0f, 2e7f);
+    const glm::mat4 vp =
+        projection * glm::lookAt(eye, eye + glm::vec3(1.0f, -0.3f, 0.2f), glm::vec3(0, 1, 0));
+    LodSelection sel;
+    big.select(vp, eye, {}, sel, LodScreen::fromProjection(projection, 600));
+    EXPECT_TRUE(std::any_of(sel.patches.begin(), sel.patches.end(),
+                            [](const LodPatch& p) { return p.level == 0; }));
+    EXPECT_LT(sel.patches.size(), 3000u);
+    long long area = 0;
+    for (const auto* list : {&sel.patches, &sel.culled}) {
+        for (const LodPatch& p : *list) {
+            const Rect r = rectOf(p);
+            area += (std::min(r.x1, 432000) - r.x0) *
+                    static_cast<long long>(std::min(r.z1, 432000) - r.z0);
+        }
+    }
+    EXPECT_EQ(area, 432000LL * 432000LL);
 }
 
 } // namespace

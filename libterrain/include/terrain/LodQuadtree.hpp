@@ -4,7 +4,8 @@
 //
 // The field is covered by a quadtree: a leaf (level 0) node spans patchSize x patchSize quads, a
 // level-L node 2^L times that; the root (top level) spans the whole field. Every node keeps the
-// min/max height of the samples under it, so its box is exact. select() walks the tree from the
+// min/max height of the samples under it, so its box is exact (a tree known only from a coarse
+// copy keeps conservative boxes instead, see its constructor). select() walks the tree from the
 // root and returns the patches to draw (LodSelection), each a fixed patchSize grid (or a quarter
 // of one) with vertex spacing 2^L samples:
 //   - level L is used inside range(L) of the eye; a node inside range(L-1) is split and each child
@@ -46,6 +47,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace terrain {
@@ -61,6 +64,10 @@ public:
     // reduced copy over the same world extent (a streamed terrain's resident levels): node boxes
     // are the coarse heights over each node widened by their local relief (the detail the copy
     // leaves out), the LOD distance heights the copy's at the grid points.
+    // Its memory follows the copy, not the field: boxes are stored from the first level whose
+    // nodes span a cell of the copy (firstStoredLevel()); a finer node, about which the copy knows
+    // no more, takes its ancestor's box there, and the LOD grid is no finer than those nodes. So a
+    // 432000^2 raster over a 257^2 copy holds about as much as a 32769^2 one (memoryBytes()).
     LodQuadtree(int width, int height, glm::vec2 spacing, const Heightfield& coarse,
                 const LodQuadtreeDesc& desc = {});
 
@@ -79,21 +86,34 @@ public:
     int nodesZ(int level) const { return m_levels[std::size_t(level)].nodesZ; }
     // Samples per node side at a level: patchSize * 2^level.
     int nodeSize(int level) const { return m_patchSize << level; }
-    // (min, max) world height of node (x, z) of a level.
+    // (min, max) world height of node (x, z) of a level. Below firstStoredLevel() it is the box
+    // of the node's ancestor at that level.
     glm::vec2 nodeHeights(int level, int x, int z) const {
-        const Level& l = m_levels[std::size_t(level)];
-        return l.bounds[std::size_t(z) * std::size_t(l.nodesX) + std::size_t(x)];
+        const int up = std::max(m_firstStored - level, 0);
+        const Level& l = m_levels[std::size_t(level + up)];
+        return l.bounds[std::size_t(z >> up) * std::size_t(l.nodesX) + std::size_t(x >> up)];
     }
+    // The finest level whose node boxes are stored: 0 for a tree built from the field itself.
+    int firstStoredLevel() const { return m_firstStored; }
+    // Bytes the tree holds: node boxes and the LOD grid.
+    std::size_t memoryBytes() const;
     // Weight of vertical offsets in LOD distances: sqrt(dx^2 + (w dy)^2 + dz^2). Below 1 so that
     // a steep slope does not make a node's box much taller than wide; flying high still lowers
     // the detail below, at half the rate.
     static constexpr float kLodVerticalWeight = 0.5f;
 
-    // Largest 3D diagonal of a node's distance box (LOD heights, vertical weighted) at a level.
+    // Largest 3D diagonal of a node's distance box (LOD heights, vertical weighted) at a level;
+    // below firstStoredLevel() a bound on it from the LOD grid's steepest cell (at least the
+    // largest diagonal, which is what the no-crack rule needs).
     float maxDiagonal(int level) const { return m_levels[std::size_t(level)].maxDiagonal; }
-    // (min, max) LOD height over node (x, z) of a level: what the distances are measured to.
+    // (min, max) LOD height over node (x, z) of a level: what the distances are measured to
+    // (computed from the LOD grid below firstStoredLevel()).
     glm::vec2 nodeLodHeights(int level, int x, int z) const {
         const Level& l = m_levels[std::size_t(level)];
+        if (level < m_firstStored) {
+            const int size = nodeSize(level);
+            return lodRange(x * size, z * size, size);
+        }
         return l.lodBounds[std::size_t(z) * std::size_t(l.nodesX) + std::size_t(x)];
     }
 
@@ -142,8 +162,9 @@ private:
         int nodesX = 0;
         int nodesZ = 0;
         float maxDiagonal = 0.0f;
-        std::vector<glm::vec2> bounds;    // (min, max) height per node, row-major
-        std::vector<glm::vec2> lodBounds; // (min, max) LOD height per node, row-major
+        // (min, max) height and LOD height per node, row-major; empty below m_firstStored.
+        std::vector<glm::vec2> bounds;
+        std::vector<glm::vec2> lodBounds;
     };
     struct Context;
 
@@ -163,15 +184,20 @@ private:
     }
     int m_patchSize = LodQuadtreeDesc::kDefaultPatchSize;
     std::vector<Level> m_levels;
+    int m_firstStored = 0;
     int m_lodSpacing = 1;
     int m_lodGridX = 2;
     int m_lodGridZ = 2;
     std::vector<float> m_lodGrid;
 
     void initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
-                    const LodQuadtreeDesc& desc);
-    // Parents' boxes from the leaves', then every node's LOD range and each level's diagonal.
+                    const LodQuadtreeDesc& desc, int firstStored = 0);
+    // Parents' boxes from the first stored level's, then every stored node's LOD range and each
+    // level's diagonal.
     void finishLevels();
+    // Bound on maxDiagonal for the levels below m_firstStored, whose nodes each lie inside one
+    // cell of the LOD grid.
+    void boundUnstoredDiagonals();
     void buildLodGrid(const Heightfield& field);
     glm::vec2 lodRange(int x0, int z0, int size) const;
 };

@@ -40,7 +40,7 @@ void LodSettings::validate() const {
 }
 
 void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
-                             const LodQuadtreeDesc& desc) {
+                             const LodQuadtreeDesc& desc, int firstStored) {
     m_width = width;
     m_height = height;
     m_spacing = spacing;
@@ -59,11 +59,15 @@ void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2
                         std::to_string(LodQuadtreeDesc::kMaxLevels) + "; use a larger patchSize");
     }
     m_levels.resize(std::size_t(top) + 1);
+    m_firstStored = std::min(firstStored, top);
     for (int l = 0; l <= top; ++l) {
         Level& lv = m_levels[std::size_t(l)];
         const long long size = static_cast<long long>(m_patchSize) << l;
         lv.nodesX = int((m_width - 1 + size - 1) / size);
         lv.nodesZ = int((m_height - 1 + size - 1) / size);
+        if (l < m_firstStored) {
+            continue;
+        }
         lv.bounds.assign(
             std::size_t(lv.nodesX) * std::size_t(lv.nodesZ),
             glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
@@ -73,7 +77,7 @@ void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2
 void LodQuadtree::finishLevels() {
     const int top = levels() - 1;
     // Parents: union of the (up to four) children.
-    for (int l = 1; l <= top; ++l) {
+    for (int l = m_firstStored + 1; l <= top; ++l) {
         const Level& child = m_levels[std::size_t(l) - 1];
         Level& lv = m_levels[std::size_t(l)];
         for (int z = 0; z < child.nodesZ; ++z) {
@@ -87,7 +91,7 @@ void LodQuadtree::finishLevels() {
             }
         }
     }
-    for (int l = 0; l <= top; ++l) {
+    for (int l = m_firstStored; l <= top; ++l) {
         Level& lv = m_levels[std::size_t(l)];
         const int size = nodeSize(l);
         lv.lodBounds.resize(lv.bounds.size());
@@ -106,6 +110,44 @@ void LodQuadtree::finishLevels() {
         }
         lv.maxDiagonal = diag;
     }
+    boundUnstoredDiagonals();
+}
+
+void LodQuadtree::boundUnstoredDiagonals() {
+    if (m_firstStored == 0) {
+        return;
+    }
+    // A bilinear cell's slope along x is at most the larger change along its two x edges (and
+    // likewise along z), so over a square t cells wide its heights span at most t * (sx + sz).
+    // The steepest cell bounds every node of a level that lies inside one cell.
+    float steepest = 0.0f;
+    const std::size_t n = std::size_t(m_lodGridX);
+    for (std::size_t z = 0; z + 1 < std::size_t(m_lodGridZ); ++z) {
+        const float* row0 = m_lodGrid.data() + z * n;
+        const float* row1 = row0 + n;
+        for (std::size_t x = 0; x + 1 < n; ++x) {
+            const float sx =
+                std::max(std::abs(row0[x + 1] - row0[x]), std::abs(row1[x + 1] - row1[x]));
+            const float sz =
+                std::max(std::abs(row1[x] - row0[x]), std::abs(row1[x + 1] - row0[x + 1]));
+            steepest = std::max(steepest, sx + sz);
+        }
+    }
+    for (int l = 0; l < m_firstStored; ++l) {
+        const int size = nodeSize(l);
+        const glm::vec3 extent(float(std::min(size, m_width - 1)) * m_spacing.x,
+                               kLodVerticalWeight * steepest * float(size) / float(m_lodSpacing),
+                               float(std::min(size, m_height - 1)) * m_spacing.y);
+        m_levels[std::size_t(l)].maxDiagonal = glm::length(extent);
+    }
+}
+
+std::size_t LodQuadtree::memoryBytes() const {
+    std::size_t bytes = m_levels.capacity() * sizeof(Level) + m_lodGrid.capacity() * sizeof(float);
+    for (const Level& l : m_levels) {
+        bytes += (l.bounds.capacity() + l.lodBounds.capacity()) * sizeof(glm::vec2);
+    }
+    return bytes;
 }
 
 LodQuadtree::LodQuadtree(const Heightfield& field, const LodQuadtreeDesc& desc) {
@@ -158,22 +200,32 @@ LodQuadtree::LodQuadtree(int width, int height, glm::vec2 spacing, const Heightf
     if (coarse.empty() || width < 2 || height < 2) {
         throw Error(ErrorCode::InvalidValue, "LodQuadtree: the heightfield is empty");
     }
-    initLevels(width, height, spacing, coarse.origin(), desc);
-    // A leaf's box: the coarse samples over it and one beyond on each side, widened by half
+    // Boxes are stored from the first level whose nodes are at least a cell of the copy wide:
+    // finer nodes would only repeat the same few coarse samples.
+    const double toCoarseX = double(coarse.width() - 1) / double(width - 1);
+    const double toCoarseZ = double(coarse.height() - 1) / double(height - 1);
+    const double cell = 1.0 / std::min(toCoarseX, toCoarseZ); // field samples per coarse cell
+    const int patch = desc.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : desc.patchSize;
+    int firstStored = 0;
+    while (firstStored < LodQuadtreeDesc::kMaxLevels &&
+           double(patch) * std::ldexp(1.0, firstStored) < cell) {
+        ++firstStored;
+    }
+    initLevels(width, height, spacing, coarse.origin(), desc, firstStored);
+    // A node's box: the coarse samples over it and one beyond on each side, widened by half
     // their relief and a hundredth of the whole field's, for the detail the coarse copy leaves
     // out (a box too low would cull a patch still in view).
     const float global = 0.01f * (coarse.maxHeight() - coarse.minHeight());
-    const float toCoarseX = float(coarse.width() - 1) / float(width - 1);
-    const float toCoarseZ = float(coarse.height() - 1) / float(height - 1);
-    Level& leaves = m_levels[0];
-    for (int z = 0; z < leaves.nodesZ; ++z) {
-        const int i0 = std::max(0, int(std::floor(float(z * m_patchSize) * toCoarseZ)) - 1);
-        const int i1 = std::min(coarse.height() - 1,
-                                int(std::ceil(float((z + 1) * m_patchSize) * toCoarseZ)) + 1);
-        for (int x = 0; x < leaves.nodesX; ++x) {
-            const int j0 = std::max(0, int(std::floor(float(x * m_patchSize) * toCoarseX)) - 1);
-            const int j1 = std::min(coarse.width() - 1,
-                                    int(std::ceil(float((x + 1) * m_patchSize) * toCoarseX)) + 1);
+    Level& stored = m_levels[std::size_t(m_firstStored)];
+    const double size = double(nodeSize(m_firstStored));
+    for (int z = 0; z < stored.nodesZ; ++z) {
+        const int i0 = std::max(0, int(std::floor(double(z) * size * toCoarseZ)) - 1);
+        const int i1 =
+            std::min(coarse.height() - 1, int(std::ceil(double(z + 1) * size * toCoarseZ)) + 1);
+        for (int x = 0; x < stored.nodesX; ++x) {
+            const int j0 = std::max(0, int(std::floor(double(x) * size * toCoarseX)) - 1);
+            const int j1 =
+                std::min(coarse.width() - 1, int(std::ceil(double(x + 1) * size * toCoarseX)) + 1);
             float lo = std::numeric_limits<float>::max();
             float hi = std::numeric_limits<float>::lowest();
             for (int i = i0; i <= i1; ++i) {
@@ -183,12 +235,14 @@ LodQuadtree::LodQuadtree(int width, int height, glm::vec2 spacing, const Heightf
                 }
             }
             const float margin = 0.5f * (hi - lo) + global;
-            leaves.bounds[std::size_t(z) * std::size_t(leaves.nodesX) + std::size_t(x)] = {
+            stored.bounds[std::size_t(z) * std::size_t(stored.nodesX) + std::size_t(x)] = {
                 lo - margin, hi + margin};
         }
     }
-    // The LOD distance heights: the coarse copy, bilinear, at the grid's points.
-    m_lodSpacing = m_patchSize * 4;
+    // The LOD distance heights: the coarse copy, bilinear, at the grid's points (four leaves
+    // apart, as over a field, or a stored node's width when that is wider: a finer grid would
+    // only interpolate the copy again).
+    m_lodSpacing = std::max(m_patchSize * 4, nodeSize(m_firstStored));
     m_lodGridX = std::max((m_width - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
     m_lodGridZ = std::max((m_height - 1 + m_lodSpacing - 1) / m_lodSpacing + 1, 2);
     m_lodGrid.resize(std::size_t(m_lodGridX) * std::size_t(m_lodGridZ));
@@ -386,15 +440,13 @@ void LodQuadtree::addPatch(Context& ctx, int level, int x0, int z0, int quads, g
 }
 
 bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentInside) const {
-    const Level& lv = m_levels[std::size_t(level)];
-    const std::size_t index = std::size_t(z) * std::size_t(lv.nodesX) + std::size_t(x);
-    const glm::vec2 heights = lv.bounds[index];
+    const glm::vec2 heights = nodeHeights(level, x, z);
     const int size = nodeSize(level);
     const int x0 = x * size;
     const int z0 = z * size;
     glm::vec3 lo;
     glm::vec3 hi;
-    box(x0, z0, size, lv.lodBounds[index], lo, hi);
+    box(x0, z0, size, nodeLodHeights(level, x, z), lo, hi);
     const float dSq = distanceSq(lo, hi, ctx.eye);
     box(x0, z0, size, heights, lo, hi); // the true extent, for culling
     if (dSq > ctx.rangeSq[std::size_t(level)]) {
@@ -436,7 +488,7 @@ bool LodQuadtree::selectNode(Context& ctx, int level, int x, int z, bool parentI
             continue;
         }
         // This quarter is outside range(level - 1): draw it at this level.
-        const glm::vec2 ch = cl.bounds[std::size_t(cz) * std::size_t(cl.nodesX) + std::size_t(cx)];
+        const glm::vec2 ch = nodeHeights(level - 1, cx, cz);
         const int qx = x0 + o[0] * half;
         const int qz = z0 + o[1] * half;
         if (!inside) {
