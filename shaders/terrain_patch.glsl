@@ -1,10 +1,11 @@
 // The CDLOD patch vertex: the exact shader mirror of terrain::morphedVertex (LodMorph.hpp).
-layout(location = 0) in vec2 aLocal;       // patch grid vertex, 0..quads
+layout(location = 0) in vec3 aLocal;       // patch grid vertex, 0..quads; z 1 for a skirt vertex
 layout(location = 1) in vec4 aPatch;       // origin (column, row), step, level
 layout(location = 2) in vec2 aMorph;       // morphStart, morphEnd (world units)
 // A streamed terrain's tiles (StreamedHeights): the array layer and level of the tile the patch
 // reads, and of the tile its vertices morph towards (its parent's level, or coarser).
 layout(location = 3) in vec4 aTiles;
+layout(location = 4) in float aSkirtBottom; // streamed: the height a skirt vertex hangs down to
 
 #include "terrain_field.glsl"
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
@@ -79,7 +80,7 @@ struct PatchVertex {
 PatchVertex patchVertex() {
     vec2 origin = aPatch.xy;
     float step = aPatch.z;
-    vec2 grid = origin + aLocal * step;
+    vec2 grid = origin + aLocal.xy * step;
     vec2 g0 = clamp(grid, vec2(0.0), uFieldMax);
     float h0 = lodHeight(g0);
     vec3 offset = vec3(uOrigin.x + g0.x * uSpacing.x, h0, uOrigin.y + g0.y * uSpacing.y) - uLodEye;
@@ -96,7 +97,12 @@ PatchVertex patchVertex() {
         vec4 own = tileSurface(mc, aTiles.x, aTiles.y, origin);
         vec4 parent = tileSurface(mc, aTiles.z, aTiles.w, origin);
         vec4 s = mix(own, parent, k);
-        v.world = vec3(uOrigin.x + mc.x * uSpacing.x, s.w, uOrigin.y + mc.y * uSpacing.y);
+        // A skirt vertex hangs below its border vertex (same place, normal and hole), closing
+        // the gap to a neighbour that reads a tile of another level while one is on its way;
+        // not along the field's own edges, where it would show as a wall.
+        bool skirt = aLocal.z > 0.5 && all(greaterThan(mc, vec2(0.0))) && all(lessThan(mc, uFieldMax));
+        float y = skirt ? min(aSkirtBottom, s.w) : s.w;
+        v.world = vec3(uOrigin.x + mc.x * uSpacing.x, y, uOrigin.y + mc.y * uSpacing.y);
         v.normal = normalize(s.xyz);
         v.uv = mc / uFieldMax;
         v.morph = k;

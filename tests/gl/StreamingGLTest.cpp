@@ -10,14 +10,19 @@
 
 #include <terrain/Camera.hpp>
 #include <terrain/Error.hpp>
+#include <terrain/HeightTile.hpp>
 #include <terrain/HeightTileSource.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/SceneDesc.hpp>
 #include <terrain/Terrain.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace terrain::test {
@@ -255,6 +260,80 @@ TEST_F(StreamingGLTest, AFileTruncatedWhileItStreamsKeepsTheAncestorsAndLogsOnce
     fs::remove_all(dir);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("dem.tif"), std::string::npos) << warnings[0];
+}
+
+// The tiles of a field whose resident levels (2 and up) average the samples around each point,
+// as a file's overviews made by averaging do (so they stand off the samples where the ground
+// curves), and whose finer tiles on the black squares of a checkerboard cannot be read: those
+// places keep drawing their ancestor, beside neighbours that draw their own.
+class AveragedCheckerboardSource final : public HeightTileSource {
+public:
+    explicit AveragedCheckerboardSource(std::shared_ptr<const Heightfield> field, int tileSize)
+        : m_field(std::move(field)) {
+        m_info = HeightTileSource::fromHeightfield(m_field, tileSize)->info();
+        m_info.name = "averaged checkerboard";
+    }
+
+protected:
+    void readPoints(int column0, int row0, int step, int count,
+                    std::span<float> out) const override {
+        const int level = std::countr_zero(unsigned(step));
+        const int tile = m_info.tileSize;
+        const int x = (column0 / step + 1) / tile;
+        const int z = (row0 / step + 1) / tile;
+        if (level < 2 && (x + z) % 2 == 0) {
+            throw Error(ErrorCode::BadData,
+                        "tile " + std::to_string(x) + ", " + std::to_string(z) + " is unreadable");
+        }
+        const int half = level < 2 ? 0 : step / 2;
+        for (int b = 0; b < count; ++b) {
+            for (int a = 0; a < count; ++a) {
+                const int column = column0 + a * step;
+                const int row = row0 + b * step;
+                double sum = 0.0;
+                int n = 0;
+                for (int i = row - half; i <= row + half; ++i) {
+                    for (int j = column - half; j <= column + half; ++j) {
+                        sum += m_field->sample(std::clamp(i, 0, m_field->height() - 1),
+                                               std::clamp(j, 0, m_field->width() - 1));
+                        ++n;
+                    }
+                }
+                out[std::size_t(b) * std::size_t(count) + std::size_t(a)] = float(sum / n);
+            }
+        }
+    }
+
+private:
+    std::shared_ptr<const Heightfield> m_field;
+};
+
+// No cracks while tiles are missing: where a patch draws its ancestor's tile beside a neighbour
+// that draws its own, the two meet along an edge whose points the two levels place at different
+// heights; the patches' skirts close the gap, so nothing of the background shows through.
+TEST_F(StreamingGLTest, PatchesDrawingAnAncestorBesideTheirOwnTilesLeaveNoCracks) {
+    CameraDesc down = fitted.cameraDesc();
+    down.position = {2.5f, 2.0f, 6.4f};
+    down.yaw = 0.0f;
+    down.pitch = -55.0f; // the terrain fills the frame; through a crack shows the black below it
+    const Camera camera(down);
+    Terrain whole(*context, Heightfield(*field), fitted.terrain);
+    ASSERT_EQ(terrainPixels(frameOf(whole, camera)), std::size_t(width * height));
+    const CapturedWarnings quiet; // the unreadable tiles are logged once
+    Terrain streamed(*context, std::make_unique<AveragedCheckerboardSource>(field, 64),
+                     fitted.terrain);
+    Image last;
+    for (int k = 0; k < 8; ++k) {
+        last = frameOf(streamed, camera);
+        streamed.waitForStreamedTiles();
+    }
+    last = frameOf(streamed, camera);
+    const TerrainStreamingStats s = streamed.streamingStats();
+    EXPECT_GE(s.cpu.failed, 2u);
+    EXPECT_GT(s.coarserPatches, 4u); // ancestors drawn, beside patches with their own tiles
+    EXPECT_GE(s.cpu.loaded, 2u);
+    EXPECT_EQ(terrainPixels(last), std::size_t(width * height))
+        << writeTestOutput(last, "streamed_seams." + tag() + ".png");
 }
 
 TEST_F(StreamingGLTest, AGpuBudgetBelowTheResidentLevelsIsAnErrorNamingIt) {

@@ -14,4 +14,16 @@ std::vector<float> gridPoints(int quads, float offset, float span);
 template <class Index>
 std::vector<Index> gridTriangles(int quads);
 
+// The grid's 4 * quads border points (indices into gridPoints' points) in order around it: from
+// (0, 0) along z = 0 to (quads, 0), along x = quads to (quads, quads), back along z = quads and
+// along x = 0, so that a wall hanging below each step faces outward.
+std::vector<int> gridBorder(int quads);
+
+// A skirt round the grid: border point k (gridBorder's order) has a copy at vertex first + k that
+// hangs below it, and each border step a wall of two triangles down to the copies, facing out of
+// the grid (counter-clockwise seen from outside). It closes the gap where a neighbouring grid
+// places the shared edge at other heights.
+template <class Index>
+std::vector<Index> skirtTriangles(int quads, Index first);
+
 } // namespace terrain::detail

@@ -19,6 +19,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <optional>
 
 namespace terrain {
@@ -31,34 +33,62 @@ struct PatchInstance {
     float morphStart, morphEnd;
     // Streamed: the layer and level of the tile the patch reads, and of the one it morphs to.
     float tileLayer, tileLevel, parentLayer, parentLevel;
+    float skirtBottom; // streamed: the world height its skirt hangs down to
 };
 
-// A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices.
+// The per-patch attributes of the bound vertex array, from the instance buffer bound to
+// GL_ARRAY_BUFFER, starting `offset` bytes in.
+void instanceAttributes(const gl::VertexArray& vao, std::size_t offset) {
+    vao.floatAttribute(1, 4, sizeof(PatchInstance), offset, 1);
+    vao.floatAttribute(2, 2, sizeof(PatchInstance), offset + offsetof(PatchInstance, morphStart),
+                       1);
+    vao.floatAttribute(3, 4, sizeof(PatchInstance), offset + offsetof(PatchInstance, tileLayer), 1);
+    vao.floatAttribute(4, 1, sizeof(PatchInstance), offset + offsetof(PatchInstance, skirtBottom),
+                       1);
+}
+
+// A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices, then
+// a skirt round it (drawn by a streamed terrain only, whose neighbouring patches can read tiles
+// of different levels while one is on its way).
 struct PatchGrid {
     gl::Buffer vertices;
     gl::Buffer indices;
     gl::VertexArray vao;
-    GLsizei indexCount = 0;
+    GLsizei indexCount = 0;      // the surface
+    GLsizei skirtIndexCount = 0; // the skirt, after the surface's
     int quads = 0;
 };
 
 PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     PatchGrid grid;
     grid.quads = quads;
-    // The patch's local sample offsets 0..quads; the shader places and scales them.
-    const std::vector<float> local = detail::gridPoints(quads, 0.0f, float(quads));
-    const std::vector<std::uint16_t> index = detail::gridTriangles<std::uint16_t>(quads);
+    // The patch's local sample offsets 0..quads and 1 for a skirt vertex, 0 for the surface's;
+    // the shader places and scales them.
+    const std::vector<float> points = detail::gridPoints(quads, 0.0f, float(quads));
+    const std::vector<int> border = detail::gridBorder(quads);
+    std::vector<float> local;
+    local.reserve((points.size() / 2 + border.size()) * 3);
+    for (std::size_t k = 0; k < points.size(); k += 2) {
+        local.insert(local.end(), {points[k], points[k + 1], 0.0f});
+    }
+    for (const int b : border) {
+        local.insert(local.end(),
+                     {points[std::size_t(b) * 2], points[std::size_t(b) * 2 + 1], 1.0f});
+    }
+    std::vector<std::uint16_t> index = detail::gridTriangles<std::uint16_t>(quads);
+    const std::vector<std::uint16_t> skirt =
+        detail::skirtTriangles<std::uint16_t>(quads, std::uint16_t(points.size() / 2));
     grid.indexCount = GLsizei(index.size());
+    grid.skirtIndexCount = GLsizei(skirt.size());
+    index.insert(index.end(), skirt.begin(), skirt.end());
     grid.vao = gl::VertexArray::create();
     grid.vao.bind();
     grid.vertices = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(local));
-    grid.vao.floatAttribute(0, 2, 2 * sizeof(float), 0);
+    grid.vao.floatAttribute(0, 3, 3 * sizeof(float), 0);
     grid.indices =
         gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint16_t>(index));
     glBindBuffer(GL_ARRAY_BUFFER, instances.id());
-    grid.vao.floatAttribute(1, 4, sizeof(PatchInstance), 0, 1);
-    grid.vao.floatAttribute(2, 2, sizeof(PatchInstance), offsetof(PatchInstance, morphStart), 1);
-    grid.vao.floatAttribute(3, 4, sizeof(PatchInstance), offsetof(PatchInstance, tileLayer), 1);
+    instanceAttributes(grid.vao, 0);
     glBindVertexArray(0);
     return grid;
 }
@@ -138,7 +168,13 @@ Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
 }
 
 struct Terrain::Impl {
-    using PatchTiles = std::pair<detail::TileRef, detail::TileRef>; // own, parent
+    // A streamed patch's tiles, and whether it hangs a skirt: it draws an ancestor's tile, or
+    // touches a patch that does, so their shared edge may lie at two levels' heights.
+    struct PatchTiles {
+        detail::TileRef own;
+        detail::TileRef parent;
+        bool skirt = false;
+    };
     TerrainDesc desc;
     // The heightfield, or for a streamed terrain the coarse copy of its resident levels.
     Heightfield field;
@@ -181,11 +217,19 @@ struct Terrain::Impl {
             for (std::size_t k = 0; k < chosen.patches.size(); ++k) {
                 const LodPatch& p = chosen.patches[k];
                 if ((p.quads == full.quads) == (pass == 0)) {
-                    const auto [own, parent] = streamed ? chosenTiles[k] : PatchTiles{};
+                    const PatchTiles t = streamed ? chosenTiles[k] : PatchTiles{};
+                    const detail::TileRef own = t.own;
+                    const detail::TileRef parent = t.parent;
+                    // Down to the box's floor, which holds the heights either level draws along
+                    // the patch's edges, and as far again. Without a skirt its walls have no
+                    // height (no fragments): a hole in the terrain would show them hanging
+                    // below it.
+                    const float skirtBottom = t.skirt ? p.minHeight - (p.maxHeight - p.minHeight)
+                                                      : std::numeric_limits<float>::max();
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
                                       morph ? p.morphEnd : 0.0f, own.layer, own.level, parent.layer,
-                                      parent.level});
+                                      parent.level, skirtBottom});
                 }
             }
         }
@@ -212,11 +256,30 @@ struct Terrain::Impl {
             const detail::TileRef own = streamed->resolve(p.level, p.origin, priority);
             const detail::TileRef parent =
                 p.level + 1 < levels ? streamed->resolve(p.level + 1, p.origin, priority) : own;
-            if (own.level > float(std::min(p.level, levels - 1))) {
+            const bool coarser = own.level > float(std::min(p.level, levels - 1));
+            if (coarser) {
                 streamed->countCoarser();
             }
-            out.push_back({own, parent});
+            out.push_back({own, parent, coarser});
         }
+        // Their neighbours too (a few coarser patches at a time, while tiles arrive).
+        for (std::size_t c = 0; c < out.size(); ++c) {
+            if (out[c].own.level <= float(std::min(chosen.patches[c].level, levels - 1))) {
+                continue;
+            }
+            const LodPatch& coarse = chosen.patches[c];
+            for (std::size_t k = 0; k < out.size(); ++k) {
+                out[k].skirt = out[k].skirt || touches(chosen.patches[k], coarse);
+            }
+        }
+    }
+
+    // Whether two patches share a border point (in samples).
+    static bool touches(const LodPatch& a, const LodPatch& b) {
+        const int sa = a.quads * a.step;
+        const int sb = b.quads * b.step;
+        return a.origin.x <= b.origin.x + sb && b.origin.x <= a.origin.x + sa &&
+               a.origin.y <= b.origin.y + sb && b.origin.y <= a.origin.y + sa;
     }
 
     void bindField(const detail::TerrainFieldUniforms& uniforms, const glm::vec3& lodEye) const {
@@ -232,24 +295,24 @@ struct Terrain::Impl {
         }
     }
 
+    // A streamed terrain draws the skirts too: in memory neighbouring patches meet exactly.
+    GLsizei indexCount(const PatchGrid& grid) const {
+        return grid.indexCount + (streamed ? grid.skirtIndexCount : 0);
+    }
+
     void drawPatches(std::size_t fullCount) const {
         const std::size_t quarterCount = upload.size() - fullCount;
         if (fullCount > 0) {
             full.vao.bind();
-            glDrawElementsInstanced(GL_TRIANGLES, full.indexCount, GL_UNSIGNED_SHORT, nullptr,
+            glDrawElementsInstanced(GL_TRIANGLES, indexCount(full), GL_UNSIGNED_SHORT, nullptr,
                                     GLsizei(fullCount));
         }
         if (quarterCount > 0) {
             // The quarter grid's instances follow the full ones in the same buffer.
             quarter.vao.bind();
             glBindBuffer(GL_ARRAY_BUFFER, instances.id());
-            const std::size_t offset = fullCount * sizeof(PatchInstance);
-            quarter.vao.floatAttribute(1, 4, sizeof(PatchInstance), offset, 1);
-            quarter.vao.floatAttribute(2, 2, sizeof(PatchInstance),
-                                       offset + offsetof(PatchInstance, morphStart), 1);
-            quarter.vao.floatAttribute(3, 4, sizeof(PatchInstance),
-                                       offset + offsetof(PatchInstance, tileLayer), 1);
-            glDrawElementsInstanced(GL_TRIANGLES, quarter.indexCount, GL_UNSIGNED_SHORT, nullptr,
+            instanceAttributes(quarter.vao, fullCount * sizeof(PatchInstance));
+            glDrawElementsInstanced(GL_TRIANGLES, indexCount(quarter), GL_UNSIGNED_SHORT, nullptr,
                                     GLsizei(quarterCount));
         }
         glBindVertexArray(0);
@@ -442,9 +505,9 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
     // The casters change as their tiles arrive: which tile each patch reads is part of what the
     // map shows.
     s.resolveTiles(s.depthSelection, s.depthTiles);
-    for (const auto& [own, parent] : s.depthTiles) {
+    for (const Impl::PatchTiles& t : s.depthTiles) {
         signature =
-            (signature ^ std::uint64_t(own.level * 64.0f + parent.level)) * 1099511628211ULL;
+            (signature ^ std::uint64_t(t.own.level * 64.0f + t.parent.level)) * 1099511628211ULL;
     }
     return signature;
 }
