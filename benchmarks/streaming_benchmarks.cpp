@@ -1,4 +1,4 @@
-// A flight over a DEM, in memory and streamed, in one binary: 600 frames (10 s at 60 fps) at
+// A flight over a DEM, in memory and streamed, in one binary: 1800 frames (30 s at 60 fps) at
 // 500 m/s 1.5 km above the ground, 800x600, every default feature on, each frame fenced with
 // glFinish. The counters are the frames' median and 95th percentile; their ratio streamed / in
 // memory is the streaming's cost (docs/streaming.md). The DEM is a 4097^2 Int16 GeoTIFF with
@@ -125,7 +125,7 @@ void BM_FlightStreamed(benchmark::State& state) {
     flight(state, true);
 }
 
-BENCHMARK(BM_FlightInMemory)->Iterations(600)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FlightStreamed)->Iterations(600)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlightInMemory)->Iterations(1800)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlightStreamed)->Iterations(1800)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -96,7 +96,8 @@ std::string streamingJson(const terrain::TerrainStreamingStats& s) {
         << ", \"cpu_bytes\": " << s.cpu.residentBytes << ", \"gpu_bytes\": " << s.gpuBytes
         << ", \"gpu_tiles\": " << s.gpuTiles << ", \"uploaded\": " << s.uploaded
         << ", \"gpu_evicted\": " << s.gpuEvicted << ", \"frames\": " << s.frames
-        << ", \"coarser_frames\": " << s.coarserFrames << "}";
+        << ", \"coarser_frames\": " << s.coarserFrames
+        << ", \"fading_patches\": " << s.fadingPatches << "}";
     return out.str();
 }
 

@@ -88,13 +88,16 @@ int runHeadless(const DemoOptions& options) {
         stats.frameDone(start);
         stats.gpuTimesIn(scene);
     }
-    // A streamed terrain draws its resident levels until the tiles it asked for arrive: the
-    // screenshot waits for them, so it is the frame a static render of the pose converges to
-    // (these frames are not in the stats; the scene's time stands still).
+    // A streamed terrain draws its resident levels until the tiles it asked for arrive (and
+    // then fades them in over terrain.streaming.fadeFrames): the screenshot waits for that, so
+    // it is the frame a static render of the pose converges to (these frames are not in the
+    // stats; the scene's time stands still).
     terrain::Terrain& ground = scene.terrain();
-    for (int more = 0; ground.streamed() && more < kMaxConvergeFrames &&
-                       ground.streamingStats().coarserPatches > 0;
-         ++more) {
+    auto converged = [&ground] {
+        const terrain::TerrainStreamingStats s = ground.streamingStats();
+        return s.coarserPatches == 0 && s.fadingPatches == 0;
+    };
+    for (int more = 0; ground.streamed() && more < kMaxConvergeFrames && !converged(); ++more) {
         ground.waitForStreamedTiles();
         scene.render(camera);
         context->finish();

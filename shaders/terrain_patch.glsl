@@ -5,7 +5,9 @@ layout(location = 2) in vec2 aMorph;       // morphStart, morphEnd (world units)
 // A streamed terrain's tiles (StreamedHeights): the array layer and level of the tile the patch
 // reads, and of the tile its vertices morph towards (its parent's level, or coarser).
 layout(location = 3) in vec4 aTiles;
-layout(location = 4) in float aSkirtBottom; // streamed: the height a skirt vertex hangs down to
+// Streamed: the height a skirt vertex hangs down to, and the least morph factor (above 0 while the
+// patch's own tile fades in from its parent level's surface, TerrainStreamingDesc::fadeFrames).
+layout(location = 4) in vec2 aStream;
 
 #include "terrain_field.glsl"
 uniform vec3 uLodEye;       // the eye the LOD distances are measured from
@@ -87,6 +89,7 @@ PatchVertex patchVertex() {
     offset.y *= uLodVerticalWeight;
     float d = length(offset);
     float k = aMorph.y > aMorph.x ? clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0) : 0.0;
+    k = max(k, aStream.y);
     vec2 m = grid - fract(grid / (2.0 * step)) * (2.0 * step) * k;
     vec2 mc = clamp(m, vec2(0.0), uFieldMax);
     PatchVertex v;
@@ -101,7 +104,7 @@ PatchVertex patchVertex() {
         // the gap to a neighbour that reads a tile of another level while one is on its way;
         // not along the field's own edges, where it would show as a wall.
         bool skirt = aLocal.z > 0.5 && all(greaterThan(mc, vec2(0.0))) && all(lessThan(mc, uFieldMax));
-        float y = skirt ? min(aSkirtBottom, s.w) : s.w;
+        float y = skirt ? min(aStream.x, s.w) : s.w;
         v.world = vec3(uOrigin.x + mc.x * uSpacing.x, y, uOrigin.y + mc.y * uSpacing.y);
         v.normal = normalize(s.xyz);
         v.uv = mc / uFieldMax;

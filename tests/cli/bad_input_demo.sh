@@ -49,6 +49,9 @@ bad "missing camera path" "$in/none.txt" "not a readable file" -- "${base[@]}" -
 bad "streaming tile size not a power of two" "terrain.streaming.tileSize" \
     "terrain.streaming.tileSize: 48 is invalid" -- "${base[@]}" \
     --set terrain.streaming.enabled=true --set terrain.streaming.tileSize=48
+bad "streaming fade longer than 240 frames" "terrain.streaming.fadeFrames" \
+    "terrain.streaming.fadeFrames: 1000 is invalid" -- "${base[@]}" \
+    --set terrain.streaming.enabled=true --set terrain.streaming.fadeFrames=1000
 bad "streaming GPU budget below the resident levels" "terrain.streaming.gpuBytes" \
     "terrain.streaming.gpuBytes: 1000 bytes hold 0 tiles" -- "${base[@]}" \
     --set terrain.streaming.enabled=true --set terrain.streaming.gpuBytes=1000

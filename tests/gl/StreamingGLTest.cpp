@@ -67,7 +67,8 @@ protected:
         Image image;
         for (int k = 0; k < limit; ++k) {
             image = frameOf(terrain, camera);
-            if (terrain.streamingStats().coarserPatches == 0) {
+            const TerrainStreamingStats s = terrain.streamingStats();
+            if (s.coarserPatches == 0 && s.fadingPatches == 0) {
                 return image;
             }
             terrain.waitForStreamedTiles();
@@ -151,6 +152,50 @@ TEST_F(StreamingGLTest, AStreamedFieldConvergesToTheFrameOfTheFieldInMemory) {
     }
     EXPECT_GT(coarseError, 0.0);
     EXPECT_LT(tileError, 0.5 * coarseError) << tileError / 24 << " against " << coarseError / 24;
+}
+
+// An arriving tile morphs in from its parent level over fadeFrames instead of popping: the largest
+// change from one frame to the next is smaller than without the fade, and the view still
+// converges to the same frame.
+TEST_F(StreamingGLTest, ArrivingTilesFadeInInsteadOfPopping) {
+    const Camera camera = nearCamera();
+    struct Run {
+        double largestStep = 0.0;
+        int fadingFrames = 0;
+        Image last;
+    };
+    auto fly = [&](int fadeFrames) {
+        TerrainDesc desc = fitted.terrain;
+        desc.streaming.fadeFrames = fadeFrames;
+        Terrain streamed(*context, HeightTileSource::fromHeightfield(field, 64), desc);
+        Run run;
+        Image before = frameOf(streamed, camera);
+        for (int k = 0; k < 40; ++k) {
+            streamed.waitForStreamedTiles();
+            Image now = frameOf(streamed, camera);
+            run.largestStep =
+                std::max(run.largestStep, compareImages(before, now, 255).meanDifference);
+            const TerrainStreamingStats s = streamed.streamingStats();
+            run.fadingFrames += s.fadingPatches > 0 ? 1 : 0;
+            before = std::move(now);
+            if (s.coarserPatches == 0 && s.fadingPatches == 0) {
+                break;
+            }
+        }
+        EXPECT_EQ(streamed.streamingStats().fadingPatches, 0u) << "fadeFrames " << fadeFrames;
+        EXPECT_EQ(streamed.streamingStats().coarserPatches, 0u) << "fadeFrames " << fadeFrames;
+        run.last = std::move(before);
+        return run;
+    };
+    const Run popping = fly(0);
+    const Run fading = fly(8);
+    EXPECT_EQ(popping.fadingFrames, 0);
+    EXPECT_GE(fading.fadingFrames, 8);
+    EXPECT_GT(popping.largestStep, 0.4); // the pop is there to soften (0.72 on llvmpipe)
+    EXPECT_LT(fading.largestStep, 0.5 * popping.largestStep) // 0.21
+        << fading.largestStep << " against " << popping.largestStep;
+    const ImageDifference d = compareImages(popping.last, fading.last, 2);
+    EXPECT_LE(d.maxDifference, 2) << writeTestOutput(d.diff, "streamed_fade." + tag() + ".png");
 }
 
 TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {

@@ -24,6 +24,10 @@ struct TerrainStreamingDesc {
     int residentLevels = 2;
     // Tiles uploaded to the GPU per frame at most, so that no frame stalls on uploads.
     int uploadsPerFrame = 16;
+    // Frames over which a patch whose own tile has just arrived morphs from its parent level's
+    // surface (what it drew meanwhile) to its own, instead of popping (0: pop; 0..240). Frames,
+    // not seconds, so that a view converges in a known number of frames wherever time stands.
+    int fadeFrames = 16;
 
     // Throws Error naming the field ("terrain.streaming.tileSize: ...").
     void validate() const;

@@ -27,6 +27,10 @@ struct TerrainStreamingStats {
     std::uint64_t frames = 0;
     std::uint64_t coarserFrames = 0;
     std::size_t coarserPatches = 0;
+    // Patches of the last frame still morphing in from their parent level after their own tile
+    // arrived (TerrainStreamingDesc::fadeFrames): a view has converged when this and
+    // coarserPatches are 0.
+    std::size_t fadingPatches = 0;
 };
 
 } // namespace terrain

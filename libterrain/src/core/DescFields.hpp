@@ -201,6 +201,8 @@ void describe(V& v, TerrainStreamingDesc& d) {
     v.field("threads", d.threads, "threads reading tiles (0: 2)");
     v.field("residentLevels", d.residentLevels, "coarsest levels always held, 1..8");
     v.field("uploadsPerFrame", d.uploadsPerFrame, "tiles uploaded to the GPU per frame at most");
+    v.field("fadeFrames", d.fadeFrames,
+            "frames over which an arriving tile morphs in from its parent level (0: pop), 0..240");
 }
 
 template <class V>

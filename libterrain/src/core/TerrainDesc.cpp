@@ -54,6 +54,11 @@ void TerrainStreamingDesc::validate() const {
                     "terrain.streaming.uploadsPerFrame: " + std::to_string(uploadsPerFrame) +
                         " is invalid; use 1..4096");
     }
+    if (fadeFrames < 0 || fadeFrames > 240) {
+        throw Error(ErrorCode::InvalidValue,
+                    "terrain.streaming.fadeFrames: " + std::to_string(fadeFrames) +
+                        " is invalid; use 0..240 (0: no fade)");
+    }
 }
 
 } // namespace terrain

@@ -88,6 +88,7 @@ void StreamedHeights::beginFrame() {
     ++m_frame;
     m_uploadsThisFrame = 0;
     m_coarserPatches = 0;
+    m_fadingPatches = 0;
     m_cache->beginFrame();
 }
 
@@ -105,13 +106,14 @@ TileRef StreamedHeights::resolve(int level, glm::ivec2 origin, float priority) {
         const auto slot = m_slots.find(key);
         if (slot != m_slots.end()) {
             slot->second.lastFrame = m_frame;
-            return {float(slot->second.layer), float(l)};
+            return {float(slot->second.layer), float(l), fadeOf(slot->second)};
         }
         // Asked for whether or not it can be uploaded now: it keeps its place in the queue.
         const std::shared_ptr<const HeightTile> tile = m_cache->request(key, priority);
         if (tile && m_uploadsThisFrame < m_desc.uploadsPerFrame && upload(*tile, false)) {
             ++m_uploadsThisFrame;
-            return {float(m_slots.at(key).layer), float(l)};
+            const Slot& uploaded = m_slots.at(key);
+            return {float(uploaded.layer), float(l), fadeOf(uploaded)};
         }
     }
     // Unreachable: the top level is pinned on the GPU.
@@ -158,9 +160,16 @@ bool StreamedHeights::upload(const HeightTile& tile, bool pinned) {
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, tile.samples, tile.samples, 1, GL_RED,
                     GL_UNSIGNED_BYTE, m_holeStaging.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    m_slots[tile.key] = Slot{layer, m_frame, pinned};
+    m_slots[tile.key] = Slot{layer, m_frame, m_frame, pinned};
     ++m_uploaded;
     return true;
+}
+
+float StreamedHeights::fadeOf(const Slot& slot) const {
+    if (slot.pinned || m_desc.fadeFrames == 0) {
+        return 1.0f;
+    }
+    return std::min(1.0f, float(m_frame - slot.uploadedFrame) / float(m_desc.fadeFrames));
 }
 
 TerrainStreamingStats StreamedHeights::stats() const {
@@ -178,6 +187,7 @@ TerrainStreamingStats StreamedHeights::stats() const {
     // The frame in progress counts once it has a coarser patch: it will when it ends.
     s.coarserFrames = m_coarserFrames + (m_coarserPatches > 0 ? 1 : 0);
     s.coarserPatches = m_coarserPatches;
+    s.fadingPatches = m_fadingPatches;
     return s;
 }
 

@@ -23,6 +23,9 @@ namespace terrain::detail {
 struct TileRef {
     float layer = 0.0f;
     float level = 0.0f;
+    // How far the tile has faded in since its upload: frames / fadeFrames, 1 once done (and for
+    // the resident levels).
+    float fade = 1.0f;
 };
 
 // A streamed terrain's heights: the tiles in memory (HeightTileCache) and on the GPU (one
@@ -50,8 +53,9 @@ public:
     // (uploaded now when it is in memory and this frame's uploads allow), else the nearest
     // ancestor that is, requesting the missing ones by `priority` (lower is sooner).
     TileRef resolve(int level, glm::ivec2 origin, float priority);
-    // Counts a patch that drew coarser than its level (for the stats).
+    // Counts a patch that drew coarser than its level, or one still fading in (for the stats).
     void countCoarser() { ++m_coarserPatches; }
+    void countFading() { ++m_fadingPatches; }
 
     const gl::Texture& tiles() const { return m_tiles; }
     // R8, layer for layer with tiles(): 255 where a sample is a hole (its height filled).
@@ -64,8 +68,10 @@ private:
     struct Slot {
         int layer = 0;
         std::uint64_t lastFrame = 0;
+        std::uint64_t uploadedFrame = 0;
         bool pinned = false;
     };
+    float fadeOf(const Slot& slot) const;
 
     HeightTileKey keyOf(int level, glm::ivec2 origin) const;
     // Uploads `tile` into a free or evicted layer; false when every layer is in use this frame.
@@ -87,6 +93,7 @@ private:
     std::uint64_t m_gpuEvicted = 0;
     std::uint64_t m_coarserFrames = 0;
     std::size_t m_coarserPatches = 0; // in the frame in progress (or the last one drawn)
+    std::size_t m_fadingPatches = 0;  // likewise
 };
 
 } // namespace terrain::detail

@@ -33,7 +33,9 @@ struct PatchInstance {
     float morphStart, morphEnd;
     // Streamed: the layer and level of the tile the patch reads, and of the one it morphs to.
     float tileLayer, tileLevel, parentLayer, parentLevel;
-    float skirtBottom; // streamed: the world height its skirt hangs down to
+    // Streamed: the world height its skirt hangs down to, and the least morph factor of its
+    // vertices (above 0 while its own tile fades in from its parent level's surface).
+    float skirtBottom, leastMorph;
 };
 
 // The per-patch attributes of the bound vertex array, from the instance buffer bound to
@@ -43,7 +45,7 @@ void instanceAttributes(const gl::VertexArray& vao, std::size_t offset) {
     vao.floatAttribute(2, 2, sizeof(PatchInstance), offset + offsetof(PatchInstance, morphStart),
                        1);
     vao.floatAttribute(3, 4, sizeof(PatchInstance), offset + offsetof(PatchInstance, tileLayer), 1);
-    vao.floatAttribute(4, 1, sizeof(PatchInstance), offset + offsetof(PatchInstance, skirtBottom),
+    vao.floatAttribute(4, 2, sizeof(PatchInstance), offset + offsetof(PatchInstance, skirtBottom),
                        1);
 }
 
@@ -168,12 +170,14 @@ Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
 }
 
 struct Terrain::Impl {
-    // A streamed patch's tiles, and whether it hangs a skirt: it draws an ancestor's tile, or
-    // touches a patch that does, so their shared edge may lie at two levels' heights.
+    // A streamed patch's tiles; whether it is still fading in (its own tile has just arrived);
+    // whether it hangs a skirt: it draws an ancestor's tile or fades in, or touches a patch that
+    // does, so their shared edge may lie at two levels' heights.
     struct PatchTiles {
         detail::TileRef own;
         detail::TileRef parent;
         bool skirt = false;
+        bool fading = false;
     };
     TerrainDesc desc;
     // The heightfield, or for a streamed terrain the coarse copy of its resident levels.
@@ -226,10 +230,11 @@ struct Terrain::Impl {
                     // below it.
                     const float skirtBottom = t.skirt ? p.minHeight - (p.maxHeight - p.minHeight)
                                                       : std::numeric_limits<float>::max();
+                    const float leastMorph = morph && t.fading ? 1.0f - own.fade : 0.0f;
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
                                       morph ? p.morphEnd : 0.0f, own.layer, own.level, parent.layer,
-                                      parent.level, skirtBottom});
+                                      parent.level, skirtBottom, leastMorph});
                 }
             }
         }
@@ -257,14 +262,20 @@ struct Terrain::Impl {
             const detail::TileRef parent =
                 p.level + 1 < levels ? streamed->resolve(p.level + 1, p.origin, priority) : own;
             const bool coarser = own.level > float(std::min(p.level, levels - 1));
+            const bool fading = !coarser && own.fade < 1.0f;
             if (coarser) {
                 streamed->countCoarser();
             }
-            out.push_back({own, parent, coarser});
+            if (fading) {
+                streamed->countFading();
+            }
+            out.push_back({own, parent, coarser || fading, fading});
         }
-        // Their neighbours too (a few coarser patches at a time, while tiles arrive).
+        // Their neighbours too (a few such patches at a time, while tiles arrive).
         for (std::size_t c = 0; c < out.size(); ++c) {
-            if (out[c].own.level <= float(std::min(chosen.patches[c].level, levels - 1))) {
+            const bool coarser =
+                out[c].own.level > float(std::min(chosen.patches[c].level, levels - 1));
+            if (!coarser && !out[c].fading) {
                 continue;
             }
             const LodPatch& coarse = chosen.patches[c];
