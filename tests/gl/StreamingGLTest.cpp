@@ -198,6 +198,24 @@ TEST_F(StreamingGLTest, ArrivingTilesFadeInInsteadOfPopping) {
     EXPECT_LE(d.maxDifference, 2) << writeTestOutput(d.diff, "streamed_fade." + tag() + ".png");
 }
 
+// Budgets that hold little more than the view's own tiles converge to the frame the default
+// budgets do: the golden image (tests/golden/streamed_near.png).
+TEST_F(StreamingGLTest, BudgetsJustAboveTheViewsTilesStillRenderTheGoldenImage) {
+    const Camera camera = nearCamera();
+    Terrain roomy(*context, HeightTileSource::fromHeightfield(field, 64), fitted.terrain);
+    EXPECT_TRUE(matchesGolden(converged(roomy, camera), "streamed_near", tag()));
+    const TerrainStreamingStats needed = roomy.streamingStats();
+    const std::size_t tile = sizeof(HeightTile) + 67 * 67 * sizeof(float);
+    TerrainDesc tight = fitted.terrain;
+    tight.streaming.cpuBytes = needed.cpu.residentBytes + tile;
+    tight.streaming.gpuBytes = (needed.gpuTiles + 1) * 67 * 67 * 5;
+    ASSERT_LT(tight.streaming.gpuBytes, fitted.terrain.streaming.gpuBytes / 100);
+    Terrain small(*context, HeightTileSource::fromHeightfield(field, 64), tight);
+    EXPECT_TRUE(matchesGolden(converged(small, camera), "streamed_near", tag()));
+    EXPECT_LE(small.streamingStats().gpuTiles, needed.gpuTiles + 1);
+    EXPECT_LE(small.streamingStats().cpu.residentBytes, tight.streaming.cpuBytes);
+}
+
 TEST_F(StreamingGLTest, ATinyGpuBudgetStillDrawsTheWholeTerrain) {
     const Camera camera = nearCamera();
     Terrain whole(*context, Heightfield(*field), fitted.terrain);

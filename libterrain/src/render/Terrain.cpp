@@ -516,9 +516,11 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
     // The casters change as their tiles arrive: which tile each patch reads is part of what the
     // map shows.
     s.resolveTiles(s.depthSelection, s.depthTiles);
+    // So do their skirts (hung while a neighbour draws an ancestor or fades in).
     for (const Impl::PatchTiles& t : s.depthTiles) {
-        signature =
-            (signature ^ std::uint64_t(t.own.level * 64.0f + t.parent.level)) * 1099511628211ULL;
+        const std::uint64_t drawn =
+            std::uint64_t(t.own.level * 64.0f + t.parent.level) * 2 + (t.skirt ? 1 : 0);
+        signature = (signature ^ drawn) * 1099511628211ULL;
     }
     return signature;
 }
