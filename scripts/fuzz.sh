@@ -61,6 +61,15 @@ for target in "${targets[@]}"; do
     if [[ $target == fuzz_heightfield_image ]]; then
         export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0
     fi
+    if [[ $target == fuzz_heightfield_gdal ]]; then
+        # Under ASan this target's RSS climbs with the inputs it has seen (ASan's quarantine, its
+        # allocator and its store of allocation stacks; a release build holds flat, see
+        # docs/fuzzing.md): past 1.9 GB after 167000 executions with the defaults. A smaller
+        # quarantine and room to 6 GB let a long run finish; one allocation over 1 GB is still a
+        # finding (every input is held to maxBytes = 1 MiB).
+        export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=64
+        options+=(-rss_limit_mb=6144 -malloc_limit_mb=1024)
+    fi
     start=$SECONDS
     if nice "$build/tests/fuzz/$target" "${options[@]}" "$work/corpus" >"$work/log.txt" 2>&1; then
         # libFuzzer prints "Done N runs in S second(s)" when it finishes the runs or the time.
