@@ -65,7 +65,7 @@ for target in "${targets[@]}"; do
         # Under ASan this target's RSS climbs with the inputs it has seen (ASan's quarantine, its
         # allocator and its store of allocation stacks; a release build holds flat, see
         # docs/fuzzing.md): past 1.9 GB after 167000 executions with the defaults. A smaller
-        # quarantine and room to 6 GB let a long run finish; one allocation over 1 GB is still a
+        # quarantine and room to 6 GB give a long run room; one allocation over 1 GB is still a
         # finding (every input is held to maxBytes = 1 MiB).
         export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=64
         options+=(-rss_limit_mb=6144 -malloc_limit_mb=1024)
