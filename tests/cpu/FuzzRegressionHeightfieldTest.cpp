@@ -113,5 +113,48 @@ TEST(FuzzRegressionHeightfield, AnImageOfManyBrokenRowsIsAnErrorNotAnAbort) {
     }
 }
 
+// The corpus file of the GDAL target, by name (tests/fuzz/corpus/fuzz_heightfield_gdal/).
+std::filesystem::path gdalCorpus(const char* name) {
+    return std::filesystem::path(TERRAIN_SOURCE_DIR) / "tests" / "fuzz" / "corpus" /
+           "fuzz_heightfield_gdal" / name;
+}
+
+// fuzz_heightfield_gdal, after 74125 executions of a long run: a 405-byte GeoTIFF whose
+// GeographicTypeGeoKey is 4342, the code of a geocentric CRS (EST97), with an ellipsoid of its
+// own; GDAL builds a geographic CRS labelled EPSG:4342, and PROJ 9.1 dereferenced a null pointer
+// searching for operations from it to the UTM frame (a SEGV; gdalinfo crashes on the file too).
+// Now refused, naming the code and the kinds.
+TEST(FuzzRegressionHeightfield, AGeographicCrsCarryingAGeocentricCodeIsAnError) {
+    HeightfieldDesc desc;
+    desc.maxBytes = std::size_t(1) << 20; // as the fuzz target
+    try {
+        (void)Heightfield::load(gdalCorpus("crash-geographic-crs-with-a-geocentric-epsg-code.tif"),
+                                desc);
+        FAIL() << "the GeoTIFF loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::BadData);
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("crash-geographic-crs-with-a-geocentric"));
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("is geographic but carries the code EPSG:4342 "
+                                                   "of a geocentric CRS"));
+    }
+}
+
+// fuzz_heightfield_gdal, after 107802 executions of the same run: a GeoTIFF in EPSG:4329 (WGS 84
+// 3D, in degrees-minutes-seconds-hemisphere) ran over 30 s under the sanitizers (1.5 s in a
+// release build): every block of the warp into metres made its transformation again, each a
+// slow PROJ search from the 3D CRS. Warped from its 2D self now: 0.14 s in a release build. It is
+// all nodata, so the load ends in that error; the point is getting there.
+TEST(FuzzRegressionHeightfield, AThreeDimensionalGeographicCrsIsWarpedAsItsTwoDimensionalSelf) {
+    HeightfieldDesc desc;
+    desc.maxBytes = std::size_t(1) << 20;
+    try {
+        (void)Heightfield::load(gdalCorpus("timeout-geographic-3d-crs-in-dms-hemisphere.tif"),
+                                desc);
+        FAIL() << "an all-nodata GeoTIFF loaded";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("is nodata or NaN"));
+    }
+}
+
 } // namespace
 } // namespace terrain

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <ogr_spatialref.h>
 
 #include <cmath>
 #include <numbers>
@@ -214,6 +215,34 @@ TEST(GdalHeightfield, GeographicDemIsResampledIntoTheUtmZoneOfItsCentre) {
     EXPECT_NEAR(depth / meridianArc(45.0, 46.0), 1.0, 0.005) << depth;
     // Outside the source's footprint (the grid's corners) there is no data.
     EXPECT_GT(f.holeCount(), 0u);
+    EXPECT_GE(f.minHeight(), 100.0f - 1e-3f);
+    EXPECT_LE(f.maxHeight(), 2500.0f + 1e-3f);
+}
+
+// A DEM in a 3D geographic CRS (EPSG:4979, WGS 84 with ellipsoidal height) is resampled like
+// one in its 2D self: into a 2D UTM frame (heights are the band's, not a third axis), and
+// GDAL's warp reads it from the 2D CRS, for which PROJ finds the operation quickly.
+TEST(GdalHeightfield, AThreeDimensionalGeographicDemIsResampledFromItsTwoDimensionalCrs) {
+    const ScratchDir dir;
+    RasterSpec spec;
+    spec.width = 181;
+    spec.height = 181;
+    spec.samples = hillSamples(spec.width, spec.height, 100.0f, 2500.0f);
+    spec.geotransform = {9.0, 1.0 / 720.0, 0.0, 46.0, 0.0, -1.0 / 720.0};
+    spec.crs = "EPSG:4979";
+    writeRaster(dir / "geographic3d.tif", spec);
+    const Heightfield f = Heightfield::load(dir / "geographic3d.tif");
+    const Georeference& g = *f.georeference();
+    EXPECT_TRUE(g.resampled);
+    EXPECT_EQ(g.sourceEpsg, 4979);
+    OGRSpatialReference grid;
+    ASSERT_EQ(grid.importFromWkt(g.gridCrsWkt.c_str()), OGRERR_NONE);
+    EXPECT_TRUE(grid.IsProjected());
+    EXPECT_EQ(grid.GetAxesCount(), 2) << g.gridCrsWkt;
+    EXPECT_NEAR(g.originInSource.x, 9.125, 0.01);
+    EXPECT_NEAR(g.originInSource.y, 45.875, 0.01);
+    const auto [across, down] = validAcrossTheMiddle(f);
+    EXPECT_NEAR(double(across) * f.spacing().x / parallelArc(45.875, 0.25), 1.0, 0.01);
     EXPECT_GE(f.minHeight(), 100.0f - 1e-3f);
     EXPECT_LE(f.maxHeight(), 2500.0f + 1e-3f);
 }

@@ -58,6 +58,38 @@ int epsgOf(const OGRSpatialReference& srs) {
     return 0;
 }
 
+// What kind of CRS this is, in words (for a message).
+const char* kindOf(const OGRSpatialReference& srs) {
+    return srs.IsGeocentric()   ? "geocentric"
+           : srs.IsProjected()  ? "projected"
+           : srs.IsGeographic() ? "geographic"
+           : srs.IsVertical()   ? "vertical"
+                                : "local or engineering";
+}
+
+// A CRS that carries the EPSG code of a CRS of another kind (a corrupt GeoTIFF's
+// GeographicTypeGeoKey naming a geocentric CRS builds a geographic CRS labelled EPSG:4342) is
+// refused: PROJ 9.1 looks the code up while it searches for operations from such a CRS and
+// crashes on the mismatch (a null dereference in ObjectUsage::domains; gdalinfo crashes on the
+// same file).
+void checkIdentifier(const OGRSpatialReference& srs, const std::string& name) {
+    const int code = epsgOf(srs);
+    if (code == 0) {
+        return;
+    }
+    OGRSpatialReference registered;
+    if (registered.importFromEPSG(code) != OGRERR_NONE) {
+        return; // a code the database does not know: nothing to look up, nothing to mismatch
+    }
+    if (registered.IsGeocentric() != srs.IsGeocentric() ||
+        registered.IsProjected() != srs.IsProjected() ||
+        registered.IsGeographic() != srs.IsGeographic()) {
+        fail(name, std::string("its CRS is ") + kindOf(srs) + " but carries the code EPSG:" +
+                       std::to_string(code) + " of a " + kindOf(registered) +
+                       " CRS; give it a consistent CRS with gdal_edit.py -a_srs");
+    }
+}
+
 // Metres per unit of a band's height values, from its unit string (GDAL's GetUnitType); empty
 // means metres. An unknown unit is logged and taken as metres rather than refused: DEMs often
 // carry free text there ("elevation").
@@ -143,11 +175,13 @@ DatasetPtr gdalUtility(std::vector<const char*> args, NewOptions newOptions,
     return adopt(GDALDataset::FromHandle(result));
 }
 
-// A warped VRT of band `band` of `source` in `frame`: bilinear, float, NaN outside the source.
+// A warped VRT of band `band` of `source`, read as CRS `from`, in `frame`: bilinear, float, NaN
+// outside the source.
 // The band is picked first by a one-band VRT (gdalwarp's own band option is newer than GDAL 3.6),
 // returned in `oneBand`, which must outlive the warp that reads through it.
-DatasetPtr warpInto(GDALDataset& source, int band, const OGRSpatialReference& frame,
-                    const std::string& name, DatasetPtr& oneBand) {
+DatasetPtr warpInto(GDALDataset& source, int band, const OGRSpatialReference& from,
+                    const OGRSpatialReference& frame, const std::string& name,
+                    DatasetPtr& oneBand) {
     const std::string bandText = std::to_string(band);
     GDALDatasetH input = GDALDataset::ToHandle(&source);
     oneBand = gdalUtility<GDALTranslateOptions>(
@@ -157,11 +191,12 @@ DatasetPtr warpInto(GDALDataset& source, int band, const OGRSpatialReference& fr
     if (!oneBand) {
         fail(name, "band " + bandText + " cannot be read: " + GdalErrorScope::lastMessage());
     }
+    const std::string fromWkt = wktOf(from);
     const std::string wkt = wktOf(frame);
     GDALDatasetH single = GDALDataset::ToHandle(oneBand.get());
     DatasetPtr warped = gdalUtility<GDALWarpAppOptions>(
-        {"-of", "VRT", "-t_srs", wkt.c_str(), "-r", "bilinear", "-ot", "Float32", "-dstnodata",
-         "nan"},
+        {"-of", "VRT", "-s_srs", fromWkt.c_str(), "-t_srs", wkt.c_str(), "-r", "bilinear", "-ot",
+         "Float32", "-dstnodata", "nan"},
         GDALWarpAppOptionsNew, GDALWarpAppOptionsFree,
         [&](GDALWarpAppOptions* o, int* usage) {
             return GDALWarp("", nullptr, 1, &single, o, usage);
@@ -212,13 +247,19 @@ public:
         OGRSpatialReference source;
         std::optional<OGRSpatialReference> frame; // set when resampled
         if (srs != nullptr) {
+            checkIdentifier(*srs, name);
             geo.sourceCrsWkt = wktOf(*srs);
             geo.sourceEpsg = epsgOf(*srs);
             if (srs->IsGeographic()) {
                 source = *srs;
+                // Heights are the band's, not a third axis: a 3D geographic CRS (EPSG:4979,
+                // 4329) is warped as its 2D self, which PROJ finds operations for quickly.
+                if (source.GetAxesCount() == 3) {
+                    source.DemoteTo2D(nullptr);
+                }
                 source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
                 frame = metricFrameFor(source, centreX, centreY, name);
-                m_grid = warpInto(ds, m_bandIndex, *frame, name, m_oneBand);
+                m_grid = warpInto(ds, m_bandIndex, source, *frame, name, m_oneBand);
                 grid = m_grid.get();
                 m_band = grid->GetRasterBand(1);
                 geo.resampled = true;
