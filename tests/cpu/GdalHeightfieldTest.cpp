@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace terrain::test {
 namespace {
@@ -190,16 +191,21 @@ TEST(GdalHeightfield, NodataIsAHoleWithFiniteFilledHeightsAndNormals) {
     }
 }
 
-TEST(GdalHeightfield, GeographicDemIsResampledIntoTheUtmZoneOfItsCentre) {
-    const ScratchDir dir;
+// A hill of 100..2500 m in 5 arc-second pixels from 46 N, 9 E, `samples` a side, in `crs`.
+RasterSpec geographicHill(int samples, const std::string& crs) {
     RasterSpec spec;
-    // 1 x 1 degree at 45..46 N, 9..10 E, 5 arc-second pixels.
-    spec.width = 721;
-    spec.height = 721;
+    spec.width = samples;
+    spec.height = samples;
     spec.samples = hillSamples(spec.width, spec.height, 100.0f, 2500.0f);
     spec.geotransform = {9.0, 1.0 / 720.0, 0.0, 46.0, 0.0, -1.0 / 720.0};
-    spec.crs = "EPSG:4326";
-    writeRaster(dir / "geographic.tif", spec);
+    spec.crs = crs;
+    return spec;
+}
+
+TEST(GdalHeightfield, GeographicDemIsResampledIntoTheUtmZoneOfItsCentre) {
+    const ScratchDir dir;
+    // 1 x 1 degree at 45..46 N, 9..10 E.
+    writeRaster(dir / "geographic.tif", geographicHill(721, "EPSG:4326"));
     const Heightfield f = Heightfield::load(dir / "geographic.tif");
     const Georeference& g = *f.georeference();
     EXPECT_TRUE(g.resampled);
@@ -224,13 +230,7 @@ TEST(GdalHeightfield, GeographicDemIsResampledIntoTheUtmZoneOfItsCentre) {
 // GDAL's warp reads it from the 2D CRS, for which PROJ finds the operation quickly.
 TEST(GdalHeightfield, AThreeDimensionalGeographicDemIsResampledFromItsTwoDimensionalCrs) {
     const ScratchDir dir;
-    RasterSpec spec;
-    spec.width = 181;
-    spec.height = 181;
-    spec.samples = hillSamples(spec.width, spec.height, 100.0f, 2500.0f);
-    spec.geotransform = {9.0, 1.0 / 720.0, 0.0, 46.0, 0.0, -1.0 / 720.0};
-    spec.crs = "EPSG:4979";
-    writeRaster(dir / "geographic3d.tif", spec);
+    writeRaster(dir / "geographic3d.tif", geographicHill(181, "EPSG:4979"));
     const Heightfield f = Heightfield::load(dir / "geographic3d.tif");
     const Georeference& g = *f.georeference();
     EXPECT_TRUE(g.resampled);
