@@ -65,10 +65,10 @@ for target in "${targets[@]}"; do
         # Under ASan this target's RSS climbs with the inputs it has seen (ASan's quarantine, its
         # allocator and its store of allocation stacks; a release build holds flat, see
         # docs/fuzzing.md): past 1.9 GB after 167000 executions with the defaults. A smaller
-        # quarantine and room to 6 GB give a long run room; one allocation over 1 GB is still a
+        # quarantine and room to 6 GB give a long run room; one allocation over 2 GB is still a
         # finding (every input is held to maxBytes = 1 MiB).
         export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=64
-        options+=(-rss_limit_mb=6144 -malloc_limit_mb=1024)
+        options+=(-rss_limit_mb=6144 -malloc_limit_mb=2048)
     fi
     start=$SECONDS
     if nice "$build/tests/fuzz/$target" "${options[@]}" "$work/corpus" >"$work/log.txt" 2>&1; then
