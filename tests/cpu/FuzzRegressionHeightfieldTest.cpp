@@ -156,5 +156,24 @@ TEST(FuzzRegressionHeightfield, AThreeDimensionalGeographicCrsIsWarpedAsItsTwoDi
     }
 }
 
+// fuzz_heightfield_gdal, after 46960 executions of a run after the two fixes above: an
+// 11778 x 5 float GeoTIFF of 65529 pixel-interleaved samples per pixel. Its raster passed
+// maxBytes (one band of 235 KB), but GDAL allocates a whole block of every band before decoding
+// one: 3 GB. A block is now held against maxBytes too.
+TEST(FuzzRegressionHeightfield, ABlockOfManyInterleavedBandsIsHeldAgainstTheByteLimit) {
+    HeightfieldDesc desc;
+    desc.maxBytes = std::size_t(1) << 20;
+    try {
+        (void)Heightfield::load(
+            gdalCorpus("oom-tiff-65529-interleaved-bands-claims-3gb-blocks.tif"), desc);
+        FAIL() << "the GeoTIFF loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::LimitExceeded);
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("its blocks of 11778x1 samples (of 65529 "
+                                                   "interleaved bands) need 3087202248 bytes"));
+        EXPECT_THAT(e.what(), ::testing::HasSubstr("terrain.heightfield.maxBytes"));
+    }
+}
+
 } // namespace
 } // namespace terrain

@@ -13,9 +13,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace terrain::detail {
@@ -87,6 +89,35 @@ void checkIdentifier(const OGRSpatialReference& srs, const std::string& name) {
         fail(name, std::string("its CRS is ") + kindOf(srs) + " but carries the code EPSG:" +
                        std::to_string(code) + " of a " + kindOf(registered) +
                        " CRS; give it a consistent CRS with gdal_edit.py -a_srs");
+    }
+}
+
+// GDAL reads a raster a block at a time, and allocates a whole block (of every band, for a
+// pixel-interleaved file) before it decodes one: a corrupt GeoTIFF of a few pixels can declare
+// tiles of billions (a 3 GB allocation, found by fuzz_heightfield_gdal), so the block is held
+// against terrain.heightfield.maxBytes as the raster is.
+void checkBlockSize(GDALDataset& ds, const HeightfieldDesc& desc, const std::string& name) {
+    GDALRasterBand* band = ds.GetRasterBand(1);
+    int bx = 0;
+    int by = 0;
+    band->GetBlockSize(&bx, &by);
+    const char* interleave = ds.GetMetadataItem("INTERLEAVE", "IMAGE_STRUCTURE");
+    const bool pixel = interleave != nullptr && std::string_view(interleave) == "PIXEL";
+    const int bands = pixel ? std::max(ds.GetRasterCount(), 1) : 1;
+    const std::uint64_t bytes = std::uint64_t(std::max(bx, 0)) * std::uint64_t(std::max(by, 0)) *
+                                std::uint64_t(GDALGetDataTypeSizeBytes(band->GetRasterDataType())) *
+                                std::uint64_t(bands);
+    const std::size_t limit =
+        desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
+    if (bytes > limit) {
+        throw Error(
+            ErrorCode::LimitExceeded,
+            "heightfield '" + name + "': its blocks of " + std::to_string(bx) + "x" +
+                std::to_string(by) + " samples (of " + std::to_string(bands) +
+                (bands == 1 ? " band" : " interleaved bands") + ") need " + std::to_string(bytes) +
+                " bytes each, more than terrain.heightfield.maxBytes (" + std::to_string(limit) +
+                "); keep only the band it needs (gdal_translate -b N) or write it in smaller "
+                "blocks (gdal_translate -co TILED=YES)");
     }
 }
 
@@ -235,6 +266,7 @@ public:
                            "-a_ullr");
         }
         chooseBand(ds, desc, name);
+        checkBlockSize(ds, desc, name);
 
         Georeference geo;
         geo.sourceGeotransform = {gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]};
