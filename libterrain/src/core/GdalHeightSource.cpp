@@ -95,7 +95,7 @@ void checkIdentifier(const OGRSpatialReference& srs, const std::string& name) {
 // GDAL reads a raster a block at a time, and allocates a whole block (of every band, for a
 // pixel-interleaved file) before it decodes one: a corrupt GeoTIFF of a few pixels can declare
 // tiles of billions (a 3 GB allocation, found by fuzz_heightfield_gdal), so the block is held
-// against terrain.heightfield.maxBytes as the raster is.
+// against terrain.heightfield.maxBytes as the raster is (when the raster itself is within it).
 void checkBlockSize(GDALDataset& ds, const HeightfieldDesc& desc, const std::string& name) {
     GDALRasterBand* band = ds.GetRasterBand(1);
     int bx = 0;
@@ -109,7 +109,11 @@ void checkBlockSize(GDALDataset& ds, const HeightfieldDesc& desc, const std::str
                                 std::uint64_t(bands);
     const std::size_t limit =
         desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
-    if (bytes > limit) {
+    // A raster over the limit is refused in memory by its size, with that message, and streamed
+    // a tile at a time, which the limit does not bound; this is for the raster within it.
+    const std::uint64_t raster =
+        std::uint64_t(ds.GetRasterXSize()) * std::uint64_t(ds.GetRasterYSize()) * sizeof(float);
+    if (raster <= limit && bytes > limit) {
         throw Error(
             ErrorCode::LimitExceeded,
             "heightfield '" + name + "': its blocks of " + std::to_string(bx) + "x" +
