@@ -103,7 +103,8 @@ PatchVertex patchVertex() {
         // A skirt vertex hangs below its border vertex (same place, normal and hole), closing
         // the gap to a neighbour that reads a tile of another level while one is on its way;
         // not along the field's own edges, where it would show as a wall.
-        bool skirt = aLocal.z > 0.5 && all(greaterThan(mc, vec2(0.0))) && all(lessThan(mc, uFieldMax));
+        bool skirt = aLocal.z > 0.5 && all(greaterThan(mc, vec2(0.0))) &&
+                     all(lessThan(mc, uFieldMax));
         float y = skirt ? min(aStream.x, s.w) : s.w;
         v.world = vec3(uOrigin.x + mc.x * uSpacing.x, y, uOrigin.y + mc.y * uSpacing.y);
         v.normal = normalize(s.xyz);

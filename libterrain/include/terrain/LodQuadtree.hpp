@@ -190,8 +190,10 @@ private:
     int m_lodGridZ = 2;
     std::vector<float> m_lodGrid;
 
+    // Boxes are stored from the first level whose nodes are at least storedNodeSamples wide
+    // (m_firstStored; 0 stores every level).
     void initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
-                    const LodQuadtreeDesc& desc, int firstStored = 0);
+                    const LodQuadtreeDesc& desc, double storedNodeSamples = 0.0);
     // Parents' boxes from the first stored level's, then every stored node's LOD range and each
     // level's diagonal.
     void finishLevels();

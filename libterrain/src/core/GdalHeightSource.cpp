@@ -96,16 +96,16 @@ void checkIdentifier(const OGRSpatialReference& srs, const std::string& name) {
 // pixel-interleaved file) before it decodes one: a corrupt GeoTIFF of a few pixels can declare
 // tiles of billions (a 3 GB allocation, found by fuzz_heightfield_gdal), so the block is held
 // against terrain.heightfield.maxBytes as the raster is (when the raster itself is within it).
-void checkBlockSize(GDALDataset& ds, const HeightfieldDesc& desc, const std::string& name) {
-    GDALRasterBand* band = ds.GetRasterBand(1);
+void checkBlockSize(GDALDataset& ds, GDALRasterBand& band, const HeightfieldDesc& desc,
+                    const std::string& name) {
     int bx = 0;
     int by = 0;
-    band->GetBlockSize(&bx, &by);
+    band.GetBlockSize(&bx, &by);
     const char* interleave = ds.GetMetadataItem("INTERLEAVE", "IMAGE_STRUCTURE");
     const bool pixel = interleave != nullptr && std::string_view(interleave) == "PIXEL";
     const int bands = pixel ? std::max(ds.GetRasterCount(), 1) : 1;
     const std::uint64_t bytes = std::uint64_t(std::max(bx, 0)) * std::uint64_t(std::max(by, 0)) *
-                                std::uint64_t(GDALGetDataTypeSizeBytes(band->GetRasterDataType())) *
+                                std::uint64_t(GDALGetDataTypeSizeBytes(band.GetRasterDataType())) *
                                 std::uint64_t(bands);
     const std::size_t limit =
         desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
@@ -270,7 +270,7 @@ public:
                            "-a_ullr");
         }
         chooseBand(ds, desc, name);
-        checkBlockSize(ds, desc, name);
+        checkBlockSize(ds, *m_sourceBand, desc, name);
 
         Georeference geo;
         geo.sourceGeotransform = {gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]};

@@ -40,7 +40,7 @@ void LodSettings::validate() const {
 }
 
 void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2 origin,
-                             const LodQuadtreeDesc& desc, int firstStored) {
+                             const LodQuadtreeDesc& desc, double storedNodeSamples) {
     m_width = width;
     m_height = height;
     m_spacing = spacing;
@@ -59,7 +59,10 @@ void LodQuadtree::initLevels(int width, int height, glm::vec2 spacing, glm::vec2
                         std::to_string(LodQuadtreeDesc::kMaxLevels) + "; use a larger patchSize");
     }
     m_levels.resize(std::size_t(top) + 1);
-    m_firstStored = std::min(firstStored, top);
+    m_firstStored = 0;
+    while (m_firstStored < top && double(nodeSize(m_firstStored)) < storedNodeSamples) {
+        ++m_firstStored;
+    }
     for (int l = 0; l <= top; ++l) {
         Level& lv = m_levels[std::size_t(l)];
         const long long size = static_cast<long long>(m_patchSize) << l;
@@ -205,13 +208,7 @@ LodQuadtree::LodQuadtree(int width, int height, glm::vec2 spacing, const Heightf
     const double toCoarseX = double(coarse.width() - 1) / double(width - 1);
     const double toCoarseZ = double(coarse.height() - 1) / double(height - 1);
     const double cell = 1.0 / std::min(toCoarseX, toCoarseZ); // field samples per coarse cell
-    const int patch = desc.patchSize == 0 ? LodQuadtreeDesc::kDefaultPatchSize : desc.patchSize;
-    int firstStored = 0;
-    while (firstStored < LodQuadtreeDesc::kMaxLevels &&
-           double(patch) * std::ldexp(1.0, firstStored) < cell) {
-        ++firstStored;
-    }
-    initLevels(width, height, spacing, coarse.origin(), desc, firstStored);
+    initLevels(width, height, spacing, coarse.origin(), desc, cell);
     // A node's box: the coarse samples over it and one beyond on each side, widened by half
     // their relief and a hundredth of the whole field's, for the detail the coarse copy leaves
     // out (a box too low would cull a patch still in view).

@@ -170,14 +170,15 @@ Heightfield Terrain::loadHeightfield(const TerrainDesc& desc) {
 }
 
 struct Terrain::Impl {
-    // A streamed patch's tiles; whether it is still fading in (its own tile has just arrived);
-    // whether it hangs a skirt: it draws an ancestor's tile or fades in, or touches a patch that
-    // does, so their shared edge may lie at two levels' heights.
+    // A streamed patch's tiles; whether it draws an ancestor's tile (its own is not on the GPU)
+    // or is still fading in (its own has just arrived); whether it hangs a skirt: it does either,
+    // or touches a patch that does, so their shared edge may lie at two levels' heights.
     struct PatchTiles {
         detail::TileRef own;
         detail::TileRef parent;
-        bool skirt = false;
+        bool coarser = false;
         bool fading = false;
+        bool skirt = false;
     };
     TerrainDesc desc;
     // The heightfield, or for a streamed terrain the coarse copy of its resident levels.
@@ -222,19 +223,17 @@ struct Terrain::Impl {
                 const LodPatch& p = chosen.patches[k];
                 if ((p.quads == full.quads) == (pass == 0)) {
                     const PatchTiles t = streamed ? chosenTiles[k] : PatchTiles{};
-                    const detail::TileRef own = t.own;
-                    const detail::TileRef parent = t.parent;
                     // Down to the box's floor, which holds the heights either level draws along
                     // the patch's edges, and as far again. Without a skirt its walls have no
                     // height (no fragments): a hole in the terrain would show them hanging
                     // below it.
                     const float skirtBottom = t.skirt ? p.minHeight - (p.maxHeight - p.minHeight)
                                                       : std::numeric_limits<float>::max();
-                    const float leastMorph = morph && t.fading ? 1.0f - own.fade : 0.0f;
+                    const float leastMorph = morph && t.fading ? 1.0f - t.own.fade : 0.0f;
                     upload.push_back({float(p.origin.x), float(p.origin.y), float(p.step),
                                       float(p.level), morph ? p.morphStart : 0.0f,
-                                      morph ? p.morphEnd : 0.0f, own.layer, own.level, parent.layer,
-                                      parent.level, skirtBottom, leastMorph});
+                                      morph ? p.morphEnd : 0.0f, t.own.layer, t.own.level,
+                                      t.parent.layer, t.parent.level, skirtBottom, leastMorph});
                 }
             }
         }
@@ -269,13 +268,11 @@ struct Terrain::Impl {
             if (fading) {
                 streamed->countFading();
             }
-            out.push_back({own, parent, coarser || fading, fading});
+            out.push_back({own, parent, coarser, fading, coarser || fading});
         }
         // Their neighbours too (a few such patches at a time, while tiles arrive).
         for (std::size_t c = 0; c < out.size(); ++c) {
-            const bool coarser =
-                out[c].own.level > float(std::min(chosen.patches[c].level, levels - 1));
-            if (!coarser && !out[c].fading) {
+            if (!out[c].coarser && !out[c].fading) {
                 continue;
             }
             const LodPatch& coarse = chosen.patches[c];
