@@ -4,12 +4,16 @@
 #include "support/GlTest.hpp"
 
 #include "gl/Program.hpp"
+#include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
 #include "render/Programs.hpp"
 
 #include <terrain/Error.hpp>
 
+#include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace terrain::test {
 namespace {
@@ -127,6 +131,98 @@ TEST_F(ProgramGLTest, AFrameBlockThatDiffersFromItsMirrorIsAnError) {
     const std::string message = errorOf([&] { detail::FrameBlock::attach(program); });
     EXPECT_NE(message.find("uniform block 'FrameBlock': member 'uClipPlane' is at byte 80"),
               std::string::npos)
+        << message;
+}
+
+// A fragment shader whose colour a bool uniform picks, the other colour's uniform read only on
+// the false side.
+const char* const kPicking = "#version 330 core\n"
+                             "uniform bool uRed; // a comment stays\n"
+                             "uniform vec4 uOther;\n"
+                             "out vec4 c;\n"
+                             "void main() { c = uRed ? vec4(1.0, 0.0, 0.0, 1.0) : uOther; }\n";
+
+gl::Program picking(const std::vector<gl::FixedBool>& fixed) {
+    return gl::Program::create({{"fullscreen.vert", {}}, {"picking.frag", kPicking}}, {}, fixed);
+}
+
+// The colour of the frame's centre after drawing `program` over it (`set` sets its uniforms).
+template <class SetUniforms>
+std::array<std::uint8_t, 4> drawnCentre(GlContext& context, const gl::Program& program,
+                                        SetUniforms&& set) {
+    const gl::VertexArray empty = gl::VertexArray::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, context.defaultFramebuffer());
+    glDisable(GL_DEPTH_TEST);
+    program.use();
+    set();
+    empty.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    const Image frame = context.readPixels();
+    const std::size_t centre = (std::size_t(frame.height() / 2) * std::size_t(frame.width()) +
+                                std::size_t(frame.width() / 2)) *
+                               4;
+    const std::uint8_t* p = frame.u8().data() + centre;
+    return {p[0], p[1], p[2], p[3]};
+}
+
+TEST_F(ProgramGLTest, AFixedBoolIsCompiledAsItsValue) {
+    using Rgba = std::array<std::uint8_t, 4>;
+    // Nothing fixed: the uniform picks at run time.
+    const gl::Program dynamic = picking({});
+    const gl::Uniform<bool> red = dynamic["uRed"];
+    const gl::Uniform<glm::vec4> other = dynamic["uOther"];
+    EXPECT_NO_THROW(dynamic.requireEveryUniformResolved());
+    EXPECT_EQ(drawnCentre(*context, dynamic,
+                          [&] {
+                              red.set(false);
+                              other.set(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+                          }),
+              (Rgba{0, 0, 255, 255}));
+
+    // Fixed true: no uniform is left (uOther was read only on the false side), and setting the
+    // bool to what it was compiled as does nothing, to the other value is an error naming it.
+    const gl::Program fixedRed = picking({{"uRed", true}});
+    EXPECT_EQ(fixedRed.fixedBools().size(), 1u);
+    GLint active = -1;
+    glGetProgramiv(fixedRed.id(), GL_ACTIVE_UNIFORMS, &active);
+    EXPECT_EQ(active, 0);
+    const gl::Uniform<bool> redFixed = fixedRed["uRed"];
+    const gl::Uniform<glm::vec4> otherUnused = fixedRed["uOther"]; // unused: sets nothing
+    EXPECT_EQ(otherUnused.location(), -1);
+    EXPECT_NO_THROW(fixedRed.requireEveryUniformResolved());
+    EXPECT_EQ(drawnCentre(*context, fixedRed,
+                          [&] {
+                              redFixed.set(true);
+                              otherUnused.set(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+                          }),
+              (Rgba{255, 0, 0, 255}));
+    const std::string message = errorOf([&] { redFixed.set(false); });
+    EXPECT_NE(message.find("uniform 'uRed' was compiled as true"), std::string::npos) << message;
+
+    // Fixed false: the other side, from its uniform.
+    const gl::Program fixedOther = picking({{"uRed", false}});
+    const gl::Uniform<glm::vec4> otherUsed = fixedOther["uOther"];
+    EXPECT_GE(otherUsed.location(), 0);
+    EXPECT_EQ(drawnCentre(*context, fixedOther,
+                          [&] { otherUsed.set(glm::vec4(0.0f, 1.0f, 0.0f, 1.0f)); }),
+              (Rgba{0, 255, 0, 255}));
+}
+
+TEST_F(ProgramGLTest, AFixedBoolTheShadersDoNotDeclareIsAnError) {
+    // Misspelt, or a uniform of another type: a variant must not silently fix nothing.
+    std::string message = errorOf([&] { (void)picking({{"uRedd", true}}); });
+    EXPECT_NE(message.find("fullscreen.vert+picking.frag': fixed bool 'uRedd' is not declared"),
+              std::string::npos)
+        << message;
+    message = errorOf([&] { (void)picking({{"uOther", true}}); });
+    EXPECT_NE(message.find("fixed bool 'uOther' is not declared"), std::string::npos) << message;
+}
+
+TEST_F(ProgramGLTest, AVariantStillRefusesAnActiveUniformNoHandleSets) {
+    const gl::Program fixedOther = picking({{"uRed", false}});
+    const std::string message = errorOf([&] { fixedOther.requireEveryUniformResolved(); });
+    EXPECT_NE(message.find("no handle sets the active uniform(s) uOther"), std::string::npos)
         << message;
 }
 

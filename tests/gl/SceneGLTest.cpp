@@ -52,6 +52,39 @@ TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
     EXPECT_EQ(scene.terrain().debugView(), TerrainDebugView::None);
 }
 
+// Programs compiled for the features each draw uses (GlContext::setShaderVariants, the default)
+// draw what the programs that branch on uniforms draw: the default scene with the weather on
+// (the post pass composes the particle layer) and one with the alternatives of each program
+// switched the other way.
+TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
+    SceneDesc modern;
+    modern.weather.enabled = true;
+    SceneDesc others = modern;
+    others.terrain.layeredMaterial = false;
+    others.terrain.fragmentNormals = false;
+    others.water.microfacet = false;
+    others.water.refraction = false;
+    others.water.fresnel = false;
+    others.post.fxaa = false;
+    others.post.toneMapping = ToneMapping::None;
+    others.shadow.enabled = false;
+    for (const SceneDesc& desc : {modern, others}) {
+        Scene scene(*context, desc);
+        Camera camera(desc.cameraDesc());
+        // The first frame of the second scene differs from its next in 1% of the pixels near the
+        // shore whether variants are on or off (not looked into yet); compared after it.
+        (void)render(scene, camera);
+        context->setShaderVariants(false);
+        const Image branched = render(scene, camera);
+        context->setShaderVariants(true);
+        EXPECT_TRUE(context->shaderVariants());
+        const Image fixed = render(scene, camera);
+        const ImageDifference d = compareImages(branched, fixed, 2);
+        EXPECT_LE(d.maxDifference, 2) << (&desc == &modern ? "modern" : "others");
+        EXPECT_EQ(d.outlierFraction, 0.0);
+    }
+}
+
 TEST_F(SceneGLTest, DefaultIslandMatchesGolden) {
     const SceneDesc desc;
     Scene scene(*context, desc);

@@ -85,6 +85,14 @@ void GlContext::makeCurrent() {
     }
 }
 
+void GlContext::setShaderVariants(bool on) {
+    m_functions->shaderVariants = on;
+}
+
+bool GlContext::shaderVariants() const {
+    return m_functions->shaderVariants;
+}
+
 bool GlContext::wasLastCurrent() const {
     return t_lastCurrent == this;
 }

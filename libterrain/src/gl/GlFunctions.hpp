@@ -28,6 +28,8 @@ struct Functions {
     // (GL_RESET_NOTIFICATION_STRATEGY is GL_LOSE_CONTEXT_ON_RESET): set by GlContext once the
     // context is current. Null: resets go unseen.
     PFNGLGETGRAPHICSRESETSTATUSPROC resetStatus = nullptr;
+    // GlContext::setShaderVariants: whether programs are compiled per combination of features.
+    bool shaderVariants = true;
 };
 
 // Fills `table` through `load`; returns the names of required entry points that did not resolve.

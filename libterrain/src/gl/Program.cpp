@@ -74,9 +74,39 @@ std::string quoteFailingLines(const std::string& log, const ShaderSource& source
     return quoted;
 }
 
-Shader compile(const ShaderStage& stage) {
+// Rewrites each line `uniform bool NAME;` (a comment may follow) of a fixed bool into a constant
+// of the same line, so line numbers stay; marks in `found` which fixed bools the text declares.
+void fixBools(std::string& text, const std::vector<FixedBool>& fixed, std::vector<bool>& found) {
+    if (fixed.empty()) {
+        return;
+    }
+    std::string out;
+    out.reserve(text.size());
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        std::smatch m;
+        static const std::regex kBool(R"(^\s*uniform\s+bool\s+(\w+)\s*;(.*)$)");
+        if (std::regex_match(line, m, kBool)) {
+            for (std::size_t i = 0; i < fixed.size(); ++i) {
+                if (m[1] == fixed[i].name) {
+                    line = std::string("const bool ") + fixed[i].name + " = " +
+                           (fixed[i].value ? "true" : "false") + ";" + m[2].str();
+                    found[i] = true;
+                }
+            }
+        }
+        out += line;
+        out += '\n';
+    }
+    text = std::move(out);
+}
+
+Shader compile(const ShaderStage& stage, const std::vector<FixedBool>& fixed,
+               std::vector<bool>& found) {
     const std::string mainText = stage.text.empty() ? loadShaderFile(stage.name) : stage.text;
-    const ShaderSource source = preprocessShaderText(stage.name, mainText);
+    ShaderSource source = preprocessShaderText(stage.name, mainText);
+    fixBools(source.text, fixed, found);
     Shader shader(glCreateShader(stageOf(stage.name)));
     const char* text = source.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -97,15 +127,36 @@ Shader compile(const ShaderStage& stage) {
 
 } // namespace
 
+bool operator==(const FixedBool& a, const FixedBool& b) {
+    return a.value == b.value && std::strcmp(a.name, b.name) == 0;
+}
+
+void throwFixedBoolMismatch(const char* name, bool fixed) {
+    throw Error(ErrorCode::Gl, std::string("uniform '") + name + "' was compiled as " +
+                                   (fixed ? "true" : "false") +
+                                   " in this program variant; set to the other value, it needs "
+                                   "another variant");
+}
+
 Program Program::create(std::initializer_list<ShaderStage> stages,
-                        const std::vector<std::string>& feedbackVaryings) {
+                        const std::vector<std::string>& feedbackVaryings,
+                        const std::vector<FixedBool>& fixed) {
     std::string name;
     std::vector<Shader> shaders;
+    std::vector<bool> found(fixed.size(), false);
     for (const ShaderStage& stage : stages) {
         name += (name.empty() ? "" : "+") + stage.name;
-        shaders.push_back(compile(stage));
+        shaders.push_back(compile(stage, fixed, found));
+    }
+    for (std::size_t i = 0; i < fixed.size(); ++i) {
+        if (!found[i]) {
+            throw Error(ErrorCode::Gl, "program '" + name + "': fixed bool '" + fixed[i].name +
+                                           "' is not declared as `uniform bool " + fixed[i].name +
+                                           ";` in its shaders");
+        }
     }
     Program program(glCreateProgram(), name);
+    program.m_fixed = fixed;
     program.setLabel(name);
     for (const Shader& shader : shaders) {
         glAttachShader(program.id(), shader.id());
@@ -209,9 +260,21 @@ GLint Program::resolve(const char* name, GLenum type, int length) const {
         u.resolved = true;
         return u.location;
     }
+    if (!m_fixed.empty()) {
+        return -1; // a variant: its constants may have left this uniform unused
+    }
     throw Error(ErrorCode::Gl,
                 "program '" + m_name + "' has no active uniform '" + name +
                     "' (misspelt, or unused by the shaders and so removed by the compiler)");
+}
+
+const FixedBool* Program::fixedBool(const char* name) const {
+    for (const FixedBool& f : m_fixed) {
+        if (std::strcmp(f.name, name) == 0) {
+            return &f;
+        }
+    }
+    return nullptr;
 }
 
 Sampler Program::sampler(const char* name) const {

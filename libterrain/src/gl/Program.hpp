@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace terrain::gl {
@@ -21,6 +22,17 @@ struct ProgramDeleter {
 struct ShaderStage {
     std::string name;
     std::string text; // empty: load `name` from the shader library
+};
+
+// A bool uniform compiled as a constant: its declaration `uniform bool NAME;` becomes
+// `const bool NAME = value;`, so the compiler removes the branches it guards. Software
+// rasterisers run both sides of a branch on a uniform (llvmpipe masks lanes instead of jumping),
+// so a feature that is off still costs its full price there unless it is compiled out; a
+// program made with fixed bools is a variant for one combination of features.
+struct FixedBool {
+    const char* name; // a string literal, "uName"
+    bool value;
+    friend bool operator==(const FixedBool& a, const FixedBool& b);
 };
 
 // A member of a std140 uniform block as the C++ mirror lays it out (offsetof), for the check
@@ -38,11 +50,17 @@ struct BlockMember {
 // uniform when it is not active or has another GLSL type, and requireEveryUniformResolved()
 // throws naming any active uniform no handle was made for, so a program class and its shaders
 // cannot drift apart unnoticed.
+//
+// A program with fixed bools (a variant) is looser: a fixed bool's handle checks each value set
+// against the constant it was compiled as (Error on a mismatch), and a uniform the constants left
+// unused resolves to a handle that sets nothing. The same class built with nothing fixed keeps
+// the strict checks (ProgramGLTest builds every library program that way).
 class Program : public GlHandle<ProgramDeleter> {
 public:
     Program() = default;
     static Program create(std::initializer_list<ShaderStage> stages,
-                          const std::vector<std::string>& feedbackVaryings = {});
+                          const std::vector<std::string>& feedbackVaryings = {},
+                          const std::vector<FixedBool>& fixed = {});
     // Convenience: create({{vertex}, {fragment}}).
     static Program fromFiles(const std::string& vertex, const std::string& fragment);
 
@@ -50,6 +68,11 @@ public:
 
     template <class T>
     Uniform<T> uniform(const char* name) const {
+        if constexpr (std::is_same_v<T, bool>) {
+            if (const FixedBool* f = fixedBool(name)) {
+                return Uniform<bool>::fixed(f->name, f->value);
+            }
+        }
         return Uniform<T>(resolve(name, glslTypeOf<T>(), 1));
     }
     // An array uniform of at least `length` elements ("uName", not "uName[0]").
@@ -81,6 +104,7 @@ public:
                           std::span<const BlockMember> members) const;
 
     const std::string& name() const { return m_name; }
+    const std::vector<FixedBool>& fixedBools() const { return m_fixed; }
 
 private:
     struct ActiveUniform {
@@ -95,7 +119,9 @@ private:
         , m_name(std::move(name)) {}
     void readActiveUniforms();
     GLint resolve(const char* name, GLenum type, int length) const;
+    const FixedBool* fixedBool(const char* name) const;
     std::string m_name;
+    std::vector<FixedBool> m_fixed;
     mutable std::vector<ActiveUniform> m_uniforms; // outside blocks, read once after linking
 };
 

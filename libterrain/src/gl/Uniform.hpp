@@ -64,10 +64,38 @@ template <>
 inline void Uniform<int>::set(const int& value) const {
     glUniform1i(m_location, value);
 }
+[[noreturn]] void throwFixedBoolMismatch(const char* name, bool fixed);
+
+// A bool: a uniform, or a constant its program variant was compiled with (Program's FixedBool),
+// where setting it checks that the value asked for is the one compiled in.
 template <>
-inline void Uniform<bool>::set(const bool& value) const {
-    glUniform1i(m_location, value ? 1 : 0); // GLSL bools are set through the int call
-}
+class Uniform<bool> {
+public:
+    Uniform() = default;
+    explicit Uniform(GLint location)
+        : m_location(location) {}
+    static Uniform fixed(const char* name, bool value) {
+        Uniform u;
+        u.m_fixedName = name;
+        u.m_fixedValue = value;
+        return u;
+    }
+    void set(const bool& value) const {
+        if (m_fixedName != nullptr) {
+            if (value != m_fixedValue) {
+                throwFixedBoolMismatch(m_fixedName, m_fixedValue);
+            }
+            return;
+        }
+        glUniform1i(m_location, value ? 1 : 0); // GLSL bools are set through the int call
+    }
+    GLint location() const { return m_location; }
+
+private:
+    GLint m_location = -1;
+    const char* m_fixedName = nullptr;
+    bool m_fixedValue = false;
+};
 template <>
 inline void Uniform<glm::vec2>::set(const glm::vec2& value) const {
     glUniform2fv(m_location, 1, glm::value_ptr(value));

@@ -12,7 +12,6 @@ PostProcess::PostProcess(GlContext& context, const PostDesc& desc)
     , m_desc(desc) {
     desc.validate();
     if (desc.hdr) {
-        m_program.emplace();
         m_emptyVao = gl::VertexArray::create();
     }
 }
@@ -94,7 +93,9 @@ void PostProcess::finish(GLuint output, GLuint particleLayer) {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glEnable(GL_FRAMEBUFFER_SRGB); // the pass writes linear colour into sRGB storage
-    const PostProgram& p = *m_program;
+    const PostProgram& p = m_programs.get({{"uFxaa", m_desc.fxaa},
+                                           {"uLayered", particleLayer != 0},
+                                           {"uAces", m_desc.toneMapping == ToneMapping::Aces}});
     p.program.use();
     p.hdr.set(units::kFrame);
     p.exposure.set(m_desc.exposure);

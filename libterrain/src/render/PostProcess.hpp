@@ -3,6 +3,7 @@
 #include "gl/Framebuffer.hpp"
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 
 #include <terrain/Extent.hpp>
@@ -51,7 +52,7 @@ private:
     gl::Texture m_copyColour;
     gl::Texture m_copyDepth;
     gl::Framebuffer m_copyTarget;
-    std::optional<PostProgram> m_program;
+    ProgramVariants<PostProgram> m_programs;
     gl::VertexArray m_emptyVao; // the fullscreen triangle needs no buffers
 };
 

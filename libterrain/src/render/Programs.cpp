@@ -95,8 +95,8 @@ WaterSurfaceUniforms::WaterSurfaceUniforms(const gl::Program& p)
     , microfacet(p["uMicrofacet"])
     , roughness(p["uRoughness"]) {}
 
-TerrainProgram::TerrainProgram()
-    : program(gl::Program::fromFiles("terrain.vert", "terrain.frag"))
+TerrainProgram::TerrainProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(gl::Program::create({{"terrain.vert", {}}, {"terrain.frag", {}}}, {}, fixed))
     , field(program)
     , shadow(program)
     , textured(program["uTextured"])
@@ -125,8 +125,8 @@ TerrainDepthProgram::TerrainDepthProgram()
     checkComplete(program, false);
 }
 
-WaterProgram::WaterProgram()
-    : program(gl::Program::fromFiles("water.vert", "water.frag"))
+WaterProgram::WaterProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(gl::Program::create({{"water.vert", {}}, {"water.frag", {}}}, {}, fixed))
     , shadow(program)
     , waves(program)
     , level(program["uLevel"])
@@ -242,8 +242,8 @@ SkyPanoramaBakeProgram::SkyPanoramaBakeProgram()
     checkComplete(program, false);
 }
 
-PostProgram::PostProgram()
-    : program(gl::Program::fromFiles("fullscreen.vert", "post.frag"))
+PostProgram::PostProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(gl::Program::create({{"fullscreen.vert", {}}, {"post.frag", {}}}, {}, fixed))
     , hdr(program["uHdr"])
     , exposure(program["uExposure"])
     , aces(program["uAces"])

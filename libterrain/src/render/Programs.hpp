@@ -95,9 +95,9 @@ struct WaterSurfaceUniforms {
     gl::Uniform<float> roughness;
 };
 
-// terrain.vert + terrain.frag: the lit terrain.
+// terrain.vert + terrain.frag: the lit terrain; `fixed` makes a variant (gl::FixedBool).
 struct TerrainProgram {
-    TerrainProgram();
+    explicit TerrainProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     TerrainFieldUniforms field;
     ShadowUniforms shadow;
@@ -127,9 +127,9 @@ struct TerrainDepthProgram {
     gl::Uniform<glm::mat4> viewProjection;
 };
 
-// water.vert + water.frag.
+// water.vert + water.frag; `fixed` makes a variant (gl::FixedBool).
 struct WaterProgram {
-    WaterProgram();
+    explicit WaterProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     ShadowUniforms shadow;
     GerstnerUniforms waves;
@@ -252,9 +252,10 @@ struct SkyPanoramaBakeProgram {
     gl::Sampler panorama;
 };
 
-// fullscreen.vert + post.frag: the HDR frame, exposed, tone mapped and FXAA'd, into the output.
+// fullscreen.vert + post.frag: the HDR frame, exposed, tone mapped and FXAA'd, into the output;
+// `fixed` makes a variant (gl::FixedBool).
 struct PostProgram {
-    PostProgram();
+    explicit PostProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     gl::Sampler hdr;
     gl::Uniform<float> exposure;

@@ -13,6 +13,7 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 #include "render/StreamedHeights.hpp"
 #include "render/TextureUnits.hpp"
@@ -192,7 +193,7 @@ struct Terrain::Impl {
     gl::Texture detail;
     gl::Texture splat;     // TerrainDesc::splatMap's weights, RGBA8
     gl::Texture layerMaps; // TerrainDesc::layerMaps: a 2D array, one RGBA8 layer per material layer
-    std::optional<detail::TerrainProgram> program;
+    detail::ProgramVariants<detail::TerrainProgram> programs;
     std::optional<detail::TerrainDepthProgram> depthProgram;
     detail::FrameBlock frameBlock;
     gl::Buffer instances;
@@ -382,7 +383,6 @@ struct Terrain::Impl {
             layerMaps = gl::Texture::create2DArray(maps);
             layerMaps.setLabel("terrain layer maps");
         }
-        program.emplace();
         depthProgram.emplace();
         instances = gl::Buffer::create();
         instances.setLabel("terrain patch instances");
@@ -455,7 +455,18 @@ void Terrain::draw(const FrameInputs& frame) {
     s.signature = signatureOf(s.selection);
     s.resolveTiles(s.selection, s.tiles);
     const std::size_t fullCount = s.uploadPatches(s.selection, s.tiles);
-    const detail::TerrainProgram& p = *s.program;
+    // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
+    const bool fragmentNormals = d.fragmentNormals && !s.streamed;
+    const bool debugLevels = s.debugView == TerrainDebugView::LodLevels;
+    const detail::TerrainProgram& p = s.programs.get({{"uStreamed", bool(s.streamed)},
+                                                      {"uHasHoles", bool(s.cellHoles)},
+                                                      {"uTextured", bool(s.colour)},
+                                                      {"uLayered", d.layeredMaterial},
+                                                      {"uFragmentNormals", fragmentNormals},
+                                                      {"uSplat", bool(s.splat)},
+                                                      {"uLayerMaps", bool(s.layerMaps)},
+                                                      {"uDebugLevels", debugLevels},
+                                                      {"uShadowEnabled", frame.shadow != nullptr}});
     p.program.use();
     s.frameBlock.use(frame);
     p.shadow.set(frame.shadow);
@@ -471,10 +482,9 @@ void Terrain::draw(const FrameInputs& frame) {
     p.coastHeight.set(d.coastHeight);
     p.snowHeight.set(d.snowHeight);
     p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
-    p.debugLevels.set(s.debugView == TerrainDebugView::LodLevels);
+    p.debugLevels.set(debugLevels);
     p.layered.set(d.layeredMaterial);
-    // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
-    p.fragmentNormals.set(d.fragmentNormals && !s.streamed);
+    p.fragmentNormals.set(fragmentNormals);
     p.splat.set(bool(s.splat));
     p.splatMap.set(detail::units::kSplat);
     if (s.splat) {

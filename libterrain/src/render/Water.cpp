@@ -9,6 +9,7 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
@@ -21,7 +22,7 @@ namespace terrain {
 
 struct Water::Impl {
     WaterDesc desc;
-    std::optional<detail::WaterProgram> program;
+    detail::ProgramVariants<detail::WaterProgram> programs;
     detail::FrameBlock frameBlock;
     gl::Buffer vertices;
     gl::Buffer indices;
@@ -49,7 +50,7 @@ glm::vec2 scrolled(glm::vec2 velocity, double seconds) {
 }
 
 void setSurface(const detail::WaterSurfaceUniforms& u, const WaterDesc& d, const FrameInputs& frame,
-                bool refraction) {
+                bool refraction, bool foam) {
     u.detailNormals.set(d.detailNormals);
     u.detailNormalMap.set(detail::units::kRipples);
     u.detailScale.set(d.detailScale);
@@ -63,8 +64,7 @@ void setSurface(const detail::WaterSurfaceUniforms& u, const WaterDesc& d, const
     u.sceneDepth.set(frame.view.projection);
     u.refractionDistortion.set(d.refractionDistortion);
     u.absorption.set(d.absorption);
-    // Foam needs the depth: the refraction's or the depth effects'.
-    u.foam.set(d.foam && (refraction || (d.depthEffects && frame.terrain != nullptr)));
+    u.foam.set(foam);
     u.foamDepth.set(std::max(float(d.foamDepth), 1e-6f));
     u.foamCrest.set(d.foamCrest);
     u.microfacet.set(d.microfacet);
@@ -83,7 +83,6 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     s.texture.setLabel("water texture");
     s.ripples = gl::Texture::create2D(detail::waterNormalTexture(256, 11));
     s.ripples.setLabel("water ripple normals");
-    s.program.emplace();
     s.buildGrid(desc.grid);
 }
 
@@ -118,7 +117,19 @@ Water::~Water() = default;
 void Water::draw(const FrameInputs& frame) const {
     Impl& s = *m_impl;
     const WaterDesc& d = s.desc;
-    const detail::WaterProgram& p = *s.program;
+    const bool haveReflection = frame.reflection != nullptr && frame.reflection->size().width > 0;
+    const bool depthEffects = d.depthEffects && frame.terrain != nullptr;
+    const bool refraction = d.refraction && frame.sceneColour != 0 && frame.sceneDepth != 0;
+    // Foam needs the depth: the refraction's or the depth effects'.
+    const bool foam = d.foam && (refraction || depthEffects);
+    const detail::WaterProgram& p = s.programs.get({{"uHaveReflection", haveReflection},
+                                                    {"uDepthEffects", depthEffects},
+                                                    {"uRefraction", refraction},
+                                                    {"uFoam", foam},
+                                                    {"uDetailNormals", d.detailNormals},
+                                                    {"uMicrofacet", d.microfacet},
+                                                    {"uFresnel", d.fresnel},
+                                                    {"uShadowEnabled", frame.shadow != nullptr}});
     p.program.use();
     s.frameBlock.use(frame);
     p.shadow.set(frame.shadow);
@@ -143,13 +154,11 @@ void Water::draw(const FrameInputs& frame) const {
     if (frame.sky != nullptr) {
         gl::bindTexture(GL_TEXTURE_CUBE_MAP, frame.sky->cubeMapName(), detail::units::kSky);
     }
-    const bool haveReflection = frame.reflection != nullptr && frame.reflection->size().width > 0;
     p.haveReflection.set(haveReflection);
     if (haveReflection) {
         gl::bindTexture(GL_TEXTURE_2D, frame.reflection->colourTextureName(),
                         detail::units::kReflection);
     }
-    const bool depthEffects = d.depthEffects && frame.terrain != nullptr;
     p.depthEffects.set(depthEffects);
     p.shallowTint.set(d.shallowTint);
     p.depthFalloff.set(d.depthFalloff);
@@ -163,8 +172,7 @@ void Water::draw(const FrameInputs& frame) const {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
-    const bool refraction = d.refraction && frame.sceneColour != 0 && frame.sceneDepth != 0;
-    setSurface(p.surface, d, frame, refraction);
+    setSurface(p.surface, d, frame, refraction, foam);
     if (refraction) {
         gl::bindTexture(GL_TEXTURE_2D, frame.sceneColour, detail::units::kSceneColour);
         gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
