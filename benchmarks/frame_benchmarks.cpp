@@ -403,6 +403,50 @@ BENCHMARK(BM_FrameFeatureCost)
     ->UseRealTime()
     ->MinTime(3.0);
 
+// Programs compiled per combination of features (GlContext::setShaderVariants, the default)
+// against the programs that branch on uniforms, on one scene and path, alternately frame by
+// frame. range(0): 0 the default island with every feature on, 1 the reference scene in the
+// modern look. Counters: the median frame ms of each, saved_ms (the median of the pairs'
+// differences) and ratio (variants over branching).
+void BM_FrameShaderVariants(benchmark::State& state) {
+    SceneDesc desc = allFeatures(SceneDesc());
+    if (state.range(0) == 1) {
+        if (!referenceDesc(desc, /*modernLook=*/true)) {
+            state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
+            return;
+        }
+        desc = allFeatures(desc);
+    }
+    Scene scene(context(), desc);
+    Camera camera;
+    poseOnPath(camera, 0);
+    for (const bool variants : {false, true}) { // warm-up: both sets of programs compiled
+        context().setShaderVariants(variants);
+        scene.render(camera);
+    }
+    context().finish();
+    const auto render = [&](bool variants) {
+        context().setShaderVariants(variants);
+        scene.update(camera, 1.0f / 60.0f);
+        scene.render(camera);
+    };
+    const PairedFrameTimes t = timePaired(
+        state, camera, [&] { render(true); }, [&] { render(false); });
+    context().setShaderVariants(true);
+    state.counters["variants_ms"] = t.a;
+    state.counters["branching_ms"] = t.b;
+    state.counters["saved_ms"] = -t.difference;
+    state.counters["ratio"] = t.a / t.b;
+    state.SetLabel(contextLabel());
+}
+BENCHMARK(BM_FrameShaderVariants)
+    ->ArgName("scene")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+
 // The same island at growing sample counts, seen from the same camera: LOD keeps the frame cost
 // bounded by the screen. Field generation happens before timing starts.
 void BM_FrameHeightfieldSize(benchmark::State& state) {
