@@ -92,7 +92,8 @@ public:
     // over at run time. Software rasterisers such as llvmpipe pay for both sides of a branch on
     // a uniform, so this is about a sixth of the default frame there (docs/performance.md); on
     // a GPU it changes little. Off: one program per pass serves every combination, and turning
-    // a feature on or off compiles nothing. Takes effect at the next draw.
+    // a feature on or off compiles nothing. Takes effect at the next draw. A new context starts
+    // with variants on unless the environment has TERRAIN_SHADER_VARIANTS=0.
     void setShaderVariants(bool on);
     bool shaderVariants() const;
 

@@ -142,6 +142,10 @@ void GlContext::finishCreation(bool debugOutput) {
             m_functions->resetStatus = m_functions->robustnessResetStatus;
         }
     }
+    // TERRAIN_SHADER_VARIANTS=0: the programs that branch on uniforms (setShaderVariants), for
+    // comparing the two without a rebuild.
+    const char* variants = std::getenv("TERRAIN_SHADER_VARIANTS");
+    m_functions->shaderVariants = variants == nullptr || std::string(variants) != "0";
     // TERRAIN_GL_POLL_ERRORS=1 takes the path of a driver without KHR_debug, so tests reach it.
     const char* poll = std::getenv("TERRAIN_GL_POLL_ERRORS");
     const bool forcePolling = poll != nullptr && std::string(poll) == "1";
