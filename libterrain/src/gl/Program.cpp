@@ -87,12 +87,16 @@ void fixBools(std::string& text, const std::vector<FixedBool>& fixed, std::vecto
     while (std::getline(lines, line)) {
         std::smatch m;
         static const std::regex kBool(R"(^\s*uniform\s+bool\s+(\w+)\s*;(.*)$)");
-        if (std::regex_match(line, m, kBool)) {
+        if (line.find("bool") != std::string::npos && std::regex_match(line, m, kBool)) {
+            // Copied out: `m` points into `line`, which the rewrite replaces.
+            const std::string declared = m[1].str();
+            const std::string rest = m[2].str();
             for (std::size_t i = 0; i < fixed.size(); ++i) {
-                if (m[1] == fixed[i].name) {
+                if (declared == fixed[i].name) {
                     line = std::string("const bool ") + fixed[i].name + " = " +
-                           (fixed[i].value ? "true" : "false") + ";" + m[2].str();
+                           (fixed[i].value ? "true" : "false") + ";" + rest;
                     found[i] = true;
+                    break;
                 }
             }
         }
