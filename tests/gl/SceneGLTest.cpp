@@ -71,9 +71,6 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     for (const SceneDesc& desc : {modern, others}) {
         Scene scene(*context, desc);
         Camera camera(desc.cameraDesc());
-        // The first frame of the second scene differs from its next in 1% of the pixels near the
-        // shore whether variants are on or off (not looked into yet); compared after it.
-        (void)render(scene, camera);
         context->setShaderVariants(false);
         const Image branched = render(scene, camera);
         context->setShaderVariants(true);
@@ -83,6 +80,19 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
         EXPECT_LE(d.maxDifference, 2) << (&desc == &modern ? "modern" : "others");
         EXPECT_EQ(d.outlierFraction, 0.0);
     }
+}
+
+// The reflection pass sets the depth state it draws with: the first frame of a scene without
+// shadows (whose pass would have set it first) drew the reflection with GL's initial state, the
+// depth test off, and the island's reflection showed its far side through (1% of the pixels).
+TEST_F(SceneGLTest, TheFirstFrameWithoutShadowsIsTheFrameAfterIt) {
+    SceneDesc desc;
+    desc.shadow.enabled = false;
+    Scene scene(*context, desc);
+    Camera camera(desc.cameraDesc());
+    const Image first = render(scene, camera);
+    const Image second = render(scene, camera);
+    EXPECT_EQ(compareImages(first, second, 0).maxDifference, 0);
 }
 
 TEST_F(SceneGLTest, DefaultIslandMatchesGolden) {

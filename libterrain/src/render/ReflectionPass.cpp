@@ -113,6 +113,11 @@ void ReflectionPass::render(const Camera& camera, float waterLevel, Extent windo
     s.framebuffer.bind();
     glViewport(0, 0, s.size.width, s.size.height);
     glEnable(GL_FRAMEBUFFER_SRGB);
+    // Its own depth state: the pass may be the frame's first (no shadow map to draw), where GL's
+    // initial state has the depth test off.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_CLIP_DISTANCE0);
