@@ -11,10 +11,14 @@ uniform bool uAces;
 uniform bool uFxaa;
 uniform vec2 uTexel; // 1 / frame size
 // A low-resolution particle layer (premultiplied colour, coverage in alpha) over the frame, here
-// rather than in a blend pass of its own. FXAA finds edges in the frame without it (the layer is
-// smooth, and one fetch a pixel is what flat areas can afford) and blends the frame with it.
+// rather than in a blend pass of its own. FXAA finds edges in the frame without it, and its taps
+// along an edge take the layer as it is at the pixel itself: the layer is smooth (bilinear, a few
+// frame pixels a texel) over FXAA's span, and one fetch a pixel is what llvmpipe can afford (it
+// runs every tap for every pixel, edge or not: five fetches of the layer cost it a third of the
+// pass).
 uniform bool uLayered;
 uniform sampler2D uLayer;
+vec4 pixelLayer = vec4(0.0); // the layer at this pixel, set once by main()
 
 out vec4 fragColour;
 
@@ -31,17 +35,13 @@ float luma(vec3 linear) {
     return sqrt(dot(linear, vec3(0.299, 0.587, 0.114)));
 }
 
-// The frame's HDR colour with the particle layer over it, at `uv`.
-vec3 layered(vec3 hdr, vec2 uv) {
-    if (!uLayered) {
-        return hdr;
-    }
-    vec4 layer = texture(uLayer, uv);
-    return layer.rgb + (1.0 - layer.a) * hdr;
+// The frame's HDR colour with this pixel's particle layer over it.
+vec3 layered(vec3 hdr) {
+    return uLayered ? pixelLayer.rgb + (1.0 - pixelLayer.a) * hdr : hdr;
 }
 
 vec3 at(vec2 uv) {
-    return toneMap(layered(texture(uHdr, uv).rgb, uv));
+    return toneMap(layered(texture(uHdr, uv).rgb));
 }
 
 // Luma of the tone-mapped pixel `offset` from `pixel`, clamped to the frame.
@@ -53,7 +53,10 @@ float lumaAt(ivec2 pixel, ivec2 offset) {
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 hdr = texelFetch(uHdr, pixel, 0).rgb;
-    vec3 centre = toneMap(layered(hdr, gl_FragCoord.xy * uTexel));
+    if (uLayered) {
+        pixelLayer = texture(uLayer, gl_FragCoord.xy * uTexel);
+    }
+    vec3 centre = toneMap(layered(hdr));
     if (!uFxaa) {
         fragColour = vec4(centre, 1.0);
         return;
