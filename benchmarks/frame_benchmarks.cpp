@@ -470,7 +470,10 @@ namespace {
 
 // One re-render of the shadow map (2048^2 by default) for the default island, forced each
 // iteration; steady frames skip it entirely (see shadow_renders in BM_FrameDefaultScene).
+// range(1): 1 the depth program compiled for the terrain (no holes, in memory), 0 the one that
+// branches on uniforms (GlContext::setShaderVariants), the baseline.
 void BM_ShadowPassRerender(benchmark::State& state) {
+    context().setShaderVariants(state.range(1) != 0);
     Terrain terrain(context(), TerrainDesc{});
     ShadowPass pass(context(), ShadowDesc{.resolution = int(state.range(0))});
     const LightDesc light;
@@ -479,12 +482,11 @@ void BM_ShadowPassRerender(benchmark::State& state) {
         pass.update(terrain, light);
         context().finish();
     }
+    context().setShaderVariants(true);
 }
 BENCHMARK(BM_ShadowPassRerender)
-    ->ArgName("resolution")
-    ->Arg(1024)
-    ->Arg(2048)
-    ->Arg(4096)
+    ->ArgNames({"resolution", "variants"})
+    ->ArgsProduct({{1024, 2048, 4096}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

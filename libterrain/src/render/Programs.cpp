@@ -118,8 +118,9 @@ TerrainProgram::TerrainProgram(const std::vector<gl::FixedBool>& fixed)
     checkComplete(program, true);
 }
 
-TerrainDepthProgram::TerrainDepthProgram()
-    : program(gl::Program::fromFiles("terrain_depth.vert", "terrain_depth.frag"))
+TerrainDepthProgram::TerrainDepthProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(
+          gl::Program::create({{"terrain_depth.vert", {}}, {"terrain_depth.frag", {}}}, {}, fixed))
     , field(program)
     , viewProjection(program["uDepthViewProjection"]) {
     checkComplete(program, false);

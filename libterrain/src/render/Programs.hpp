@@ -119,9 +119,10 @@ struct TerrainProgram {
     gl::Uniform<float> layerMapScale;
 };
 
-// terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map.
+// terrain_depth.vert + terrain_depth.frag: the terrain's depth for the shadow map; `fixed` makes
+// a variant (gl::FixedBool).
 struct TerrainDepthProgram {
-    TerrainDepthProgram();
+    explicit TerrainDepthProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     TerrainFieldUniforms field;
     gl::Uniform<glm::mat4> viewProjection;

@@ -194,7 +194,7 @@ struct Terrain::Impl {
     gl::Texture splat;     // TerrainDesc::splatMap's weights, RGBA8
     gl::Texture layerMaps; // TerrainDesc::layerMaps: a 2D array, one RGBA8 layer per material layer
     detail::ProgramVariants<detail::TerrainProgram> programs;
-    std::optional<detail::TerrainDepthProgram> depthProgram;
+    detail::ProgramVariants<detail::TerrainDepthProgram> depthPrograms;
     detail::FrameBlock frameBlock;
     gl::Buffer instances;
     PatchGrid full;
@@ -383,7 +383,6 @@ struct Terrain::Impl {
             layerMaps = gl::Texture::create2DArray(maps);
             layerMaps.setLabel("terrain layer maps");
         }
-        depthProgram.emplace();
         instances = gl::Buffer::create();
         instances.setLabel("terrain patch instances");
         full = makeGrid(tree->patchSize(), instances);
@@ -535,7 +534,8 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
 void Terrain::drawDepth(const RenderView& view) {
     Impl& s = *m_impl;
     const std::size_t fullCount = s.uploadPatches(s.depthSelection, s.depthTiles, false);
-    const detail::TerrainDepthProgram& p = *s.depthProgram;
+    const detail::TerrainDepthProgram& p =
+        s.depthPrograms.get({{"uStreamed", bool(s.streamed)}, {"uHasHoles", bool(s.cellHoles)}});
     p.program.use();
     p.viewProjection.set(view.viewProjection());
     s.bindField(p.field, s.depthEye);
