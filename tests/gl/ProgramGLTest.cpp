@@ -6,6 +6,7 @@
 #include "gl/Program.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/FrameBlock.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 
 #include <terrain/Error.hpp>
@@ -224,6 +225,26 @@ TEST_F(ProgramGLTest, AVariantStillRefusesAnActiveUniformNoHandleSets) {
     const std::string message = errorOf([&] { fixedOther.requireEveryUniformResolved(); });
     EXPECT_NE(message.find("no handle sets the active uniform(s) uOther"), std::string::npos)
         << message;
+}
+
+// A program class's variants: one per combination asked for, kept and handed out again; with the
+// context's variants off, the program with nothing fixed whatever is asked.
+TEST_F(ProgramGLTest, VariantsAreMadeOncePerCombinationAndNotWithVariantsOff) {
+    detail::ProgramVariants<detail::PostProgram> variants;
+    const detail::PostProgram& fxaa = variants.get({{"uFxaa", true}});
+    const detail::PostProgram& plain = variants.get({{"uFxaa", false}});
+    EXPECT_NE(&fxaa, &plain);
+    EXPECT_EQ(&variants.get({{"uFxaa", true}}), &fxaa);
+    EXPECT_EQ(variants.size(), 2u);
+    EXPECT_EQ(fxaa.program.fixedBools().size(), 1u);
+
+    context->setShaderVariants(false);
+    const detail::PostProgram& branching = variants.get({{"uFxaa", true}});
+    EXPECT_TRUE(branching.program.fixedBools().empty());
+    EXPECT_EQ(&variants.get({{"uFxaa", false}}), &branching);
+    EXPECT_EQ(variants.size(), 3u);
+    context->setShaderVariants(true);
+    EXPECT_EQ(&variants.get({{"uFxaa", true}}), &fxaa);
 }
 
 } // namespace

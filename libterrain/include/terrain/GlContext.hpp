@@ -90,7 +90,7 @@ public:
     // Whether the library compiles its programs for the features each draw uses (the default):
     // a feature that is off, or an alternative not taken, is compiled out rather than branched
     // over at run time. Software rasterisers such as llvmpipe pay for both sides of a branch on
-    // a uniform, so this is about a sixth of the default frame there (docs/performance.md); on
+    // a uniform, so this takes 9-26% off the default frames there (docs/performance.md); on
     // a GPU it changes little. Off: one program per pass serves every combination, and turning
     // a feature on or off compiles nothing. Takes effect at the next draw. A new context starts
     // with variants on unless the environment has TERRAIN_SHADER_VARIANTS=0.

@@ -10,7 +10,6 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/PostDesc.hpp>
 
-#include <optional>
 
 namespace terrain::detail {
 
