@@ -296,7 +296,8 @@ BENCHMARK(BM_FrameLookBudget)
 // range(0): 0 the island, 1 the reference engine's data in the modern look, 2 the same in the
 // reference look (no HDR frame, so no soft particles and no low-resolution fog layer), 3 the
 // island with its fog puffs at full resolution (weather.fogDownsample = 1: the layer's baseline,
-// in the same binary). Counters:
+// in the same binary); the island's weather in parts: 4 on with one drop and no puffs (what being
+// on costs: the distance fog, the sky's fog), 5 the rain alone, 6 the fog puffs alone. Counters:
 // the median frame ms of each half, weather_ms, the median of the pairs' differences (issue
 // target: at most 3 ms on llvmpipe at 800x600), and the rain drops drawn a frame.
 void BM_FrameWeatherBudget(benchmark::State& state) {
@@ -310,6 +311,13 @@ void BM_FrameWeatherBudget(benchmark::State& state) {
     }
     if (state.range(0) == 3) {
         desc.weather.fogDownsample = 1;
+    }
+    if (state.range(0) == 4 || state.range(0) == 6) {
+        desc.weather.rain.count = 1;
+    }
+    if (state.range(0) == 4 || state.range(0) == 5) {
+        desc.weather.fog.spawnRate = 0.0f;
+        desc.weather.fog.prewarm = false;
     }
     Scene scene(context(), desc);
     Camera camera;
@@ -343,6 +351,9 @@ BENCHMARK(BM_FrameWeatherBudget)
     ->Arg(1)
     ->Arg(2)
     ->Arg(3)
+    ->Arg(4)
+    ->Arg(5)
+    ->Arg(6)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5.0);

@@ -2,7 +2,11 @@
 #include "support/GoldenImage.hpp"
 #include "support/SceneFrameTest.hpp"
 
+#include "core/ProceduralTextures.hpp"
+
 #include <terrain/Scene.hpp>
+
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -174,6 +178,46 @@ TEST_F(ParticleLookGLTest, WeatherTurnedOnLaterDrawsWhatItDrawsFromTheStart) {
     const Image later = context->readPixels();
     ASSERT_GT(compareImages(fromTheStart, dry, 8).outlierFraction, 0.02) << "the rain must show";
     EXPECT_EQ(compareImages(later, fromTheStart, 1).maxDifference, 0);
+}
+
+// How much the rain lightens a frame: the sum over pixels of what it adds to each channel.
+double rainLight(const SceneFrameTest& t, const Image& rain, const Image& dry) {
+    double sum = 0.0;
+    for (int y = 0; y < rain.height(); ++y) {
+        for (int x = 0; x < rain.width(); ++x) {
+            for (int c = 0; c < 3; ++c) {
+                sum += std::max(0, t.channel(rain, x, y, c) - t.channel(dry, x, y, c));
+            }
+        }
+    }
+    return sum;
+}
+
+// The procedural drop is worked out in the fragment shader (particle.frag's rainProfile), not
+// read from its sprite: the same sprite given as a file draws about as much rain, in the same
+// places, streaks and the reference's billboards alike.
+TEST_F(ParticleLookGLTest, TheProceduralDropsFormulaDrawsWhatItsSpriteDraws) {
+    const std::filesystem::path dir = scratchDir("rain-sprite");
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path sprite = dir / "rain.png";
+    detail::rainSprite(64).save(sprite);
+    for (const bool streaks : {true, false}) {
+        SCOPED_TRACE(streaks ? "streaks" : "billboards");
+        SceneDesc formula = rainOnly(2000);
+        formula.weather.rainStreaks = streaks;
+        SceneDesc textured = formula;
+        // Decoded as sRGB like any image file: white stays white, and alpha is linear anyway.
+        textured.weather.rainTexture = sprite;
+        const Image dry = render(rainOnly(1), rainPose());
+        const Image a = render(formula, rainPose());
+        const Image b = render(textured, rainPose());
+        const double light = rainLight(*this, b, dry);
+        ASSERT_GT(light, 1000.0) << "the rain must show";
+        EXPECT_NEAR(rainLight(*this, a, dry) / light, 1.0, 0.15);
+        // The same drops: where one draws rain the other does too.
+        EXPECT_LT(compareImages(a, b, 24).outlierFraction, 0.01);
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST_F(ParticleLookGLTest, RainAndFogMatchGolden) {

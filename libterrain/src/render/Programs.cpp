@@ -157,8 +157,8 @@ WaterProgram::WaterProgram(const std::vector<gl::FixedBool>& fixed)
     checkComplete(program, true);
 }
 
-ParticleProgram::ParticleProgram()
-    : program(gl::Program::fromFiles("particle.vert", "particle.frag"))
+ParticleProgram::ParticleProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(gl::Program::create({{"particle.vert", {}}, {"particle.frag", {}}}, {}, fixed))
     , sprite(program["uSprite"])
     , colour(program["uColour"])
     , sizeScale(program["uSizeScale"])
@@ -176,6 +176,7 @@ ParticleProgram::ParticleProgram()
     , soft(program["uSoft"])
     , softDistance(program["uSoftDistance"])
     , sceneDepthTexel(program["uSceneDepthTexel"])
+    , rainProfile(program["uRainProfile"])
     , sceneDepth(program) {
     checkComplete(program, true);
 }

@@ -160,9 +160,10 @@ struct WaterProgram {
     WaterSurfaceUniforms surface;
 };
 
-// particle.vert + particle.frag: rain drops and fog puffs as billboards.
+// particle.vert + particle.frag: rain drops and fog puffs as billboards; `fixed` makes a variant
+// (gl::FixedBool).
 struct ParticleProgram {
-    ParticleProgram();
+    explicit ParticleProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     gl::Sampler sprite;
     gl::Uniform<glm::vec4> colour;
@@ -181,6 +182,7 @@ struct ParticleProgram {
     gl::Uniform<bool> soft;
     gl::Uniform<float> softDistance;
     gl::Uniform<glm::vec2> sceneDepthTexel;
+    gl::Uniform<bool> rainProfile;
     SceneDepthUniforms sceneDepth;
 };
 

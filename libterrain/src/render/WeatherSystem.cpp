@@ -10,6 +10,7 @@
 #include "render/FrameBlock.hpp"
 #include "render/GlStateGuard.hpp"
 #include "render/LowResolutionLayer.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
@@ -18,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 namespace terrain {
@@ -32,7 +32,9 @@ struct Layer {
     gl::Texture sprite;
 };
 
-Layer makeLayer(const gl::Buffer& corners, Image sprite) {
+// `srgb`: the sprite's colour is sRGB-encoded (an image file). The procedural sprites are white,
+// the same either way, and a linear texture samples faster on software rasterisers.
+Layer makeLayer(const gl::Buffer& corners, Image sprite, bool srgb) {
     Layer layer;
     layer.vao = gl::VertexArray::create();
     layer.vao.bind();
@@ -42,7 +44,7 @@ Layer makeLayer(const gl::Buffer& corners, Image sprite) {
     glBindBuffer(GL_ARRAY_BUFFER, layer.instances.id());
     layer.vao.floatAttribute(1, 4, sizeof(ParticleInstance), 0, 1);
     glBindVertexArray(0);
-    layer.sprite = gl::Texture::create2D(sprite, {.srgb = true, .wrap = GL_CLAMP_TO_EDGE});
+    layer.sprite = gl::Texture::create2D(sprite, {.srgb = srgb, .wrap = GL_CLAMP_TO_EDGE});
     return layer;
 }
 
@@ -70,8 +72,10 @@ struct WeatherSystem::Impl {
     Image fogImage;
     // The GL objects are made the first time the weather draws (or at once when it starts on):
     // most scenes start with it off, and a shader compile is most of a cold start's time.
+    bool glMade = false;
     bool glFailed = false;
-    std::optional<detail::ParticleProgram> program;
+    // Per kind of particle and soft or not (a handful: a scene's weather rarely changes).
+    detail::ProgramVariants<detail::ParticleProgram> programs;
     detail::FrameBlock frameBlock;
     gl::Buffer corners;
     Layer rainLayer;
@@ -89,30 +93,46 @@ struct WeatherSystem::Impl {
         , enabled(d.enabled)
         , lowResolution(context) {}
 
+    // The program that draws fog puffs or rain drops (`drops`), soft or not.
+    const detail::ParticleProgram& programFor(bool drops, bool soft) {
+        return programs.get({{"uSoft", soft},
+                             {"uStreaks", drops && desc.rainStreaks},
+                             {"uWorldSized", !drops},
+                             {"uRainProfile", drops && desc.rainTexture.empty()}});
+    }
+
     void makeGlObjects() {
-        program.emplace();
+        // The programs a frame will most likely use, so a shader error is found here.
+        programFor(false, desc.softParticles);
+        programFor(true, desc.softParticles);
         const float quad[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
         corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(quad));
-        rainLayer = makeLayer(corners, rainImage.empty() ? detail::rainSprite(64) : rainImage);
-        fogLayer = makeLayer(corners, fogImage.empty() ? detail::fogSprite(128, 11) : fogImage);
+        rainLayer = makeLayer(corners, rainImage.empty() ? detail::rainSprite(64) : rainImage,
+                              !rainImage.empty());
+        fogLayer = makeLayer(corners, fogImage.empty() ? detail::fogSprite(128, 11) : fogImage,
+                             !fogImage.empty());
         rainImage = Image();
         fogImage = Image();
+        glMade = true;
     }
 
     // Makes the GL objects the first time they are needed; false when that failed (said once:
     // per-frame calls never throw).
     bool haveGlObjects() {
-        if (program || glFailed) {
+        if (glMade || glFailed) {
             return !glFailed;
         }
         try {
             makeGlObjects();
         } catch (const Error& e) {
-            glFailed = true;
-            program.reset();
-            log(LogLevel::Error, std::string("weather: cannot draw the particles: ") + e.what());
+            failed(e);
         }
         return !glFailed;
+    }
+
+    void failed(const Error& e) {
+        glFailed = true;
+        log(LogLevel::Error, std::string("weather: cannot draw the particles: ") + e.what());
     }
 
     // Keeps the particles of `all` whose billboards, at most `reachPixels` from their centres,
@@ -138,12 +158,21 @@ struct WeatherSystem::Impl {
 
     // Draws the fog puffs cull() kept into the low-resolution layer (resized already); the
     // frame's framebuffer and viewport are bound again after.
-    void drawFogIntoLayer() {
+    void drawFogIntoLayer(const detail::ParticleProgram& p) {
         const detail::GlStateGuard frameTarget;
         lowResolution.bind();
         // The same blend as into the frame: the layer accumulates colour and coverage.
-        program->sceneDepthTexel.set(lowResolution.framePixelsPerTexel());
+        p.sceneDepthTexel.set(lowResolution.framePixelsPerTexel());
         drawVisible(fogLayer);
+    }
+
+    // Uses `p` with what both kinds of particle share set.
+    void use(const detail::ParticleProgram& p, const FrameInputs& frame, bool soft) {
+        p.program.use();
+        p.sprite.set(detail::units::kColour);
+        p.soft.set(soft);
+        p.sceneDepth.set(frame.view.projection);
+        p.sceneDepthTexel.set(glm::vec2(1.0f));
     }
 
     // The particles into the bound framebuffer; soft fog puffs into the low-resolution layer,
@@ -201,20 +230,24 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     if (!enabled || !haveGlObjects()) {
         return 0;
     }
-    const detail::ParticleProgram& p = *program;
-    p.program.use();
-    frameBlock.use(frame);
-    p.sprite.set(detail::units::kColour);
-    GLboolean depthMask = GL_TRUE;
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
     // Soft particles test against the frame's depth texture themselves; the framebuffer they
     // draw into then has no depth.
     const bool soft = desc.softParticles && frame.sceneDepth != 0;
+    const detail::ParticleProgram* fogProgram = nullptr;
+    const detail::ParticleProgram* rainProgram = nullptr;
+    try { // before any state changes: per-frame calls never throw
+        fogProgram = &programFor(false, soft);
+        rainProgram = &programFor(true, soft);
+    } catch (const Error& e) {
+        failed(e);
+        return 0;
+    }
+    frameBlock.use(frame);
+    GLboolean depthMask = GL_TRUE;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
     // Soft puffs go into a low-resolution layer (made here, before the textures are bound).
     const bool fogLayered = soft && desc.fogDownsample > 1 && !fog.instances().empty() &&
                             lowResolution.resize(frame.view.viewport, desc.fogDownsample);
-    p.soft.set(soft);
-    p.sceneDepth.set(frame.view.projection);
     if (soft) {
         gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
         glDisable(GL_DEPTH_TEST);
@@ -227,9 +260,13 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     // opaque.
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
-    p.sceneDepthTexel.set(glm::vec2(1.0f));
 
     const FogDesc& fogDesc = desc.fog;
+    // A puff is at most fogDesc.size pixels across (particle.vert).
+    drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
+    const bool layerDrawn = fogLayered && drawnFog > 0;
+    const detail::ParticleProgram& p = *fogProgram;
+    use(p, frame, soft);
     p.worldSized.set(true);
     p.worldSize.set(fogDesc.worldSize);
     // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
@@ -241,29 +278,29 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     p.colour.set(fogDesc.colour);
     p.streaks.set(false);
     p.softDistance.set(desc.fogSoftDistance);
-    // A puff is at most fogDesc.size pixels across (particle.vert).
-    drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
-    const bool layerDrawn = fogLayered && drawnFog > 0;
+    p.rainProfile.set(false);
     if (layerDrawn) {
-        drawFogIntoLayer();
-        p.sceneDepthTexel.set(glm::vec2(1.0f));
+        drawFogIntoLayer(p);
     } else if (drawnFog > 0) {
         drawVisible(fogLayer);
     }
 
     const RainDesc& rainDesc = desc.rain;
-    p.worldSized.set(false);
-    p.sizeScale.set(rainDesc.pointSizeScale);
-    p.minSize.set(rainDesc.minPointSize);
-    p.maxSize.set(rainDesc.maxPointSize);
-    p.aspect.set(desc.rainAspect);
-    p.colour.set(glm::vec4(rainDesc.colour, 0.8f));
-    p.streaks.set(desc.rainStreaks);
-    p.streakDirection.set(glm::normalize(rainDesc.direction));
-    p.streakWidth.set(desc.rainStreakWidth);
-    p.streakLength.set(desc.rainStreakLength);
-    p.nearFade.set(desc.rainNearFade);
-    p.softDistance.set(desc.rainSoftDistance);
+    const detail::ParticleProgram& r = *rainProgram;
+    use(r, frame, soft);
+    r.worldSized.set(false);
+    r.sizeScale.set(rainDesc.pointSizeScale);
+    r.minSize.set(rainDesc.minPointSize);
+    r.maxSize.set(rainDesc.maxPointSize);
+    r.aspect.set(desc.rainAspect);
+    r.colour.set(glm::vec4(rainDesc.colour, 0.8f));
+    r.streaks.set(desc.rainStreaks);
+    r.streakDirection.set(glm::normalize(rainDesc.direction));
+    r.streakWidth.set(desc.rainStreakWidth);
+    r.streakLength.set(desc.rainStreakLength);
+    r.nearFade.set(desc.rainNearFade);
+    r.softDistance.set(desc.rainSoftDistance);
+    r.rainProfile.set(desc.rainTexture.empty());
     drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc));
     drawVisible(rainLayer);
     // The layer's puffs go over the rain: both are faint where they overlap, and over is what a
