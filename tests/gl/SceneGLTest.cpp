@@ -59,6 +59,7 @@ TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
 TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     SceneDesc modern;
     modern.weather.enabled = true;
+    modern.weather.fog.prewarm = true; // puffs in the first frame, in their layer
     SceneDesc others = modern;
     others.terrain.layeredMaterial = false;
     others.terrain.fragmentNormals = false;
