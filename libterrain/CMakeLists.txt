@@ -33,6 +33,11 @@ add_library(terrain STATIC
     ${TERRAIN_CORE_SOURCES} ${TERRAIN_GL_SOURCES} ${TERRAIN_RENDER_SOURCES} ${TERRAIN_EXPORT_SOURCES}
     ${TERRAIN_PUBLIC_HEADERS} ${TERRAIN_EMBEDDED_SHADERS} ${TERRAIN_GL_MACROS})
 add_library(terrain::terrain ALIAS terrain)
+# In a unity build (the sanitizer trees, CMAKE_UNITY_BUILD) these stay files of their own: they
+# include the window systems' GL headers or define the GL function table, which the call-through
+# macros of gl/Gl.hpp, included by an earlier file of the same batch, would rewrite.
+set_source_files_properties(src/gl/GlFunctions.cpp src/gl/EglContext.cpp src/gl/GlfwContext.cpp
+    src/gl/OsMesaContext.cpp src/gl/Backend.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(terrain PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 target_include_directories(terrain

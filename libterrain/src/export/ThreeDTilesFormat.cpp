@@ -47,12 +47,12 @@ nlohmann::json readGlbJson(const fs::path& path) {
     if (!in || header[0] != 0x46546C67u || header[4] != 0x4E4F534Au) {
         throw Error(ErrorCode::BadData, "tiles: '" + path.string() + "' is not a glb file");
     }
-    std::string json(header[3], '\0');
-    in.read(json.data(), std::streamsize(json.size()));
+    std::string text(header[3], '\0');
+    in.read(text.data(), std::streamsize(text.size()));
     if (!in) {
         throw Error(ErrorCode::BadData, "tiles: '" + path.string() + "' is truncated");
     }
-    return nlohmann::json::parse(json, nullptr, false);
+    return nlohmann::json::parse(text, nullptr, false);
 }
 
 class ThreeDTilesFormat final : public TileFormat {
