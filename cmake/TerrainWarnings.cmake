@@ -5,7 +5,7 @@ target_compile_options(terrain_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(TERRAIN_WERROR)
     target_compile_options(terrain_warnings INTERFACE -Werror)
 endif()
-if(CMAKE_UNITY_BUILD)
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # A unity build includes each source file into a batch file, so GCC takes an Impl class with an
     # anonymous-namespace member for one defined in a header (which could break the one-definition
     # rule across files); in the source file itself it is fine.

@@ -27,11 +27,12 @@ build=$ROOT/build/fuzz
 cd "$ROOT"
 if [[ ! -f $build/build.ninja ]]; then
     # -O1 -g1 without NDEBUG: asserts stay on, stacks keep files and lines (line tables only, which
-    # compile far faster than full debug information), and it is still fast.
+    # compile far faster than full debug information), and it is still fast. A unity build (the
+    # sources compiled in batches) takes half the time of one file at a time.
     CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
         -DTERRAIN_FUZZ=ON -DTERRAIN_WERROR=ON -DTERRAIN_BUILD_TESTS=OFF \
-        -DTERRAIN_BUILD_BENCHMARKS=OFF -DCMAKE_C_COMPILER_LAUNCHER=ccache \
+        -DTERRAIN_BUILD_BENCHMARKS=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_C_COMPILER_LAUNCHER=ccache \
         -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
 fi
 nice cmake --build "$build" -j "${FUZZ_JOBS:-2}" --target "${targets[@]}"

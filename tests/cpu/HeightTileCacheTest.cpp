@@ -19,7 +19,7 @@
 namespace terrain::test {
 namespace {
 
-constexpr int kTile = 16;
+constexpr int kCacheTile = 16;
 
 // 257 x 257 samples in 16-quad tiles: levels 0..4, 16 x 16 tiles at level 0.
 std::shared_ptr<const Heightfield> field() {
@@ -34,7 +34,7 @@ std::shared_ptr<const Heightfield> field() {
 class TestSource final : public HeightTileSource {
 public:
     TestSource()
-        : m_inner(HeightTileSource::fromHeightfield(field(), kTile)) {
+        : m_inner(HeightTileSource::fromHeightfield(field(), kCacheTile)) {
         m_info = m_inner->info();
     }
     // While closed, reads of level-0 tiles wait (the constructor's coarse reads never do).
@@ -82,7 +82,7 @@ protected:
                 --m_tickets;
             }
             --m_waiting;
-            const int x = (column0 + 1) / kTile;
+            const int x = (column0 + 1) / kCacheTile;
             m_columns.push_back(x);
             m_changed.notify_all();
             if (x == m_failColumn) {
@@ -90,8 +90,8 @@ protected:
             }
         }
         const HeightTile tile =
-            m_inner->read({std::countr_zero(unsigned(step)), (column0 / step + 1) / kTile,
-                           (row0 / step + 1) / kTile});
+            m_inner->read({std::countr_zero(unsigned(step)), (column0 / step + 1) / kCacheTile,
+                           (row0 / step + 1) / kCacheTile});
         std::copy(tile.heights.begin(), tile.heights.end(), out.begin());
     }
 
@@ -108,7 +108,7 @@ private:
 
 std::size_t tileBytes() {
     HeightTile t;
-    t.heights.resize(std::size_t(kTile + 3) * (kTile + 3));
+    t.heights.resize(std::size_t(kCacheTile + 3) * (kCacheTile + 3));
     return t.bytes();
 }
 

@@ -18,7 +18,7 @@
 namespace terrain::test {
 namespace {
 
-constexpr int kTile = 32;
+constexpr int kSourceTile = 32;
 
 // 300 x 200 samples of a smooth hill with a few holes, as samples and as the field they give.
 std::vector<float> holedHill() {
@@ -62,11 +62,11 @@ void expectSameHeight(float expected, float actual, const std::string& where) {
 TEST(HeightTileSource, TilingCoversTheFieldWithOneTopTile) {
     const auto field = std::make_shared<Heightfield>(
         Heightfield::fromSamples(300, 200, holedHill(), {.horizontalScale = 2.0f}));
-    const auto source = HeightTileSource::fromHeightfield(field, kTile);
+    const auto source = HeightTileSource::fromHeightfield(field, kSourceTile);
     const HeightTileSourceInfo& info = source->info();
     EXPECT_EQ(info.width, 300);
     EXPECT_EQ(info.height, 200);
-    EXPECT_EQ(info.tileSize, kTile);
+    EXPECT_EQ(info.tileSize, kSourceTile);
     // 299 quads across: 32, 64, 128, 256 are too few, 512 covers them.
     EXPECT_EQ(info.levels, 5);
     EXPECT_EQ(info.tilesX(0), 10); // ceil(299 / 32)
@@ -77,14 +77,14 @@ TEST(HeightTileSource, TilingCoversTheFieldWithOneTopTile) {
     EXPECT_EQ(info.minHeight, field->minHeight());
     EXPECT_EQ(info.maxHeight, field->maxHeight());
     const HeightTile top = source->read({4, 0, 0});
-    EXPECT_EQ(top.samples, kTile + 3);
+    EXPECT_EQ(top.samples, kSourceTile + 3);
     EXPECT_EQ(top.heights.size(), std::size_t(35 * 35));
 }
 
 TEST(HeightTileSource, HeightfieldTilesHoldItsSamplesAtTheirGridPoints) {
     const std::vector<float> samples = holedHill();
     const auto field = std::make_shared<Heightfield>(Heightfield::fromSamples(300, 200, samples));
-    const auto source = HeightTileSource::fromHeightfield(field, kTile);
+    const auto source = HeightTileSource::fromHeightfield(field, kSourceTile);
     const HeightTileSourceInfo& info = source->info();
     for (const HeightTileKey& key : everyTile(info)) {
         const HeightTile tile = source->read(key);
@@ -98,7 +98,8 @@ TEST(HeightTileSource, HeightfieldTilesHoldItsSamplesAtTheirGridPoints) {
                                  "tile " + std::to_string(key.level) + "/" + std::to_string(key.x) +
                                      "/" + std::to_string(key.z) + " sample " + std::to_string(a) +
                                      "," + std::to_string(b));
-                if (!std::isnan(expected) && a >= 1 && b >= 1 && a <= kTile + 1 && b <= kTile + 1) {
+                if (!std::isnan(expected) && a >= 1 && b >= 1 && a <= kSourceTile + 1 &&
+                    b <= kSourceTile + 1) {
                     low = std::min(low, expected);
                     high = std::max(high, expected);
                 }
@@ -117,21 +118,21 @@ TEST(HeightTileSource, HeightfieldTilesHoldItsSamplesAtTheirGridPoints) {
 TEST(HeightTileSource, NeighboursShareTheirEdgesAndParentsEveryOtherPoint) {
     const auto field = std::make_shared<Heightfield>(
         Heightfield::fromSamples(300, 200, hillSamples(300, 200, 0.0f, 50.0f)));
-    const auto source = HeightTileSource::fromHeightfield(field, kTile);
+    const auto source = HeightTileSource::fromHeightfield(field, kSourceTile);
     const HeightTile a = source->read({1, 0, 0});
     const HeightTile east = source->read({1, 1, 0});
     const HeightTile south = source->read({1, 0, 1});
     const HeightTile parent = source->read({2, 0, 0});
     for (int k = 0; k < a.samples; ++k) {
         // a's last grid point column (tileSize + 1) is east's first (1), and the aprons overlap.
-        EXPECT_EQ(a.at(kTile + 1, k), east.at(1, k));
-        EXPECT_EQ(a.at(kTile + 2, k), east.at(2, k));
-        EXPECT_EQ(a.at(kTile, k), east.at(0, k));
-        EXPECT_EQ(a.at(k, kTile + 1), south.at(k, 1));
+        EXPECT_EQ(a.at(kSourceTile + 1, k), east.at(1, k));
+        EXPECT_EQ(a.at(kSourceTile + 2, k), east.at(2, k));
+        EXPECT_EQ(a.at(kSourceTile, k), east.at(0, k));
+        EXPECT_EQ(a.at(k, kSourceTile + 1), south.at(k, 1));
     }
     // Grid point g of level 1 is grid point g / 2 of level 2 when g is even.
-    for (int b = 1; b <= kTile + 1; b += 2) {
-        for (int c = 1; c <= kTile + 1; c += 2) {
+    for (int b = 1; b <= kSourceTile + 1; b += 2) {
+        for (int c = 1; c <= kSourceTile + 1; c += 2) {
             EXPECT_EQ(a.at(c, b), parent.at(1 + (c - 1) / 2, 1 + (b - 1) / 2));
         }
     }
@@ -140,7 +141,7 @@ TEST(HeightTileSource, NeighboursShareTheirEdgesAndParentsEveryOtherPoint) {
 TEST(HeightTileSource, KeysOutsideTheTilingAndBadTileSizesAreErrors) {
     const auto field = std::make_shared<Heightfield>(
         Heightfield::fromSamples(300, 200, hillSamples(300, 200, 0.0f, 50.0f)));
-    const auto source = HeightTileSource::fromHeightfield(field, kTile);
+    const auto source = HeightTileSource::fromHeightfield(field, kSourceTile);
     for (const HeightTileKey key :
          {HeightTileKey{5, 0, 0}, HeightTileKey{0, 10, 0}, HeightTileKey{0, 0, 7},
           HeightTileKey{-1, 0, 0}, HeightTileKey{0, -1, 0}}) {
@@ -185,7 +186,7 @@ TEST(HeightTileSource, GeoTiffLevelZeroTilesAreItsSamples) {
     const ScratchDir dir;
     writeRaster(dir / "dem.tif", tiledDem(holedHill()));
     const Heightfield field = Heightfield::load(dir / "dem.tif");
-    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kTile);
+    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kSourceTile);
     const HeightTileSourceInfo& info = source->info();
     EXPECT_EQ(info.spacing, field.spacing());
     EXPECT_EQ(info.origin, field.origin());
@@ -218,7 +219,7 @@ TEST(HeightTileSource, GeoTiffCoarseLevelsInterpolateItsOverviewsAtTheGridPoints
     }
     const ScratchDir dir;
     writeRaster(dir / "plane.tif", tiledDem(plane));
-    const auto source = HeightTileSource::open(dir / "plane.tif", {}, kTile);
+    const auto source = HeightTileSource::open(dir / "plane.tif", {}, kSourceTile);
     const HeightTileSourceInfo& info = source->info();
     for (int level = 1; level <= 2; ++level) {
         const int step = HeightTileSourceInfo::step(level);
@@ -246,7 +247,7 @@ TEST(HeightTileSource, GeoTiffCoarseLevelsReadTheOverviewsNotTheSamples) {
     const ScratchDir dir;
     writeRaster(dir / "dem.tif", tiledDem(hillSamples(300, 200, 0.0f, 50.0f)));
     fillOverview(dir / "dem.tif", 0, 777.0f); // the factor-2 overview
-    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kTile);
+    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kSourceTile);
     const HeightTile level1 = source->read({1, 1, 1});
     EXPECT_EQ(level1.minHeight, 777.0f);
     EXPECT_EQ(level1.maxHeight, 777.0f);
@@ -261,13 +262,13 @@ TEST(HeightTileSource, AFileIsNotReadWholeToEstimateItsRange) {
     spec.overviews.clear();
     writeRaster(dir / "plain.tif", spec);
     // With overviews the top tile is cheap: read for an estimate within the true range.
-    const auto cheap = HeightTileSource::open(dir / "overviews.tif", {}, kTile);
+    const auto cheap = HeightTileSource::open(dir / "overviews.tif", {}, kSourceTile);
     EXPECT_TRUE(cheap->info().heightRangeKnown);
     EXPECT_GE(cheap->info().minHeight, 5.0f);
     EXPECT_LE(cheap->info().maxHeight, 50.0f);
     EXPECT_GT(cheap->info().maxHeight, 40.0f);
     // Without, the top tile of 300 x 200 samples at a step of 16 would read all of them.
-    const auto plain = HeightTileSource::open(dir / "plain.tif", {}, kTile);
+    const auto plain = HeightTileSource::open(dir / "plain.tif", {}, kSourceTile);
     EXPECT_FALSE(plain->info().heightRangeKnown);
     // Its tiles still read, every 16th sample of the full resolution.
     const HeightTile top = plain->read({4, 0, 0});
@@ -278,7 +279,7 @@ TEST(HeightTileSource, AFileIsNotReadWholeToEstimateItsRange) {
 TEST(HeightTileSource, ReadsFromSeveralThreadsAtOnceGiveTheSameTiles) {
     const ScratchDir dir;
     writeRaster(dir / "dem.tif", tiledDem(holedHill()));
-    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kTile);
+    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kSourceTile);
     const std::vector<HeightTileKey> keys = everyTile(source->info());
     std::vector<HeightTile> alone;
     for (const HeightTileKey& key : keys) {
@@ -308,7 +309,7 @@ TEST(HeightTileSource, FileErrorsNameTheFile) {
     const ScratchDir dir;
     writeRaster(dir / "dem.tif", tiledDem(holedHill()));
     try {
-        (void)HeightTileSource::open(dir / "dem.tif", {.normalize = true}, kTile);
+        (void)HeightTileSource::open(dir / "dem.tif", {.normalize = true}, kSourceTile);
         ADD_FAILURE() << "normalised a streamed raster";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("terrain.heightfield.normalize"), std::string::npos);
@@ -321,7 +322,7 @@ TEST(HeightTileSource, AFileTruncatedUnderAnOpenSourceFailsItsReadsNamingTheFile
     const ScratchDir dir;
     RasterSpec spec = tiledDem(hillSamples(300, 200, 0.0f, 50.0f));
     writeRaster(dir / "dem.tif", spec);
-    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kTile);
+    const auto source = HeightTileSource::open(dir / "dem.tif", {}, kSourceTile);
     // The full-resolution tiles come first in the file, its overviews after them: cutting it to
     // a tenth leaves the header (read already) and loses most tiles.
     std::filesystem::resize_file(dir / "dem.tif", std::filesystem::file_size(dir / "dem.tif") / 10);
@@ -342,7 +343,7 @@ TEST(HeightTileSource, AFileTruncatedUnderAnOpenSourceFailsItsReadsNamingTheFile
 TEST(HeightTileSource, IslandTilesAreTheGeneratedIslandsShape) {
     const IslandDesc desc{.seed = 3, .width = 257};
     const Heightfield field = generateIsland(desc);
-    const auto source = HeightTileSource::island(desc, kTile);
+    const auto source = HeightTileSource::island(desc, kSourceTile);
     EXPECT_EQ(source->info().width, 257);
     EXPECT_EQ(source->info().spacing, field.spacing());
     // The same shape up to the normalisation: tile heights are a * field + b, with a and b from

@@ -15,7 +15,7 @@
 namespace terrain::test {
 namespace {
 
-constexpr int kTile = 16;
+constexpr int kQueryTile = 16;
 constexpr int kSize = 129; // levels 0..3, 8 x 8 tiles at level 0
 
 // Bumpy enough that every level differs from the next, in a world frame of its own.
@@ -47,7 +47,8 @@ void loadFinest(HeightTileCache& cache) {
 
 TEST(TileHeightQuery, WithTheFinestTilesInItIsTheFieldsOwnHeight) {
     const auto field = bumpyField();
-    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kTile), {.residentLevels = 1});
+    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kQueryTile),
+                          {.residentLevels = 1});
     const Heightfield coarse = detail::coarseHeightfield(cache, 1);
     loadFinest(cache);
     // Points inside, on sample lines, on tile edges and corners, at the far border and beyond
@@ -68,7 +69,8 @@ TEST(TileHeightQuery, WithTheFinestTilesInItIsTheFieldsOwnHeight) {
 
 TEST(TileHeightQuery, BeforeTheFinestTilesArriveItIsTheirAncestorsHeight) {
     const auto field = bumpyField();
-    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kTile), {.residentLevels = 1});
+    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kQueryTile),
+                          {.residentLevels = 1});
     const Heightfield coarse = detail::coarseHeightfield(cache, 1);
     // Only the top tile (level 3, every 8th sample) is in memory: between its grid points the
     // bumps are gone, so the query differs from the field's own height...
@@ -78,14 +80,15 @@ TEST(TileHeightQuery, BeforeTheFinestTilesArriveItIsTheirAncestorsHeight) {
     EXPECT_GT(std::abs(before - field->heightAt(x, z)), 1.0f);
     EXPECT_NEAR(before, coarse.heightAt(x, z), 1e-3f); // the coarse copy is that level's grid
     // ...and once that point's level-0 tile is read, it is the field's.
-    cache.request({0, 37 / kTile, 61 / kTile}, 0.0f);
+    cache.request({0, 37 / kQueryTile, 61 / kQueryTile}, 0.0f);
     cache.waitIdle();
     EXPECT_NEAR(detail::heightFromTiles(cache, coarse, x, z), field->heightAt(x, z), 1e-3f);
 }
 
 TEST(TileHeightQuery, OverAHoleInTheTileTheCoarseCopyAnswers) {
     const auto field = bumpyField(/*withHole=*/true);
-    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kTile), {.residentLevels = 1});
+    HeightTileCache cache(HeightTileSource::fromHeightfield(field, kQueryTile),
+                          {.residentLevels = 1});
     const Heightfield coarse = detail::coarseHeightfield(cache, 1);
     loadFinest(cache);
     const float x = -100.0f + 2.0f * 50.0f;

@@ -3,6 +3,7 @@
 #include <terrain/Error.hpp>
 
 #include "core/AtomicFile.hpp"
+#include "export/LittleEndian.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -94,10 +95,6 @@ private:
     std::size_t m_bytes = 0;
     std::size_t m_writebackFrom = 0;
 };
-
-void putU32(std::uint8_t* out, std::uint32_t v) {
-    std::memcpy(out, &v, 4); // glb is little-endian, as is every machine this library targets
-}
 
 // Everything of a .glb before its buffer: the 12-byte header, the JSON chunk (padded with spaces)
 // and, when the buffer is not empty, the BIN chunk's 8-byte header. `total` is the file's length.

@@ -1,5 +1,7 @@
 #include "export/ImplicitSubtree.hpp"
 
+#include "export/LittleEndian.hpp"
+
 #include <terrain/Error.hpp>
 
 #include <nlohmann/json.hpp>
@@ -80,13 +82,6 @@ public:
         return {{"bitstream", doc["bufferViews"].size() - 1}, {"availableCount", bits.count()}};
     }
 };
-
-void putU32(std::uint8_t* out, std::uint32_t v) {
-    std::memcpy(out, &v, 4); // little-endian, as is every machine this library targets
-}
-void putU64(std::uint8_t* out, std::uint64_t v) {
-    std::memcpy(out, &v, 8);
-}
 
 } // namespace
 
