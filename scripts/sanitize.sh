@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the asan preset (AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer, warnings as
-# errors) and runs the whole test suite under it: CPU tests, GL tests on both headless back-ends
-# (EGL and OSMesa), window tests under Xvfb, terrain-demo's CLI tests on EGL, the glTF-Validator run.
+# errors) and runs the whole test suite under it: CPU tests, GL tests on EGL (and on OSMesa those
+# of the context, its objects and whole scenes), window tests under Xvfb, terrain-demo's CLI tests on EGL, the glTF-Validator run.
 # install-consume is left out: it rebuilds a consumer program, without the sanitizer runtime,
 # against the installed library, so it tests packaging, and the ci preset already runs it. The
 # soak test (10000 frames) is left out too: it runs without sanitizers in .ci/run, and under
@@ -46,10 +46,19 @@ preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; 
 # Mesa drivers would go into node and Chromium; the tiler itself runs under the sanitizers in the
 # CPU tests (TileExport.*).
 # The command-line runs on OSMesa are left out as well (about 8 of CI's minutes under ASan): they
-# repeat the EGL runs' paths through terrain-demo, bad input included, and the OSMesa back-end
-# itself runs under the sanitizers in gl-osmesa.
-ASAN_OPTIONS=$asan:verify_asan_link_order=0 LD_PRELOAD=$preload \
-    ctest --preset asan --parallel 2 --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
-    --exclude-regex '^cli-(bad-input-)?demo-osmesa$' "$@" ||
+# repeat the EGL runs' paths through terrain-demo, bad input included. Of the GL suite, OSMesa
+# runs the tests of the context and its objects and the whole scenes (below): the rest draws
+# through the same library code as on EGL, and took two minutes more under ASan.
+export ASAN_OPTIONS=$asan:verify_asan_link_order=0
+LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
+    --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
+    --exclude-regex '^(cli-(bad-input-)?demo-osmesa|gl-(errors-polled-)?osmesa)$' "$@" ||
     status=1
+if (($# == 0)); then
+    osmesa='ContextGLTest.*:ContextLossGLTest.*:LifetimeGLTest.*:ObjectGLTest.*:GpuTimingGLTest.*'
+    osmesa+=':BadInputGLTest.*:SceneGLTest.*'
+    echo "OSMesa under the sanitizers: $osmesa"
+    TERRAIN_GL_BACKEND=osmesa LD_PRELOAD=$preload \
+        build/asan/tests/terrain_gl_tests --gtest_brief=1 --gtest_filter="$osmesa" || status=1
+fi
 exit $status
