@@ -56,7 +56,7 @@ LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
     status=1
 if (($# == 0)); then
     osmesa='ContextGLTest.*:ContextLossGLTest.*:LifetimeGLTest.*:ObjectGLTest.*:GpuTimingGLTest.*'
-    osmesa+=':BadInputGLTest.*:SceneGLTest.*'
+    osmesa+=':BadInputGLTest.*:SceneGLTest.*-*Soak*' # the soak counts allocations, ASan's heap does not
     echo "OSMesa under the sanitizers: $osmesa"
     TERRAIN_GL_BACKEND=osmesa LD_PRELOAD=$preload \
         build/asan/tests/terrain_gl_tests --gtest_brief=1 --gtest_filter="$osmesa" || status=1
