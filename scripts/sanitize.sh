@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the asan preset (AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer, warnings as
 # errors) and runs the whole test suite under it: CPU tests, GL tests on EGL (and on OSMesa those
-# of the context, its objects and whole scenes), window tests under Xvfb, terrain-demo's CLI tests on EGL, the glTF-Validator run.
+# of the context, its objects and whole scenes), window tests under Xvfb, terrain-demo's CLI tests
+# on EGL, the glTF-Validator run.
 # install-consume is left out: it rebuilds a consumer program, without the sanitizer runtime,
 # against the installed library, so it tests packaging, and the ci preset already runs it. The
 # soak test (10000 frames) is left out too: it runs without sanitizers in .ci/run, and under
@@ -56,7 +57,8 @@ LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
     status=1
 if (($# == 0)); then
     osmesa='ContextGLTest.*:ContextLossGLTest.*:LifetimeGLTest.*:ObjectGLTest.*:GpuTimingGLTest.*'
-    osmesa+=':BadInputGLTest.*:SceneGLTest.*-*Soak*' # the soak counts allocations, ASan's heap does not
+    # The soak counts allocations through its own operator new, which ASan's replaces.
+    osmesa+=':BadInputGLTest.*:SceneGLTest.*-*Soak*'
     echo "OSMesa under the sanitizers: $osmesa"
     TERRAIN_GL_BACKEND=osmesa LD_PRELOAD=$preload \
         build/asan/tests/terrain_gl_tests --gtest_brief=1 --gtest_filter="$osmesa" || status=1

@@ -10,7 +10,6 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/PostDesc.hpp>
 
-
 namespace terrain::detail {
 
 // The frame's HDR target and the pass that brings it to the output (PostDesc): the scene is
