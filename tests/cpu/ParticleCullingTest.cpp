@@ -74,5 +74,26 @@ TEST(ParticleCulling, RainAroundTheEyeMostlyLiesOutsideTheView) {
     EXPECT_LT(kept, in.size() * 35 / 100);
 }
 
+// Rain drawn depth-tested fades out as it lands: alpha times remaining life over the fade's
+// seconds, at most 1; a drop with no life left is not drawn at all.
+TEST(ParticleCulling, ALandingFadeScalesAlphaByRemainingLifeAndDropsTheLanded) {
+    const std::vector<ParticleInstance> in{
+        {0.0f, 0.0f, -10.0f, 1.0f}, {1.0f, 0.0f, -10.0f, 0.5f}, {2.0f, 0.0f, -10.0f, 1.0f},
+        {3.0f, 0.0f, -10.0f, 1.0f}, {0.0f, 0.0f, 10.0f, 1.0f}, // the last behind the eye
+    };
+    const std::vector<float> life{5.0f, 0.05f, 0.0f, 0.025f, 0.01f};
+    std::vector<ParticleInstance> out;
+    detail::cullParticles(in, viewProjection(), kViewport, 0.0f, out, {life, 0.1f});
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[0].alpha, 1.0f); // far from landing
+    EXPECT_NEAR(out[1].alpha, 0.25f, 1e-6f);
+    EXPECT_EQ(out[2].x, 3.0f);
+    EXPECT_NEAR(out[2].alpha, 0.25f, 1e-6f);
+    // Without a fade (seconds 0) alpha is the particles' own.
+    detail::cullParticles(in, viewProjection(), kViewport, 0.0f, out, {life, 0.0f});
+    ASSERT_EQ(out.size(), 4u);
+    EXPECT_EQ(out[2].alpha, 1.0f);
+}
+
 } // namespace
 } // namespace terrain::test

@@ -10,6 +10,7 @@
 #include <terrain/WeatherSystem.hpp>
 
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 namespace terrain::test {
@@ -145,6 +146,68 @@ TEST_F(WeatherLayerGLTest, DrawLeavingFogLayerHandsTheLayerBackUnblended) {
     const Image drawn = render([&] { layer = layered.drawLeavingFogLayer(hard); });
     EXPECT_EQ(layer, 0u);
     EXPECT_GT(compareImages(drawn, nothing, 6).outlierFraction, 0.3);
+}
+
+// Pixels of `a` differing from `b` by more than 6 levels in some channel, in columns [x0, x1).
+int differingPixels(const Image& a, const Image& b, int x0, int x1) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = x0; x < x1; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t i =
+                    (std::size_t(y) * std::size_t(a.width()) + std::size_t(x)) * 4;
+                if (std::abs(int(a.u8()[i + c]) - int(b.u8()[i + c])) > 6) {
+                    ++count;
+                    break;
+                }
+            }
+        }
+    }
+    return count;
+}
+
+TEST_F(WeatherLayerGLTest, RainGivenTheFramesFramebufferIsDepthTestedThereAsSoftRainIsSampled) {
+    WeatherDesc desc;
+    desc.enabled = true;
+    desc.rain.count = 40000; // no puffs: nothing has updated the fog
+    const WeatherSystem weather(*context, desc, kEye);
+    // The left half of the frame is behind a surface at the near plane; the right half is open.
+    const auto occludeLeftHalf = [&] {
+        cleared.bind();
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, width / 2, height);
+        glClearDepth(0.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glClearDepth(1.0);
+        glDisable(GL_SCISSOR_TEST);
+        colourOnly.bind();
+    };
+    const Image nothing = render([] {});
+    FrameInputs tested = frame();
+    tested.sceneFramebuffer = cleared.id();
+    GLint bound = 0;
+    const Image depthTested = render([&] {
+        occludeLeftHalf();
+        weather.draw(tested);
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    });
+    EXPECT_EQ(GLuint(bound), colourOnly.id()) << "the caller's target is bound again";
+    const std::size_t drawnTested = weather.drawnRainDrops();
+    const Image sampled = render([&] {
+        occludeLeftHalf();
+        weather.draw(frame());
+    });
+    ASSERT_GT(drawnTested, 100u);
+    EXPECT_EQ(differingPixels(depthTested, nothing, 0, width / 2 - 2), 0)
+        << "no drop shows through the surface";
+    EXPECT_EQ(differingPixels(sampled, nothing, 0, width / 2 - 2), 0);
+    const int open = differingPixels(depthTested, nothing, width / 2 + 2, width);
+    EXPECT_GT(open, 100) << "the drops show where nothing is in front of them";
+    // Away from surfaces the two ways draw the same drops (the landing fade aside: a drop fades
+    // over its last rainSoftDistance units).
+    const int openSampled = differingPixels(sampled, nothing, width / 2 + 2, width);
+    EXPECT_NEAR(double(open), double(openSampled), 0.1 * double(openSampled));
+    EXPECT_LT(differingPixels(depthTested, sampled, width / 2 + 2, width), open / 10);
 }
 
 } // namespace

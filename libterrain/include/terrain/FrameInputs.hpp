@@ -33,6 +33,11 @@ struct FrameInputs {
     // bound framebuffer has no depth of its own, so they test against it themselves.
     std::uint32_t sceneColour = 0;
     std::uint32_t sceneDepth = 0;
+    // For the particles, with sceneDepth: the frame's framebuffer with sceneDepth attached as
+    // its depth (0: none). Rain drops are drawn there, tested by its depth buffer rather than
+    // sampling the texture (cheaper; a drop a pixel or two wide shows no soft edge anyway), and
+    // fade out as they land; the framebuffer bound at the call is bound again after.
+    std::uint32_t sceneFramebuffer = 0;
 };
 
 } // namespace terrain

@@ -24,6 +24,9 @@ struct WeatherDesc {
     // Soft particles, in an HDR frame (post.hdr): each particle fades in over this distance in
     // front of whatever is behind it, instead of cutting a hard line into the terrain or the
     // water (island 0.1 units for rain, 1.5 for fog puffs; scaled with the terrain's extent).
+    // Rain given the frame's framebuffer (FrameInputs::sceneFramebuffer, as a Scene gives it) is
+    // depth-tested there instead and fades out over its last rainSoftDistance units of fall: a
+    // drop is a pixel or two wide, where a soft edge does not show, but where it lands does.
     bool softParticles = true;
     Fitted<float> rainSoftDistance = Fitted<float>::follow(0.1f);
     Fitted<float> fogSoftDistance = Fitted<float>::follow(1.5f);

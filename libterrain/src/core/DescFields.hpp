@@ -318,7 +318,9 @@ void describe(V& v, WeatherDesc& d) {
     v.field("rainAspect", d.rainAspect, "rain billboard width / height");
     v.field("softParticles", d.softParticles,
             "particles fade in front of the scene behind them (needs post.hdr)");
-    v.field("rainSoftDistance", d.rainSoftDistance, "rain's soft-particle fade distance, units");
+    v.field("rainSoftDistance", d.rainSoftDistance,
+            "rain's fade over its last units of fall (in a Scene), or in front of what is behind "
+            "it, units");
     v.field("fogSoftDistance", d.fogSoftDistance, "fog puffs' soft-particle fade distance, units");
     v.field("fogDownsample", d.fogDownsample,
             "soft fog puffs drawn at 1/N of the frame's resolution per side, then blended");

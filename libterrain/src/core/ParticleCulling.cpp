@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace terrain::detail {
 
 void cullParticles(std::span<const ParticleInstance> particles, const glm::mat4& viewProjection,
-                   Extent viewport, float marginPixels, std::vector<ParticleInstance>& visible) {
+                   Extent viewport, float marginPixels, std::vector<ParticleInstance>& visible,
+                   const LandingFade& fade) {
     visible.clear();
     // Normalised device coordinates span 2 across the viewport: a margin of m pixels widens the
     // accepted |x / w| by 2m / width. One pixel more covers rounding at the edge.
@@ -15,7 +17,13 @@ void cullParticles(std::span<const ParticleInstance> particles, const glm::mat4&
     const float reachY = 1.0f + 2.0f * margin / float(std::max(viewport.height, 1));
     // Rows of the matrix that give clip x, y, z and w.
     const glm::mat4 m = viewProjection;
-    for (const ParticleInstance& p : particles) {
+    const bool fading = fade.seconds > 0.0f && fade.remainingLife.size() == particles.size();
+    const float perSecond = fading ? 1.0f / fade.seconds : 0.0f;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        ParticleInstance p = particles[i];
+        if (fading) {
+            p.alpha *= std::min(fade.remainingLife[i] * perSecond, 1.0f);
+        }
         if (!(p.alpha > 0.0f)) {
             continue;
         }

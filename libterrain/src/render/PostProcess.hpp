@@ -33,6 +33,8 @@ public:
     // (frameDepth) as a texture with no feedback loop; it tests depth itself (the particles).
     void bindColourOnly();
     GLuint frameDepth() const { return m_depth.id(); }
+    // The HDR target itself, colour and depth (what begin() binds).
+    GLuint frameFramebuffer() const { return m_hdrTarget.id(); }
     // Tone maps the HDR target into `output`, a framebuffer of the same size. A `particleLayer`
     // texture (WeatherSystem::drawLeavingFogLayer: premultiplied, any size) is blended over the
     // frame first, in the same pass.

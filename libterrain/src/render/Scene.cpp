@@ -224,11 +224,13 @@ void Scene::render(const Camera& camera) {
     mark(&t.sky, start, "the sky", Pass::Particles);
     GLuint fogLayer = 0;
     if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {
-        // The particles read the frame's depth, so they draw into its colour alone; the post
-        // pass blends their low-resolution fog layer over the frame as it tone maps it.
+        // The fog puffs read the frame's depth, so they draw into its colour alone (the rain
+        // into the frame itself, depth-tested); the post pass blends their low-resolution layer
+        // over the frame as it tone maps it.
         s.post.bindColourOnly();
         FrameInputs particles = frame;
         particles.sceneDepth = s.post.frameDepth();
+        particles.sceneFramebuffer = s.post.frameFramebuffer();
         fogLayer = s.weather.drawLeavingFogLayer(particles);
     } else {
         s.weather.draw(frame);

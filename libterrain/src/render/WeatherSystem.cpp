@@ -175,6 +175,15 @@ struct WeatherSystem::Impl {
         p.sceneDepthTexel.set(glm::vec2(1.0f));
     }
 
+    // The puffs cull() keeps, into the bound framebuffer or, when `layered`, into the
+    // low-resolution layer; true when the layer holds some.
+    bool drawFog(const detail::ParticleProgram& p, const FrameInputs& frame, bool soft,
+                 bool layered);
+    // The drops cull() keeps, into the bound framebuffer or, when `depthTested`, into
+    // frame.sceneFramebuffer, tested by its depth buffer.
+    void drawRain(const detail::ParticleProgram& r, const FrameInputs& frame, bool soft,
+                  bool depthTested);
+
     // The particles into the bound framebuffer; soft fog puffs into the low-resolution layer,
     // which is blended over the frame last when `blendLayer`, else left for the caller and
     // returned (0: no layer this frame).
@@ -231,13 +240,15 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
         return 0;
     }
     // Soft particles test against the frame's depth texture themselves; the framebuffer they
-    // draw into then has no depth.
+    // draw into then has no depth. Rain drops do not need to: given the framebuffer with that
+    // depth, they are depth-tested there and fade out as they land.
     const bool soft = desc.softParticles && frame.sceneDepth != 0;
+    const bool rainDepthTested = soft && frame.sceneFramebuffer != 0;
     const detail::ParticleProgram* fogProgram = nullptr;
     const detail::ParticleProgram* rainProgram = nullptr;
     try { // before any state changes: per-frame calls never throw
         fogProgram = &programFor(false, soft);
-        rainProgram = &programFor(true, soft);
+        rainProgram = &programFor(true, soft && !rainDepthTested);
     } catch (const Error& e) {
         failed(e);
         return 0;
@@ -261,48 +272,17 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
 
-    const FogDesc& fogDesc = desc.fog;
-    // A puff is at most fogDesc.size pixels across (particle.vert).
-    drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
-    const bool layerDrawn = fogLayered && drawnFog > 0;
-    const detail::ParticleProgram& p = *fogProgram;
-    use(p, frame, soft);
-    p.worldSized.set(true);
-    p.worldSize.set(fogDesc.worldSize);
-    // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
-    // height.
-    p.pixelsPerUnit.set(frame.view.projection[1][1] * 0.5f *
-                        float(std::max(1, frame.view.viewport.height)));
-    p.maxSize.set(fogDesc.size);
-    p.aspect.set(1.0f);
-    p.colour.set(fogDesc.colour);
-    p.streaks.set(false);
-    p.softDistance.set(desc.fogSoftDistance);
-    p.rainProfile.set(false);
-    if (layerDrawn) {
-        drawFogIntoLayer(p);
-    } else if (drawnFog > 0) {
-        drawVisible(fogLayer);
+    // Puffs at full resolution go under the rain. Layered ones are blended over everything
+    // later, so the rain may go first: drawn into the frame's framebuffer, which is bound
+    // already in a Scene, it saves a switch of targets (a flush on a software rasteriser).
+    bool layerDrawn = false;
+    if (fogLayered && rainDepthTested) {
+        drawRain(*rainProgram, frame, soft, rainDepthTested);
+        layerDrawn = drawFog(*fogProgram, frame, soft, fogLayered);
+    } else {
+        layerDrawn = drawFog(*fogProgram, frame, soft, fogLayered);
+        drawRain(*rainProgram, frame, soft, rainDepthTested);
     }
-
-    const RainDesc& rainDesc = desc.rain;
-    const detail::ParticleProgram& r = *rainProgram;
-    use(r, frame, soft);
-    r.worldSized.set(false);
-    r.sizeScale.set(rainDesc.pointSizeScale);
-    r.minSize.set(rainDesc.minPointSize);
-    r.maxSize.set(rainDesc.maxPointSize);
-    r.aspect.set(desc.rainAspect);
-    r.colour.set(glm::vec4(rainDesc.colour, 0.8f));
-    r.streaks.set(desc.rainStreaks);
-    r.streakDirection.set(glm::normalize(rainDesc.direction));
-    r.streakWidth.set(desc.rainStreakWidth);
-    r.streakLength.set(desc.rainStreakLength);
-    r.nearFade.set(desc.rainNearFade);
-    r.softDistance.set(desc.rainSoftDistance);
-    r.rainProfile.set(desc.rainTexture.empty());
-    drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc));
-    drawVisible(rainLayer);
     // The layer's puffs go over the rain: both are faint where they overlap, and over is what a
     // caller blending the layer in a later pass gets too.
     std::uint32_t leftLayer = 0;
@@ -316,6 +296,72 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     glEnable(GL_DEPTH_TEST);
     glDepthMask(depthMask);
     return leftLayer;
+}
+
+bool WeatherSystem::Impl::drawFog(const detail::ParticleProgram& p, const FrameInputs& frame,
+                                  bool soft, bool layered) {
+    const FogDesc& fogDesc = desc.fog;
+    // A puff is at most fogDesc.size pixels across (particle.vert).
+    drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
+    use(p, frame, soft);
+    p.worldSized.set(true);
+    p.worldSize.set(fogDesc.worldSize);
+    // projection[1][1] = 1 / tan(fov / 2): pixels per unit at distance 1 = that times half the
+    // height.
+    p.pixelsPerUnit.set(frame.view.projection[1][1] * 0.5f *
+                        float(std::max(1, frame.view.viewport.height)));
+    p.maxSize.set(fogDesc.size);
+    p.aspect.set(1.0f);
+    p.colour.set(fogDesc.colour);
+    p.streaks.set(false);
+    p.softDistance.set(desc.fogSoftDistance);
+    p.rainProfile.set(false);
+    if (drawnFog == 0) {
+        return false;
+    }
+    if (layered) {
+        drawFogIntoLayer(p);
+        return true;
+    }
+    drawVisible(fogLayer);
+    return false;
+}
+
+void WeatherSystem::Impl::drawRain(const detail::ParticleProgram& r, const FrameInputs& frame,
+                                   bool soft, bool depthTested) {
+    const RainDesc& rainDesc = desc.rain;
+    use(r, frame, soft && !depthTested);
+    r.worldSized.set(false);
+    r.sizeScale.set(rainDesc.pointSizeScale);
+    r.minSize.set(rainDesc.minPointSize);
+    r.maxSize.set(rainDesc.maxPointSize);
+    r.aspect.set(desc.rainAspect);
+    r.colour.set(glm::vec4(rainDesc.colour, 0.8f));
+    r.streaks.set(desc.rainStreaks);
+    r.streakDirection.set(glm::normalize(rainDesc.direction));
+    r.streakWidth.set(desc.rainStreakWidth);
+    r.streakLength.set(desc.rainStreakLength);
+    r.nearFade.set(desc.rainNearFade);
+    r.softDistance.set(desc.rainSoftDistance);
+    r.rainProfile.set(desc.rainTexture.empty());
+    if (!depthTested) {
+        drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc));
+        drawVisible(rainLayer);
+        return;
+    }
+    // A drop one or two pixels wide shows no fade where it meets a surface; what shows is where
+    // it lands, so it fades out over its last rainSoftDistance units of fall instead.
+    const detail::LandingFade landing{rain.remainingLife(),
+                                      desc.rainSoftDistance.value() /
+                                          std::max(rainDesc.speed.value(), 1e-6f)};
+    detail::cullParticles(rain.instances(), frame.view.viewProjection(), frame.view.viewport,
+                          rainReachPixels(desc), visible, landing);
+    drawnRain = visible.size();
+    const detail::GlStateGuard callersTarget;
+    glBindFramebuffer(GL_FRAMEBUFFER, frame.sceneFramebuffer);
+    glEnable(GL_DEPTH_TEST);
+    drawVisible(rainLayer);
+    glDisable(GL_DEPTH_TEST);
 }
 
 std::size_t WeatherSystem::drawnRainDrops() const {
