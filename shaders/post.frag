@@ -18,6 +18,7 @@ uniform vec2 uTexel; // 1 / frame size
 // pass).
 uniform bool uLayered;
 uniform sampler2D uLayer;
+uniform vec4 uLayerTint; // the layer's texels times this are its premultiplied colour
 vec4 pixelLayer = vec4(0.0); // the layer at this pixel, set once by main()
 
 out vec4 fragColour;
@@ -54,7 +55,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 hdr = texelFetch(uHdr, pixel, 0).rgb;
     if (uLayered) {
-        pixelLayer = texture(uLayer, gl_FragCoord.xy * uTexel);
+        pixelLayer = texture(uLayer, gl_FragCoord.xy * uTexel) * uLayerTint;
     }
     vec3 centre = toneMap(layered(hdr));
     if (!uFxaa) {

@@ -3,6 +3,7 @@
 #include "support/GlTest.hpp"
 #include "support/GoldenImage.hpp"
 
+#include "core/ProceduralTextures.hpp"
 #include "gl/Framebuffer.hpp"
 #include "gl/Texture.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <vector>
 
 namespace terrain::test {
@@ -81,6 +83,10 @@ protected:
         return image;
     }
 
+    // Puffs drawn by `four` (in a layer) and `one` (at full resolution) look the same, and draw()
+    // leaves the caller's target bound.
+    void expectTheLayerToLookLikeFullResolution(const WeatherDesc& one, const WeatherDesc& four);
+
     static constexpr glm::vec3 kEye{0.0f, 0.5f, 0.0f};
     gl::Texture colour;
     gl::Texture depth;
@@ -89,10 +95,38 @@ protected:
 };
 
 TEST_F(WeatherLayerGLTest, DrawBlendsTheLayerOverTheFrameItselfAndRestoresTheCallersTarget) {
+    // The procedural sprite is white: its layer holds coverage alone, tinted by the fog colour. A
+    // coloured sprite file keeps a layer of colour and coverage.
+    const std::filesystem::path dir = scratchDir("fog-sprite");
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path tintedSprite = dir / "tinted.png";
+    Image tinted = detail::fogSprite(128, 11);
+    for (std::size_t i = 0; i < tinted.u8().size(); i += 4) {
+        tinted.u8()[i + 1] = 160; // sRGB: about a third of the green, linear
+        tinted.u8()[i + 2] = 96;
+    }
+    tinted.save(tintedSprite);
+    for (const bool white : {true, false}) {
+        SCOPED_TRACE(white ? "white sprite" : "tinted sprite");
+        WeatherDesc one = puffs(1);
+        WeatherDesc four = puffs(4);
+        if (!white) {
+            one.fogTexture = four.fogTexture = tintedSprite;
+        }
+        expectTheLayerToLookLikeFullResolution(one, four);
+        const WeatherSystem layered(*context, four, kEye);
+        EXPECT_EQ(layered.fogLayerTint(),
+                  white ? glm::vec4(0.9f, 0.9f, 0.95f, 1.0f) : glm::vec4(1.0f));
+    }
+    std::filesystem::remove_all(dir);
+}
+
+void WeatherLayerGLTest::expectTheLayerToLookLikeFullResolution(const WeatherDesc& one,
+                                                                const WeatherDesc& four) {
     const Image nothing = render([] {});
-    const WeatherSystem full(*context, puffs(1), kEye);
+    const WeatherSystem full(*context, one, kEye);
     const Image atFullResolution = render([&] { full.draw(frame()); });
-    const WeatherSystem layered(*context, puffs(4), kEye);
+    const WeatherSystem layered(*context, four, kEye);
     GLint bound = 0;
     GLint viewport[4] = {};
     const Image inLayer = render([&] {
@@ -129,17 +163,19 @@ TEST_F(WeatherLayerGLTest, DrawLeavingFogLayerHandsTheLayerBackUnblended) {
     ASSERT_NE(layer, 0u);
     EXPECT_LT(compareImages(frameAlone, nothing, 6).outlierFraction, 0.001)
         << "the puffs are in the layer, not in the frame";
-    // The layer holds them: coverage in alpha, a quarter of the frame on each side.
+    // The layer holds them, a quarter of the frame on each side: of the white procedural sprite,
+    // their coverage alone (its one channel, read in all four; the tint is the fog colour).
+    EXPECT_EQ(layered.fogLayerTint(), glm::vec4(0.9f, 0.9f, 0.95f, 1.0f));
     const gl::Framebuffer reader = gl::Framebuffer::create();
     reader.bind();
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer, 0);
-    std::vector<float> texels(std::size_t(width / 4) * std::size_t(height / 4) * 4);
-    glReadPixels(0, 0, width / 4, height / 4, GL_RGBA, GL_FLOAT, texels.data());
+    std::vector<float> texels(std::size_t(width / 4) * std::size_t(height / 4));
+    glReadPixels(0, 0, width / 4, height / 4, GL_RED, GL_FLOAT, texels.data());
     int covered = 0;
-    for (std::size_t i = 3; i < texels.size(); i += 4) {
-        covered += texels[i] > 0.01f ? 1 : 0;
+    for (const float coverage : texels) {
+        covered += coverage > 0.01f ? 1 : 0;
     }
-    EXPECT_GT(covered, int(texels.size() / 4) / 3);
+    EXPECT_GT(covered, int(texels.size()) / 3);
     // Without soft particles (no depth texture) there is no layer: everything is drawn.
     FrameInputs hard = frame();
     hard.sceneDepth = 0;

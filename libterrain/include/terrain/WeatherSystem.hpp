@@ -7,6 +7,8 @@
 #include <terrain/RainSimulation.hpp>
 #include <terrain/WeatherDesc.hpp>
 
+#include <glm/vec4.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -38,10 +40,14 @@ public:
     // As draw(), but soft fog puffs drawn into their low-resolution layer (WeatherDesc::
     // fogDownsample) are left there for the caller to blend over the frame in a full-screen pass
     // it makes anyway, which costs less than the pass draw() adds for it (Scene: its post pass).
-    // Returns the layer's GL texture (premultiplied colour, coverage in alpha, to be filtered
-    // bilinearly over the whole frame), or 0 when there is none this frame: then everything is
-    // drawn. The texture stays valid until the next draw.
+    // Returns the layer's GL texture (filtered bilinearly over the whole frame and multiplied by
+    // fogLayerTint(), it is premultiplied colour with coverage in alpha), or 0 when there is none
+    // this frame: then everything is drawn. The texture stays valid until the next draw.
     std::uint32_t drawLeavingFogLayer(const FrameInputs& frame) const;
+    // What the fog layer's texels are multiplied by: (1, 1, 1, 1) for a layer of colour and
+    // coverage; for puffs of one colour (a white sprite, as the procedural one is) the layer
+    // holds their coverage alone, read in all four channels, and this is (fog colour, 1).
+    glm::vec4 fogLayerTint() const;
     // How many rain drops and fog puffs the last draw() sent to the GPU (0 while disabled).
     std::size_t drawnRainDrops() const;
     std::size_t drawnFogPuffs() const;

@@ -14,8 +14,9 @@ namespace terrain::detail {
 LowResolutionLayer::LowResolutionLayer(GlContext& context)
     : m_context(context) {}
 
-bool LowResolutionLayer::resize(Extent frame, int divisor) {
-    if (!(frame == m_frame) || divisor != m_divisor || !m_framebuffer) {
+bool LowResolutionLayer::resize(Extent frame, int divisor, bool coverageOnly) {
+    if (!(frame == m_frame) || divisor != m_divisor || coverageOnly != m_coverageOnly ||
+        !m_framebuffer) {
         if (frame == m_failedFrame) {
             return false; // tried and logged already
         }
@@ -23,11 +24,18 @@ bool LowResolutionLayer::resize(Extent frame, int divisor) {
                           (frame.height + divisor - 1) / divisor};
         const GlStateGuard bindings; // checkComplete binds the new framebuffer
         try {
-            gl::Texture colour = gl::Texture::createStorage2D(size.width, size.height, GL_RGBA16F,
-                                                              GL_RGBA, GL_HALF_FLOAT);
+            gl::Texture colour = gl::Texture::createStorage2D(
+                size.width, size.height, coverageOnly ? GL_R16F : GL_RGBA16F,
+                coverageOnly ? GL_RED : GL_RGBA, GL_HALF_FLOAT);
+            if (coverageOnly) { // sampled as (c, c, c, c); the texture is bound on the active unit
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_B, GL_RED);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_A, GL_RED);
+            }
             m_context.checkAllocation("the " + std::to_string(size.width) + "x" +
                                           std::to_string(size.height) + " particle layer",
-                                      std::uint64_t(size.width) * std::uint64_t(size.height) * 8,
+                                      std::uint64_t(size.width) * std::uint64_t(size.height) *
+                                          (coverageOnly ? 2 : 8),
                                       "raise weather.fogDownsample");
             colour.setLabel("particle layer");
             gl::Framebuffer framebuffer = gl::Framebuffer::create();
@@ -45,6 +53,7 @@ bool LowResolutionLayer::resize(Extent frame, int divisor) {
         m_frame = frame;
         m_size = size;
         m_divisor = divisor;
+        m_coverageOnly = coverageOnly;
     }
     return true;
 }
@@ -61,7 +70,7 @@ glm::vec2 LowResolutionLayer::framePixelsPerTexel() const {
             float(m_frame.height) / float(m_size.height)};
 }
 
-void LowResolutionLayer::composite() {
+void LowResolutionLayer::composite(const glm::vec4& tint) {
     // Its program is made only here: a caller blending the layer in a pass of its own (Scene's
     // post pass) never compiles it.
     if (!m_program) {
@@ -80,6 +89,7 @@ void LowResolutionLayer::composite() {
     }
     m_program->program.use();
     m_program->layer.set(units::kFrame);
+    m_program->layerTint.set(tint);
     m_colour.bind(units::kFrame);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);

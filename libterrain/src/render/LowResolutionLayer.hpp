@@ -9,6 +9,7 @@
 #include <terrain/GlContext.hpp>
 
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -21,26 +22,31 @@ namespace terrain::detail {
 //
 // The layer holds premultiplied colour and coverage (blend GL_ONE, GL_ONE_MINUS_SRC_ALPHA into
 // it), so compositing it is the same "over" as drawing each particle into the frame, at the
-// layer's resolution.
+// layer's resolution. Particles of one colour need their coverage alone: "over" keeps the colour
+// a multiple of the coverage, colour * coverage, so such a layer is one channel (read as that
+// channel in all four, times a tint of the colour and 1): a quarter of the bytes to blend into
+// and to filter, which a software rasteriser's full-screen tap feels.
 class LowResolutionLayer {
 public:
     explicit LowResolutionLayer(GlContext& context);
 
-    // Makes or remakes the layer for a frame of `frame` pixels divided by `divisor`. Call it before
-    // binding the textures a draw needs: making a texture binds it on the active unit. Returns
-    // false when the driver cannot hold a target of that size: it says why once (a warning) and is
-    // not tried again until the size changes. Never throws.
-    bool resize(Extent frame, int divisor);
+    // Makes or remakes the layer for a frame of `frame` pixels divided by `divisor`, of coverage
+    // alone or of colour and coverage. Call it before binding the textures a draw needs: making
+    // a texture binds it on the active unit. Returns false when the driver cannot hold a target
+    // of that size: it says why once (a warning) and is not tried again until the size changes.
+    // Never throws.
+    bool resize(Extent frame, int divisor, bool coverageOnly);
     // Binds the layer (as resized) for drawing, cleared to transparent, its viewport set.
     void bind() const;
     // Frame pixels per layer pixel on each axis (about the divisor; exact, for depth lookups).
     glm::vec2 framePixelsPerTexel() const;
     // The layer's colour texture (GL name), as last drawn.
     std::uint32_t texture() const { return m_colour.id(); }
-    // Blends the layer over the framebuffer and viewport bound now (the frame's); leaves the
-    // blend state set to the layer's and depth testing off. Never throws (a program that cannot
-    // be made is logged once, and nothing blended).
-    void composite();
+    // Blends the layer, its texels times `tint` (premultiplied colour), over the framebuffer and
+    // viewport bound now (the frame's); leaves the blend state set to the layer's and depth
+    // testing off. Never throws (a program that cannot be made is logged once, and nothing
+    // blended).
+    void composite(const glm::vec4& tint);
 
 private:
     GlContext& m_context;
@@ -48,6 +54,7 @@ private:
     Extent m_size{0, 0};
     Extent m_failedFrame{0, 0};
     int m_divisor = 0;
+    bool m_coverageOnly = false;
     gl::Texture m_colour;
     gl::Framebuffer m_framebuffer;
     std::optional<ParticleCompositeProgram> m_program;

@@ -86,7 +86,7 @@ void PostProcess::bindColourOnly() {
     m_colourOnly.bind();
 }
 
-void PostProcess::finish(GLuint output, GLuint particleLayer) {
+void PostProcess::finish(GLuint output, GLuint particleLayer, const glm::vec4& layerTint) {
     glBindFramebuffer(GL_FRAMEBUFFER, output);
     glViewport(0, 0, m_size.width, m_size.height);
     glDisable(GL_DEPTH_TEST);
@@ -104,6 +104,7 @@ void PostProcess::finish(GLuint output, GLuint particleLayer) {
     p.texel.set(glm::vec2(1.0f / float(m_size.width), 1.0f / float(m_size.height)));
     p.layered.set(particleLayer != 0);
     p.layer.set(units::kParticleLayer);
+    p.layerTint.set(layerTint);
     if (particleLayer != 0) {
         gl::bindTexture(GL_TEXTURE_2D, particleLayer, units::kParticleLayer);
     }

@@ -10,6 +10,8 @@
 #include <terrain/GlContext.hpp>
 #include <terrain/PostDesc.hpp>
 
+#include <glm/vec4.hpp>
+
 namespace terrain::detail {
 
 // The frame's HDR target and the pass that brings it to the output (PostDesc): the scene is
@@ -36,9 +38,10 @@ public:
     // The HDR target itself, colour and depth (what begin() binds).
     GLuint frameFramebuffer() const { return m_hdrTarget.id(); }
     // Tone maps the HDR target into `output`, a framebuffer of the same size. A `particleLayer`
-    // texture (WeatherSystem::drawLeavingFogLayer: premultiplied, any size) is blended over the
-    // frame first, in the same pass.
-    void finish(GLuint output, GLuint particleLayer = 0);
+    // texture (WeatherSystem::drawLeavingFogLayer, any size), times `layerTint` premultiplied
+    // colour, is blended over the frame first, in the same pass.
+    void finish(GLuint output, GLuint particleLayer = 0,
+                const glm::vec4& layerTint = glm::vec4(1.0f));
 
 private:
     GlContext& m_context;

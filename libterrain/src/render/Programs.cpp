@@ -183,7 +183,8 @@ ParticleProgram::ParticleProgram(const std::vector<gl::FixedBool>& fixed)
 
 ParticleCompositeProgram::ParticleCompositeProgram()
     : program(gl::Program::fromFiles("fullscreen.vert", "particle_composite.frag"))
-    , layer(program["uLayer"]) {
+    , layer(program["uLayer"])
+    , layerTint(program["uLayerTint"]) {
     checkComplete(program, false);
 }
 
@@ -252,7 +253,8 @@ PostProgram::PostProgram(const std::vector<gl::FixedBool>& fixed)
     , fxaa(program["uFxaa"])
     , texel(program["uTexel"])
     , layered(program["uLayered"])
-    , layer(program["uLayer"]) {
+    , layer(program["uLayer"])
+    , layerTint(program["uLayerTint"]) {
     checkComplete(program, false);
 }
 

@@ -191,6 +191,7 @@ struct ParticleCompositeProgram {
     ParticleCompositeProgram();
     gl::Program program;
     gl::Sampler layer;
+    gl::Uniform<glm::vec4> layerTint;
 };
 
 // skybox.vert + skybox.frag: the sky cube around the eye, with the Preetham sky's sun disc and
@@ -267,6 +268,7 @@ struct PostProgram {
     gl::Uniform<glm::vec2> texel;
     gl::Uniform<bool> layered;
     gl::Sampler layer;
+    gl::Uniform<glm::vec4> layerTint;
 };
 
 // mesh.vert + mesh.frag: a textured, optionally Phong-lit mesh (the light marker, tests).

@@ -237,7 +237,7 @@ void Scene::render(const Camera& camera) {
     }
     mark(&t.particles, start, "the particles", Pass::Post);
     if (s.post.enabled()) {
-        s.post.finish(s.context.defaultFramebuffer(), fogLayer);
+        s.post.finish(s.context.defaultFramebuffer(), fogLayer, s.weather.fogLayerTint());
     }
     mark(&t.post, start, "the post pass", std::nullopt);
     // Leave the sRGB conversion off, as GL's default, for whatever the caller draws next.

@@ -59,6 +59,24 @@ float rainReachPixels(const WeatherDesc& d) {
     return 0.5f * d.rain.maxPointSize * (1.0f + d.rainAspect);
 }
 
+// Whether every texel of `sprite` has full red, green and blue (alpha aside): then its particles
+// are all of their colour's hue, and a layer of them needs their coverage alone.
+bool isWhite(const Image& sprite) {
+    if (sprite.channels() < 3) {
+        return false; // a grey image samples as red alone
+    }
+    for (int y = 0; y < sprite.height(); ++y) {
+        for (int x = 0; x < sprite.width(); ++x) {
+            for (int c = 0; c < 3; ++c) {
+                if (sprite.normalized(x, y, c) < 1.0f) {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 struct WeatherSystem::Impl {
@@ -85,6 +103,13 @@ struct WeatherSystem::Impl {
     std::vector<ParticleInstance> visible;
     std::size_t drawnRain = 0;
     std::size_t drawnFog = 0;
+    // The fog sprite is white: its puffs' layer holds their coverage alone (LowResolutionLayer).
+    bool fogWhite = false;
+
+    // What the layer's texels are multiplied by to give premultiplied colour.
+    glm::vec4 layerTint() const {
+        return fogWhite ? glm::vec4(glm::vec3(desc.fog.colour), 1.0f) : glm::vec4(1.0f);
+    }
 
     Impl(GlContext& context, const WeatherDesc& d, const glm::vec3& eye, GroundHeightQuery ground)
         : desc(d)
@@ -109,8 +134,10 @@ struct WeatherSystem::Impl {
         corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(quad));
         rainLayer = makeLayer(corners, rainImage.empty() ? detail::rainSprite(64) : rainImage,
                               !rainImage.empty());
-        fogLayer = makeLayer(corners, fogImage.empty() ? detail::fogSprite(128, 11) : fogImage,
-                             !fogImage.empty());
+        const bool fogFromFile = !fogImage.empty();
+        Image fogSprite = fogFromFile ? std::move(fogImage) : detail::fogSprite(128, 11);
+        fogWhite = isWhite(fogSprite);
+        fogLayer = makeLayer(corners, std::move(fogSprite), fogFromFile);
         rainImage = Image();
         fogImage = Image();
         glMade = true;
@@ -258,7 +285,7 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
     // Soft puffs go into a low-resolution layer (made here, before the textures are bound).
     const bool fogLayered = soft && desc.fogDownsample > 1 && !fog.instances().empty() &&
-                            lowResolution.resize(frame.view.viewport, desc.fogDownsample);
+                            lowResolution.resize(frame.view.viewport, desc.fogDownsample, fogWhite);
     if (soft) {
         gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
         glDisable(GL_DEPTH_TEST);
@@ -287,7 +314,7 @@ std::uint32_t WeatherSystem::Impl::render(const FrameInputs& frame, bool blendLa
     // caller blending the layer in a later pass gets too.
     std::uint32_t leftLayer = 0;
     if (layerDrawn && blendLayer) {
-        lowResolution.composite();
+        lowResolution.composite(layerTint());
     } else if (layerDrawn) {
         leftLayer = lowResolution.texture();
     }
@@ -312,7 +339,9 @@ bool WeatherSystem::Impl::drawFog(const detail::ParticleProgram& p, const FrameI
                         float(std::max(1, frame.view.viewport.height)));
     p.maxSize.set(fogDesc.size);
     p.aspect.set(1.0f);
-    p.colour.set(fogDesc.colour);
+    // Into a layer of coverage alone the puffs draw white: their colour is its tint.
+    p.colour.set(layered && fogWhite ? glm::vec4(1.0f, 1.0f, 1.0f, fogDesc.colour.a)
+                                     : fogDesc.colour);
     p.streaks.set(false);
     p.softDistance.set(desc.fogSoftDistance);
     p.rainProfile.set(false);
@@ -362,6 +391,10 @@ void WeatherSystem::Impl::drawRain(const detail::ParticleProgram& r, const Frame
     glEnable(GL_DEPTH_TEST);
     drawVisible(rainLayer);
     glDisable(GL_DEPTH_TEST);
+}
+
+glm::vec4 WeatherSystem::fogLayerTint() const {
+    return m_impl->layerTint();
 }
 
 std::size_t WeatherSystem::drawnRainDrops() const {
