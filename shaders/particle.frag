@@ -1,11 +1,10 @@
 #version 330 core
-#include "fog.glsl"
 #include "scene_depth.glsl"
 
 in vec2 vUv;
-in float vAlpha;
-in float vDistance;
-in float vViewDepth;
+flat in float vAlpha;
+flat in float vFogKeep;
+flat in float vViewDepth;
 
 uniform sampler2D uSprite;
 uniform vec4 uColour;
@@ -45,6 +44,6 @@ void main() {
     }
     // Far particles fade out into the distance fog like everything else. Premultiplied: blended
     // with GL_ONE, GL_ONE_MINUS_SRC_ALPHA, into the frame or into a low-resolution layer alike.
-    alpha *= 1.0 - fogAmount(vDistance, 0.0);
+    alpha *= vFogKeep;
     fragColour = vec4(sprite.rgb * uColour.rgb * alpha, alpha);
 }

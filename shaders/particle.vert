@@ -4,6 +4,7 @@ layout(location = 0) in vec2 aCorner;   // -0.5..0.5
 layout(location = 1) in vec4 aInstance; // world x, y, z, alpha
 
 #include "frame_block.glsl"
+#include "fog.glsl"
 
 uniform float uSizeScale;     // pixels times world units: size = uSizeScale / distance ...
 uniform float uMinSize;       // ... clamped to [uMinSize, uMaxSize] pixels
@@ -22,10 +23,12 @@ uniform float uStreakWidth;
 uniform float uStreakLength;
 uniform float uNearFade;
 
+// All but vUv are the billboard's, the same at its four corners (worked out from the instance
+// alone): flat, so a software rasteriser does not interpolate them per pixel.
 out vec2 vUv;
-out float vAlpha;
-out float vDistance;
-out float vViewDepth; // distance along the view axis, for soft particles
+flat out float vAlpha;
+flat out float vFogKeep;   // 1 - the distance fog at the billboard's centre
+flat out float vViewDepth; // distance along the view axis, for soft particles
 
 void main() {
     vec4 clip = uViewProjection * vec4(aInstance.xyz, 1.0);
@@ -51,6 +54,6 @@ void main() {
     vec2 offset = pixels * 2.0 / uViewport;
     gl_Position = clip + vec4(offset * clip.w, 0.0, 0.0);
     vUv = aCorner + 0.5;
-    vDistance = distanceToEye;
+    vFogKeep = 1.0 - fogAmount(distanceToEye, 0.0);
     vViewDepth = clip.w;
 }
