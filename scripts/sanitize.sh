@@ -50,8 +50,11 @@ preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; 
 # repeat the EGL runs' paths through terrain-demo, bad input included. Of the GL suite, OSMesa
 # runs the tests of the context and its objects and the whole scenes (below): the rest draws
 # through the same library code as on EGL, and took two minutes more under ASan.
+# The command-line tests take the preload off their shells and give it to the program under test
+# alone (tests/cli/tool_env.sh): preloaded into every shell and python3 they start, Mesa's drivers
+# had made them 2.3 times as long.
 export ASAN_OPTIONS=$asan:verify_asan_link_order=0
-LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
+TERRAIN_TEST_PRELOAD=$preload LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
     --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
     --exclude-regex '^(cli-(bad-input-)?demo-osmesa|gl-(errors-polled-)?osmesa)$' "$@" ||
     status=1

@@ -124,12 +124,18 @@ target_link_libraries(terrain_threaded_tests PRIVATE terrain_test_support GTest:
 add_executable(terrain_threaded_gl_tests EXCLUDE_FROM_ALL gl/StreamingGLTest.cpp gl/SceneGLTest.cpp)
 target_link_libraries(terrain_threaded_gl_tests PRIVATE terrain_test_support GTest::gtest_main)
 
+# The command-line tests run their shells and helpers without an LD_PRELOAD the environment has
+# (scripts/sanitize.sh's Mesa drivers, for LeakSanitizer); the program under test gets it back
+# through TERRAIN_TEST_PRELOAD (tests/cli/tool_env.sh), terrain-export, which draws nothing, not.
+set(TERRAIN_CLI_ENVIRONMENT "LD_PRELOAD=unset:")
+
 # terrain-demo end to end, once per headless back-end.
 if(TERRAIN_BUILD_APPS)
     foreach(backend egl osmesa)
         add_test(NAME cli-demo-${backend}
                  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli.sh $<TARGET_FILE:terrain-demo> ${backend})
-        set_tests_properties(cli-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 300)
+        set_tests_properties(cli-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 300
+                             ENVIRONMENT_MODIFICATION "${TERRAIN_CLI_ENVIRONMENT}")
     endforeach()
 endif()
 
@@ -140,13 +146,15 @@ if(TERRAIN_BUILD_APPS)
     foreach(backend egl osmesa)
         add_test(NAME cli-bad-input-demo-${backend}
                  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_demo.sh $<TARGET_FILE:terrain-demo> ${backend})
-        set_tests_properties(cli-bad-input-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}" TIMEOUT 600)
+        set_tests_properties(cli-bad-input-demo-${backend} PROPERTIES LABELS "cli;gl-${backend}"
+                             TIMEOUT 600 ENVIRONMENT_MODIFICATION "${TERRAIN_CLI_ENVIRONMENT}")
     endforeach()
 endif()
 if(TARGET terrain-export)
     add_test(NAME cli-bad-input-export
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_export.sh $<TARGET_FILE:terrain-export>)
-    set_tests_properties(cli-bad-input-export PROPERTIES LABELS "cli" TIMEOUT 600)
+    set_tests_properties(cli-bad-input-export PROPERTIES LABELS "cli" TIMEOUT 600
+        ENVIRONMENT_MODIFICATION "${TERRAIN_CLI_ENVIRONMENT};TERRAIN_TEST_PRELOAD=unset:")
 endif()
 
 # Tiled exports read by third-party decoders: HERE's quantized-mesh decoder (heights compared with

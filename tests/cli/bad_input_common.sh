@@ -8,6 +8,9 @@
 # folder) and default_out (the output arguments used when a case does not give its own; they
 # point into "$out").
 
+# shellcheck source=tool_env.sh source-path=SCRIPTDIR
+source "$(dirname "${BASH_SOURCE[0]}")/tool_env.sh"
+
 passes=0
 failures=0
 skips=0
@@ -216,7 +219,8 @@ run_case() {
     fi
     local before
     before=$(out_state)
-    timeout 120 "${runner[@]}" "$tool" "${args[@]}" >"$work/stdout.txt" 2>"$work/stderr.txt"
+    timeout 120 "${runner[@]}" "${tool_env[@]}" "$tool" "${args[@]}" >"$work/stdout.txt" \
+        2>"$work/stderr.txt"
     local rc=$? ok=1
     local lines
     lines=$(wc -l <"$work/stderr.txt")
@@ -257,7 +261,7 @@ good() {
     local name=$1
     shift
     new_out
-    if timeout 120 "$tool" "$@" >"$work/stdout.txt" 2>"$work/stderr.txt"; then
+    if timeout 120 "${tool_env[@]}" "$tool" "$@" >"$work/stdout.txt" 2>"$work/stderr.txt"; then
         passes=$((passes + 1))
         echo "ok: $name"
     else

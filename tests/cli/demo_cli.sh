@@ -5,6 +5,8 @@ demo=$1
 backend=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# shellcheck source=tool_env.sh source-path=SCRIPTDIR
+source "$(dirname "$0")/tool_env.sh"
 failures=0
 passes=0
 
@@ -22,7 +24,7 @@ check() { # check NAME CONDITION...
 expect_exit() { # expect_exit CODE ARGS...
     local want=$1
     shift
-    "$demo" "$@" >"$work/out.txt" 2>"$work/err.txt"
+    "${tool_env[@]}" "$demo" "$@" >"$work/out.txt" 2>"$work/err.txt"
     local got=$?
     if [[ $got -ne $want ]]; then
         echo "  terrain-demo $* exited $got, expected $want; stderr: $(cat "$work/err.txt")"
@@ -56,7 +58,7 @@ assert w['rain_alive'] == 10000 and 0 < w['rain_drawn'] < w['rain_alive'], w
 assert w['fog_alive'] > 0 and w['fog_drawn'] <= w['fog_alive'], w
 "
 if [[ $backend == egl ]]; then
-    TERRAIN_EGL_DEVICE=99 "$demo" --headless --size 32x24 --screenshot "$work/nodev.png" \
+    TERRAIN_EGL_DEVICE=99 "${tool_env[@]}" "$demo" --headless --size 32x24 --screenshot "$work/nodev.png" \
         2>"$work/nodev.txt"
     check "a missing EGL device exits 2 naming it" test $? -eq 2
     check "  and names it" grep -q "device 99" "$work/nodev.txt"
@@ -82,7 +84,7 @@ check "screenshot is a directory" expect_exit 2 --headless --screenshot "$work"
 check "screenshot not png" expect_exit 2 --headless --screenshot "$work/x.jpg"
 echo '{"water": {"grid": ' >"$work/broken.json"
 check "broken json" expect_exit 2 --headless --config "$work/broken.json" --screenshot "$work/bad7.png"
-check "one-line message names the key" grep -q "water.gird" <("$demo" --headless --set water.gird=3 2>&1)
+check "one-line message names the key" grep -q "water.gird" <("${tool_env[@]}" "$demo" --headless --set water.gird=3 2>&1)
 check "no partial files" test -z "$(ls "$work" | grep bad)"
 
 # --print-config fed back with --config renders the same image.
@@ -193,7 +195,7 @@ if ! command -v xvfb-run >/dev/null; then
     echo "SKIP: window --frames --stats (xvfb-run is missing)"
 else
     # -noreset: Xvfb would otherwise reset when the last client disconnects.
-    timeout 120 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$demo" --frames 3 --stats \
+    timeout 120 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${tool_env[@]}" "$demo" --frames 3 --stats \
         --size 160x120 >"$work/out.txt" 2>"$work/err.txt"
     window_rc=$?
     if [[ $window_rc -eq 2 ]] && grep -q "built without GLFW" "$work/err.txt"; then
@@ -216,7 +218,7 @@ check "option=value" expect_exit 0 --headless --backend="$backend" --size=64x48 
 check "option value" expect_exit 0 --headless --backend "$backend" --size 64x48 --frames 2 \
     --camera -3,3,-3,45,-10 --set water.grid=64 --screenshot "$work/sp.png"
 check "same image either way" cmp -s "$work/eq.png" "$work/sp.png"
-check "unknown option named" grep -q "unknown option '--bogus'" <("$demo" --bogus 2>&1)
+check "unknown option named" grep -q "unknown option '--bogus'" <("${tool_env[@]}" "$demo" --bogus 2>&1)
 
 check "help" expect_exit 0 --help
 check "help lists flags" grep -q -- "--print-config" "$work/out.txt"
