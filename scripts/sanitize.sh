@@ -54,16 +54,24 @@ preload="$dri/swrast_dri.so $(ldconfig -p | awk '/libEGL_mesa.so.0 /{print $NF; 
 # alone (tests/cli/tool_env.sh): preloaded into every shell and python3 they start, Mesa's drivers
 # had made them 2.3 times as long.
 export ASAN_OPTIONS=$asan:verify_asan_link_order=0
-TERRAIN_TEST_PRELOAD=$preload LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
-    --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
-    --exclude-regex '^(cli-(bad-input-)?demo-osmesa|gl-(errors-polled-)?osmesa)$' "$@" ||
-    status=1
+osmesa_pid=
 if (($# == 0)); then
     osmesa='ContextGLTest.*:ContextLossGLTest.*:LifetimeGLTest.*:ObjectGLTest.*:GpuTimingGLTest.*'
     # The soak counts allocations through its own operator new, which ASan's replaces.
     osmesa+=':BadInputGLTest.*:SceneGLTest.*-*Soak*'
+    # Beside the ctest run below, whose last tests leave a core idle; its output follows it.
+    osmesa_log=build/asan/osmesa-subset.log
+    TERRAIN_GL_BACKEND=osmesa LD_PRELOAD=$preload build/asan/tests/terrain_gl_tests \
+        --gtest_brief=1 --gtest_filter="$osmesa" >"$osmesa_log" 2>&1 &
+    osmesa_pid=$!
+fi
+TERRAIN_TEST_PRELOAD=$preload LD_PRELOAD=$preload ctest --preset asan --parallel 2 \
+    --label-exclude '^(cpu|gltf|install|soak|tiles)$' \
+    --exclude-regex '^(cli-(bad-input-)?demo-osmesa|gl-(errors-polled-)?osmesa)$' "$@" ||
+    status=1
+if [[ -n $osmesa_pid ]]; then
     echo "OSMesa under the sanitizers: $osmesa"
-    TERRAIN_GL_BACKEND=osmesa LD_PRELOAD=$preload \
-        build/asan/tests/terrain_gl_tests --gtest_brief=1 --gtest_filter="$osmesa" || status=1
+    wait "$osmesa_pid" || status=1
+    cat "$osmesa_log"
 fi
 exit $status

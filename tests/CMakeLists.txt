@@ -20,8 +20,13 @@ add_dependencies(terrain_test_support terrain)
 file(GLOB TERRAIN_CPU_TESTS CONFIGURE_DEPENDS cpu/*.cpp)
 add_executable(terrain_cpu_tests ${TERRAIN_CPU_TESTS})
 target_link_libraries(terrain_cpu_tests PRIVATE terrain_test_support GTest::gtest_main)
-add_test(NAME cpu COMMAND terrain_cpu_tests --gtest_brief=1)
-set_tests_properties(cpu PROPERTIES LABELS "cpu")
+# In two shards (GoogleTest's own sharding: every other test), so that ctest can run them side
+# by side: one process would leave a core idle for most of its minutes under the sanitizers.
+foreach(shard 0 1)
+    add_test(NAME cpu-${shard} COMMAND terrain_cpu_tests --gtest_brief=1)
+    set_tests_properties(cpu-${shard} PROPERTIES LABELS "cpu"
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}")
+endforeach()
 
 # GL tests: the same program runs once per headless back-end. TERRAIN_REQUIRE_BACKENDS=1 (set by
 # CI) turns a missing back-end into a failure instead of a skip.
