@@ -388,9 +388,14 @@ void WeatherSystem::Impl::drawRain(const detail::ParticleProgram& r, const Frame
     drawnRain = visible.size();
     const detail::GlStateGuard callersTarget;
     glBindFramebuffer(GL_FRAMEBUFFER, frame.sceneFramebuffer);
+    // The depth attached there must not be bound for sampling while they draw: that is a
+    // feedback loop in GL's terms even where the program's branch does not sample it (a program
+    // without variants).
+    gl::bindTexture(GL_TEXTURE_2D, 0, detail::units::kSceneDepth);
     glEnable(GL_DEPTH_TEST);
     drawVisible(rainLayer);
     glDisable(GL_DEPTH_TEST);
+    gl::bindTexture(GL_TEXTURE_2D, frame.sceneDepth, detail::units::kSceneDepth);
 }
 
 glm::vec4 WeatherSystem::fogLayerTint() const {
