@@ -163,10 +163,11 @@ struct WeatherSystem::Impl {
     }
 
     // Keeps the particles of `all` whose billboards, at most `reachPixels` from their centres,
-    // can reach the view (in `visible`); returns how many.
+    // can reach the view (in `visible`, their alpha faded by `fade`); returns how many.
     std::size_t cull(std::span<const ParticleInstance> all, const RenderView& view,
-                     float reachPixels) {
-        detail::cullParticles(all, view.viewProjection(), view.viewport, reachPixels, visible);
+                     float reachPixels, const detail::LandingFade& fade = {}) {
+        detail::cullParticles(all, view.viewProjection(), view.viewport, reachPixels, visible,
+                              fade);
         return visible.size();
     }
 
@@ -330,6 +331,9 @@ bool WeatherSystem::Impl::drawFog(const detail::ParticleProgram& p, const FrameI
     const FogDesc& fogDesc = desc.fog;
     // A puff is at most fogDesc.size pixels across (particle.vert).
     drawnFog = cull(fog.instances(), frame.view, 0.5f * fogDesc.size);
+    if (drawnFog == 0) {
+        return false;
+    }
     use(p, frame, soft);
     p.worldSized.set(true);
     p.worldSize.set(fogDesc.worldSize);
@@ -345,9 +349,6 @@ bool WeatherSystem::Impl::drawFog(const detail::ParticleProgram& p, const FrameI
     p.streaks.set(false);
     p.softDistance.set(desc.fogSoftDistance);
     p.rainProfile.set(false);
-    if (drawnFog == 0) {
-        return false;
-    }
     if (layered) {
         drawFogIntoLayer(p);
         return true;
@@ -373,19 +374,18 @@ void WeatherSystem::Impl::drawRain(const detail::ParticleProgram& r, const Frame
     r.nearFade.set(desc.rainNearFade);
     r.softDistance.set(desc.rainSoftDistance);
     r.rainProfile.set(desc.rainTexture.empty());
+    // A drop one or two pixels wide shows no fade where it meets a surface; what shows is where
+    // it lands, so depth-tested it fades out over its last rainSoftDistance units of fall instead.
+    detail::LandingFade landing;
+    if (depthTested) {
+        landing = {rain.remainingLife(),
+                   desc.rainSoftDistance.value() / std::max(rainDesc.speed.value(), 1e-6f)};
+    }
+    drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc), landing);
     if (!depthTested) {
-        drawnRain = cull(rain.instances(), frame.view, rainReachPixels(desc));
         drawVisible(rainLayer);
         return;
     }
-    // A drop one or two pixels wide shows no fade where it meets a surface; what shows is where
-    // it lands, so it fades out over its last rainSoftDistance units of fall instead.
-    const detail::LandingFade landing{rain.remainingLife(),
-                                      desc.rainSoftDistance.value() /
-                                          std::max(rainDesc.speed.value(), 1e-6f)};
-    detail::cullParticles(rain.instances(), frame.view.viewProjection(), frame.view.viewport,
-                          rainReachPixels(desc), visible, landing);
-    drawnRain = visible.size();
     const detail::GlStateGuard callersTarget;
     glBindFramebuffer(GL_FRAMEBUFFER, frame.sceneFramebuffer);
     // The depth attached there must not be bound for sampling while they draw: that is a
