@@ -6,7 +6,11 @@ uniform bool uShadowEnabled;
 uniform sampler2DShadow uShadowMap;
 uniform float uShadowBias;      // constant depth bias, depth units
 uniform float uShadowSlopeBias; // extra bias times tan(angle to the light)
-uniform int uShadowPcfRadius;   // kernel radius in texels; each tap is a 2x2 hardware PCF
+// Kernel radius in texels; each tap is a 2x2 hardware PCF. uShadowPcf is radius > 0: a variant
+// constant, because llvmpipe runs the kernel's loop once even for radius 0 (a second tap, masked
+// off), which cost the single-tap default 3% of a frame.
+uniform bool uShadowPcf;
+uniform int uShadowPcfRadius;
 uniform float uShadowStrength;  // 1: no diffuse light in shadow
 uniform vec2 uShadowTexel;      // 1 / shadow map size
 
@@ -21,7 +25,7 @@ float shadowAmount(vec4 lightClip, vec3 normal, vec3 toLight) {
     float cosTheta = clamp(dot(normal, toLight), 0.1, 1.0);
     float bias = uShadowBias + uShadowSlopeBias * sqrt(1.0 - cosTheta * cosTheta) / cosTheta;
     float depth = p.z - bias;
-    if (uShadowPcfRadius == 0) {
+    if (!uShadowPcf) {
         return (1.0 - texture(uShadowMap, vec3(p.xy, depth))) * uShadowStrength;
     }
     float lit = 0.0;

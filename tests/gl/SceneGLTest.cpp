@@ -54,8 +54,8 @@ TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
 
 // Programs compiled for the features each draw uses (GlContext::setShaderVariants, the default)
 // draw what the programs that branch on uniforms draw: the default scene with the weather on
-// (the post pass composes the particle layer) and one with the alternatives of each program
-// switched the other way.
+// (the post pass composes the particle layer), one with the alternatives of each program
+// switched the other way, and one with a shadow PCF kernel.
 TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     SceneDesc modern;
     modern.weather.enabled = true;
@@ -69,7 +69,9 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     others.post.fxaa = false;
     others.post.toneMapping = ToneMapping::None;
     others.shadow.enabled = false;
-    for (const SceneDesc& desc : {modern, others}) {
+    SceneDesc kernel;
+    kernel.shadow.pcfRadius = 1;
+    for (const SceneDesc& desc : {modern, others, kernel}) {
         Scene scene(*context, desc);
         Camera camera(desc.cameraDesc());
         context->setShaderVariants(false);
@@ -78,7 +80,9 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
         EXPECT_TRUE(context->shaderVariants());
         const Image fixed = render(scene, camera);
         const ImageDifference d = compareImages(branched, fixed, 2);
-        EXPECT_LE(d.maxDifference, 2) << (&desc == &modern ? "modern" : "others");
+        EXPECT_LE(d.maxDifference, 2) << (&desc == &modern   ? "modern"
+                                          : &desc == &others ? "others"
+                                                             : "kernel");
         EXPECT_EQ(d.outlierFraction, 0.0);
     }
 }

@@ -120,6 +120,22 @@ TEST_F(ShadowGLTest, LeeOfAMountainIsDarkerAndLitGroundIsUnchanged) {
     EXPECT_GT(lit, 20);
 }
 
+// A PCF kernel (shadow.pcfRadius > 0) widens the shadows' soft edges and leaves the rest: its
+// program variant has the kernel compiled in, where radius 0's has the single tap alone.
+TEST_F(ShadowGLTest, APcfKernelSoftensTheShadowsEdgesOnly) {
+    SceneDesc desc = SceneDesc().withReferenceLook();
+    Camera camera;
+    camera.setPose({6.4f, 16.0f, 6.4f}, 0.0f, -89.0f);
+    const Image single = renderWithShadows(desc, true, camera);
+    desc.shadow.pcfRadius = 2;
+    const Image kernel = renderWithShadows(desc, true, camera);
+    writeTestOutput(kernel, "shadow_pcf2." + tag() + ".png");
+    const ImageDifference d = compareImages(single, kernel, 6);
+    EXPECT_GT(d.outlierFraction, 0.001) << "the 5 x 5 kernel changed no edge";
+    EXPECT_LT(d.outlierFraction, 0.1) << "the kernel changed more than the shadows' edges";
+    EXPECT_LT(d.meanDifference, 1.0);
+}
+
 TEST_F(ShadowGLTest, FlatPlaneLitAt45DegreesHasNoAcne) {
     const fs::path dir = scratchDir("shadow");
     fs::create_directories(dir);

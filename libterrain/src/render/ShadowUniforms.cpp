@@ -13,9 +13,14 @@ ShadowUniforms::ShadowUniforms(const gl::Program& program)
     , m_lightViewProjection(program.uniform<glm::mat4>("uLightViewProjection"))
     , m_bias(program.uniform<float>("uShadowBias"))
     , m_slopeBias(program.uniform<float>("uShadowSlopeBias"))
+    , m_pcf(program.uniform<bool>("uShadowPcf"))
     , m_pcfRadius(program.uniform<int>("uShadowPcfRadius"))
     , m_strength(program.uniform<float>("uShadowStrength"))
     , m_texel(program.uniform<glm::vec2>("uShadowTexel")) {}
+
+bool ShadowUniforms::usesPcfKernel(const ShadowPass* shadow) {
+    return shadow != nullptr && shadow->desc().pcfRadius > 0;
+}
 
 void ShadowUniforms::set(const ShadowPass* shadow) const {
     m_map.set(units::kShadowMap);
@@ -27,6 +32,7 @@ void ShadowUniforms::set(const ShadowPass* shadow) const {
     m_lightViewProjection.set(shadow->lightViewProjection());
     m_bias.set(d.bias);
     m_slopeBias.set(d.slopeBias);
+    m_pcf.set(usesPcfKernel(shadow));
     m_pcfRadius.set(d.pcfRadius);
     m_strength.set(d.strength);
     m_texel.set(glm::vec2(1.0f / float(d.resolution)));

@@ -17,6 +17,8 @@ public:
     // The shadow map on units::kShadowMap, the light's matrix and the biases; or shadows off when
     // `shadow` is null. The program must be current.
     void set(const ShadowPass* shadow) const;
+    // The value of the variant bool uShadowPcf for `shadow` (null: shadows off).
+    static bool usesPcfKernel(const ShadowPass* shadow);
 
 private:
     gl::Uniform<bool> m_enabled;
@@ -24,6 +26,7 @@ private:
     gl::Uniform<glm::mat4> m_lightViewProjection;
     gl::Uniform<float> m_bias;
     gl::Uniform<float> m_slopeBias;
+    gl::Uniform<bool> m_pcf;
     gl::Uniform<int> m_pcfRadius;
     gl::Uniform<float> m_strength;
     gl::Uniform<glm::vec2> m_texel;

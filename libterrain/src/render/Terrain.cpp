@@ -457,15 +457,17 @@ void Terrain::draw(const FrameInputs& frame) {
     // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
     const bool fragmentNormals = d.fragmentNormals && !s.streamed;
     const bool debugLevels = s.debugView == TerrainDebugView::LodLevels;
-    const detail::TerrainProgram& p = s.programs.get({{"uStreamed", bool(s.streamed)},
-                                                      {"uHasHoles", bool(s.cellHoles)},
-                                                      {"uTextured", bool(s.colour)},
-                                                      {"uLayered", d.layeredMaterial},
-                                                      {"uFragmentNormals", fragmentNormals},
-                                                      {"uSplat", bool(s.splat)},
-                                                      {"uLayerMaps", bool(s.layerMaps)},
-                                                      {"uDebugLevels", debugLevels},
-                                                      {"uShadowEnabled", frame.shadow != nullptr}});
+    const detail::TerrainProgram& p =
+        s.programs.get({{"uStreamed", bool(s.streamed)},
+                        {"uHasHoles", bool(s.cellHoles)},
+                        {"uTextured", bool(s.colour)},
+                        {"uLayered", d.layeredMaterial},
+                        {"uFragmentNormals", fragmentNormals},
+                        {"uSplat", bool(s.splat)},
+                        {"uLayerMaps", bool(s.layerMaps)},
+                        {"uDebugLevels", debugLevels},
+                        {"uShadowEnabled", frame.shadow != nullptr},
+                        {"uShadowPcf", detail::ShadowUniforms::usesPcfKernel(frame.shadow)}});
     p.program.use();
     s.frameBlock.use(frame);
     p.shadow.set(frame.shadow);

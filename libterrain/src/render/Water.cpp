@@ -121,14 +121,16 @@ void Water::draw(const FrameInputs& frame) const {
     const bool refraction = d.refraction && frame.sceneColour != 0 && frame.sceneDepth != 0;
     // Foam needs the depth: the refraction's or the depth effects'.
     const bool foam = d.foam && (refraction || depthEffects);
-    const detail::WaterProgram& p = s.programs.get({{"uHaveReflection", haveReflection},
-                                                    {"uDepthEffects", depthEffects},
-                                                    {"uRefraction", refraction},
-                                                    {"uFoam", foam},
-                                                    {"uDetailNormals", d.detailNormals},
-                                                    {"uMicrofacet", d.microfacet},
-                                                    {"uFresnel", d.fresnel},
-                                                    {"uShadowEnabled", frame.shadow != nullptr}});
+    const detail::WaterProgram& p =
+        s.programs.get({{"uHaveReflection", haveReflection},
+                        {"uDepthEffects", depthEffects},
+                        {"uRefraction", refraction},
+                        {"uFoam", foam},
+                        {"uDetailNormals", d.detailNormals},
+                        {"uMicrofacet", d.microfacet},
+                        {"uFresnel", d.fresnel},
+                        {"uShadowEnabled", frame.shadow != nullptr},
+                        {"uShadowPcf", detail::ShadowUniforms::usesPcfKernel(frame.shadow)}});
     p.program.use();
     s.frameBlock.use(frame);
     p.shadow.set(frame.shadow);
