@@ -3,16 +3,17 @@
 // or a clamp), and FXAA in its "console" form (Timothy Lottes, NVIDIA, 2009-2011) on the
 // tone-mapped values: where the local contrast of luma is high, blend along the edge found from
 // the four diagonal neighbours. One pass, no intermediate target: each tap is tone mapped as it
-// is read (a few multiply-adds; a second full-screen pass costs far more on a software
-// rasteriser). Writes linear colour; the output encodes it as sRGB (GL_FRAMEBUFFER_SRGB).
+// is read (a few multiply-adds, the neighbours' luminance alone; a second full-screen pass costs
+// far more on a software rasteriser). Writes linear colour; the output encodes it as sRGB (GL_FRAMEBUFFER_SRGB).
 uniform sampler2D uHdr; // bilinear: FXAA samples between pixels along an edge
 uniform float uExposure;
 uniform bool uAces;
 uniform bool uFxaa;
 uniform vec2 uTexel; // 1 / frame size
 // A low-resolution particle layer (premultiplied colour, coverage in alpha) over the frame, here
-// rather than in a blend pass of its own. FXAA finds edges in the frame without it, and its taps
-// along an edge take the layer as it is at the pixel itself: the layer is smooth (bilinear, a few
+// rather than in a blend pass of its own. FXAA finds edges in the frame with the layer as it is at
+// the pixel over all its taps (so fog dims an edge's contrast as it does in the output), and its
+// taps along an edge take it the same way: the layer is smooth (bilinear, a few
 // frame pixels a texel) over FXAA's span, and one fetch a pixel is what llvmpipe can afford (it
 // runs every tap for every pixel, edge or not: five fetches of the layer cost it a third of the
 // pass).
@@ -24,16 +25,25 @@ vec4 pixelLayer = vec4(0.0); // the layer at this pixel, set once by main()
 out vec4 fragColour;
 
 // Krzysztof Narkowicz, "ACES Filmic Tone Mapping Curve" (2015): a rational fit of the ACES
-// reference rendering and output transforms.
+// reference rendering and output transforms. A macro, for a float or a vec3 alike.
+#define ACES_FILMIC(x) clamp(((x) * (2.51 * (x) + 0.03)) / ((x) * (2.43 * (x) + 0.59) + 0.14), 0.0, 1.0)
+
 vec3 toneMap(vec3 hdr) {
     vec3 x = max(hdr * uExposure, vec3(0.0));
-    return uAces ? clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0)
-                 : min(x, vec3(1.0));
+    return uAces ? ACES_FILMIC(x) : min(x, vec3(1.0));
 }
 
-// Perceptual luma of a linear colour (the square root stands in for the sRGB curve).
+// FXAA's perceptual luma of a linear HDR colour: the tone curve applied to its luminance (one
+// curve instead of three per tap: within a few percent of the luminance of the tone-mapped colour
+// but for saturated colours, and FXAA only compares lumas), the square root standing in for the
+// sRGB curve.
+const vec3 kLumaWeights = vec3(0.299, 0.587, 0.114);
+float toneMapLuminance(float hdr) {
+    float x = max(hdr * uExposure, 0.0);
+    return uAces ? ACES_FILMIC(x) : min(x, 1.0);
+}
 float luma(vec3 linear) {
-    return sqrt(dot(linear, vec3(0.299, 0.587, 0.114)));
+    return sqrt(toneMapLuminance(dot(linear, kLumaWeights)));
 }
 
 // The frame's HDR colour with this pixel's particle layer over it.
@@ -48,7 +58,7 @@ vec3 at(vec2 uv) {
 // Luma of the tone-mapped pixel `offset` from `pixel`, clamped to the frame.
 float lumaAt(ivec2 pixel, ivec2 offset) {
     ivec2 p = clamp(pixel + offset, ivec2(0), textureSize(uHdr, 0) - 1);
-    return luma(toneMap(texelFetch(uHdr, p, 0).rgb));
+    return luma(layered(texelFetch(uHdr, p, 0).rgb));
 }
 
 void main() {
@@ -62,7 +72,7 @@ void main() {
         fragColour = vec4(centre, 1.0);
         return;
     }
-    float lM = luma(uLayered ? toneMap(hdr) : centre);
+    float lM = luma(layered(hdr));
     float lNW = lumaAt(pixel, ivec2(-1, -1));
     float lNE = lumaAt(pixel, ivec2(1, -1));
     float lSW = lumaAt(pixel, ivec2(-1, 1));
@@ -84,6 +94,6 @@ void main() {
     dir = clamp(dir * scale, vec2(-kSpanMax), vec2(kSpanMax)) * uTexel;
     vec3 a = 0.5 * (at(uv + dir * (1.0 / 3.0 - 0.5)) + at(uv + dir * (2.0 / 3.0 - 0.5)));
     vec3 b = a * 0.5 + 0.25 * (at(uv - dir * 0.5) + at(uv + dir * 0.5));
-    float lB = luma(b);
+    float lB = sqrt(dot(b, kLumaWeights));
     fragColour = vec4(lB < lMin || lB > lMax ? a : b, 1.0);
 }
