@@ -12,7 +12,3 @@ float fogAmount(float distanceToEye, float worldHeight) {
                        : 0.0;
     return max(linear, height);
 }
-
-vec3 applyFog(vec3 colour, float distanceToEye, float worldHeight) {
-    return mix(colour, uFogColour, fogAmount(distanceToEye, worldHeight));
-}

@@ -1,12 +1,10 @@
 #version 330 core
 #include "lighting.glsl"
 #include "light.glsl"
-#include "fog.glsl"
 #include "shadow.glsl"
 #include "terrain_holes.glsl"
 #include "terrain_material.glsl"
 #include "terrain_normal.glsl"
-#include "atmosphere.glsl"
 #include "sky_light.glsl"
 
 in vec3 vWorld;
@@ -15,6 +13,7 @@ in vec3 vNormal;
 in vec2 vUv;
 in float vHole;
 flat in float vLevel;
+in vec4 vAtmosphere; // atmosphere.glsl's haze and fog: colour * a + rgb
 
 uniform bool uTextured;         // colour + detail textures, or height/slope colouring
 uniform sampler2D uColour;      // sampled raw (sRGB-encoded values), stretched once
@@ -83,5 +82,5 @@ void main() {
         colour = base * phong(n, toLight, toEye, uLightColour, skyAmbient(n, uAmbient), uDiffuse,
                               uSpecular, uShininess, shadow);
     }
-    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y), 1.0);
+    fragColour = vec4(colour * vAtmosphere.a + vAtmosphere.rgb, 1.0);
 }

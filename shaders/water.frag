@@ -1,9 +1,7 @@
 #version 330 core
 #include "lighting.glsl"
 #include "light.glsl"
-#include "fog.glsl"
 #include "shadow.glsl"
-#include "atmosphere.glsl"
 #include "sky_light.glsl"
 #include "water_surface.glsl"
 
@@ -13,8 +11,10 @@ in vec3 vNormal;
 in vec2 vUv;
 in vec4 vClip;
 in float vJacobian;
+in vec4 vAtmosphere; // atmosphere.glsl's haze and fog: colour * a + rgb
 
 uniform sampler2D uTexture;
+uniform samplerCube uSky; // reflected where the planar reflection has nothing
 uniform sampler2D uReflection;
 uniform bool uHaveReflection;
 uniform vec3 uTint;
@@ -119,5 +119,5 @@ void main() {
     // Reflected light is not see-through: the reflected share stays opaque. Refracted water
     // composes the scene behind itself, so it is opaque too.
     float alpha = uRefraction ? 1.0 : mix(opacity, 1.0, amount);
-    fragColour = vec4(applyFog(applyHaze(colour, toEye), length(toEye), vWorld.y), alpha);
+    fragColour = vec4(colour * vAtmosphere.a + vAtmosphere.rgb, alpha);
 }

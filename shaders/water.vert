@@ -2,6 +2,7 @@
 #include "shadow_vertex.glsl"
 #include "gerstner.glsl"
 #include "frame_block.glsl"
+#include "atmosphere.glsl"
 
 layout(location = 0) in vec2 aUnit; // rest-plane position in [-1, 1]^2 (times uExtent / 2)
 
@@ -15,6 +16,7 @@ out vec3 vNormal;
 out vec2 vUv;
 out vec4 vClip;
 out float vJacobian; // gerstnerEvaluate's: below 1 where crests bunch up
+out vec4 vAtmosphere; // atmosphereAt: the haze and the fog here
 
 void main() {
     // The grid is unit-sized so its extent (water.horizontalScale, which follows the terrain) is
@@ -29,6 +31,7 @@ void main() {
     vUv = (aRest / uExtent + 0.5) * uTextureRepeat + uScroll;
     vClip = uViewProjection * vec4(vWorld, 1.0);
     passLightClip(vWorld);
+    vAtmosphere = atmosphereAt(vWorld);
     gl_ClipDistance[0] = dot(vec4(vWorld, 1.0), uClipPlane);
     gl_Position = vClip;
 }
