@@ -49,7 +49,8 @@ out vec4 fragColour;
 
 void main() {
     vec3 toEye = uEye - vWorld;
-    vec3 n = rippledNormal(normalize(vNormal), vWorld.xz, length(toEye));
+    float rippleHeight;
+    vec3 n = rippledNormal(normalize(vNormal), vWorld.xz, length(toEye), rippleHeight);
     vec3 v = normalize(toEye);
     // Refraction sees the scene behind the surface; the ray's length under the water and the
     // depth it reaches come from the scene's depth, or else from the terrain's heights.
@@ -109,7 +110,7 @@ void main() {
         colour += uLightColour * uSpecular * (1.0 - shadow) *
                   microfacetGlint(n, toLight, v, uFresnelF0);
     }
-    float foam = foamAmount(depth, vJacobian, vWorld.xz);
+    float foam = foamAmount(depth, vJacobian, rippleHeight);
     if (foam > 0.0) {
         float lambert = uLit ? max(dot(n, toLight), 0.0) : 1.0;
         vec3 foamLit = uLit ? skyAmbient(n, uAmbient) + uLightColour * ((1.0 - shadow) * uDiffuse * lambert)

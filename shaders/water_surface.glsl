@@ -7,7 +7,10 @@ const float kPi = 3.14159265;
 
 // Two scrolling copies of one tileable normal map (rgb: tangent-space normal, z up; a: the
 // ripples' height, for the foam's pattern), at two scales and directions so no repeat shows.
+// The foam's pattern is the smaller copy's height, from the same tap: a texture tap is about a
+// tenth of a water fragment's cost on a software rasteriser.
 uniform bool uDetailNormals;
+uniform bool uFoam; // foam (below) reads the same map
 uniform sampler2D uDetailNormalMap;
 uniform float uDetailScale;    // world units per tile of the first copy
 uniform float uDetailStrength; // 0: the Gerstner normal alone
@@ -24,14 +27,21 @@ vec2 detailUvB(vec2 xz) { return kTurnB * xz / (uDetailScale * 0.37) + uDetailOf
 // partial-derivative blend), which is exact enough for the gentle slopes water has. They fade
 // out with distance (over about 40 tiles) as a filtered normal map would flatten: far off, many
 // ripples share a pixel, and their sharp average would show as shimmering rows at the horizon.
-vec3 rippledNormal(vec3 n, vec2 xz, float distanceToEye) {
+// `rippleHeight`: the smaller copy's height here (0..1), the foam's pattern.
+vec3 rippledNormal(vec3 n, vec2 xz, float distanceToEye, out float rippleHeight) {
+    rippleHeight = 0.0;
+    if (!uDetailNormals && !uFoam) {
+        return n;
+    }
+    vec4 mapB = texture(uDetailNormalMap, detailUvB(xz));
+    rippleHeight = mapB.a;
     if (!uDetailNormals) {
         return n;
     }
     float strength = uDetailStrength * exp(-distanceToEye / (40.0 * uDetailScale));
     vec2 a = texture(uDetailNormalMap, detailUvA(xz)).rg * 2.0 - 1.0;
     // The turned copy's slope, turned back into world axes.
-    vec2 b = transpose(kTurnB) * (texture(uDetailNormalMap, detailUvB(xz)).rg * 2.0 - 1.0);
+    vec2 b = transpose(kTurnB) * (mapB.rg * 2.0 - 1.0);
     vec2 slope = (a + b) * strength;
     return normalize(vec3(n.x + slope.x * n.y, n.y, n.z + slope.y * n.y));
 }
@@ -64,20 +74,18 @@ Behind sceneBehind(vec3 n, float surfaceDepth, float surfaceDistance) {
 }
 
 // Foam: in water shallower than uFoamDepth along the shore, and where crests bunch the surface
-// (the waves' Jacobian below uFoamCrest); broken up by the ripples' height.
-uniform bool uFoam;
+// (the waves' Jacobian below uFoamCrest); broken up by the ripples' height (rippledNormal's).
 uniform float uFoamDepth;
 uniform float uFoamCrest;
 
-float foamAmount(float depth, float jacobian, vec2 xz) {
+float foamAmount(float depth, float jacobian, float rippleHeight) {
     if (!uFoam) {
         return 0.0;
     }
     float shore = 1.0 - smoothstep(0.0, uFoamDepth, depth);
     float crest = 1.0 - smoothstep(uFoamCrest - 0.25, uFoamCrest, jacobian);
     float want = max(shore * shore, crest);
-    float pattern = texture(uDetailNormalMap, detailUvA(xz) * 2.3).a;
-    return want * smoothstep(1.0 - want, 1.15 - want, pattern);
+    return want * smoothstep(1.0 - want, 1.15 - want, rippleHeight);
 }
 
 // Sun glint from a GGX microfacet lobe (Walter et al. 2007), Smith-Schlick visibility and
