@@ -376,11 +376,14 @@ struct Terrain::Impl {
         }
         if (desc.layerMaps && desc.layeredMaterial && desc.colourTexture.empty()) {
             // 256^2 texels a tile: finer than the eye resolves at the tile sizes that suit the
-            // layers, and 1 MiB with its mipmaps for all four.
+            // layers, and 1 MiB with its mipmaps for all four. Filtered within the nearest mipmap
+            // level: blending two levels made each of the fragment's three taps cost a software
+            // rasteriser about twice as much (5% of a frame), and in these busy detail maps the
+            // step between levels does not show (docs/picture.md).
             const std::vector<Image> maps = desc.layerMapFolder.empty()
                                                 ? detail::proceduralTerrainLayerMaps(256)
                                                 : detail::loadTerrainLayerMaps(desc.layerMapFolder);
-            layerMaps = gl::Texture::create2DArray(maps);
+            layerMaps = gl::Texture::create2DArray(maps, {.minFilter = GL_LINEAR_MIPMAP_NEAREST});
             layerMaps.setLabel("terrain layer maps");
         }
         instances = gl::Buffer::create();

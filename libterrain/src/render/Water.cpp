@@ -80,7 +80,11 @@ Water::Water(GlContext& context, const WaterDesc& desc)
     s.desc = desc;
     s.texture = waterTexture(desc);
     s.texture.setLabel("water texture");
-    s.ripples = gl::Texture::create2D(detail::waterNormalTexture(256, 11));
+    // Filtered within the nearest mipmap level, as the terrain's layer maps: blending two levels
+    // doubled the cost of each of its two taps a fragment on a software rasteriser, and the
+    // ripples fade out with distance before a step between levels could show.
+    s.ripples = gl::Texture::create2D(detail::waterNormalTexture(256, 11),
+                                      {.minFilter = GL_LINEAR_MIPMAP_NEAREST});
     s.ripples.setLabel("water ripple normals");
     s.buildGrid(desc.grid);
 }
