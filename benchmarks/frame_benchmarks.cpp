@@ -302,20 +302,24 @@ BENCHMARK(BM_FrameLookBudget)
 // target: at most 3 ms on llvmpipe at 800x600), and the rain drops drawn a frame.
 void BM_FrameWeatherBudget(benchmark::State& state) {
     SceneDesc desc = allFeatures(SceneDesc());
-    if (state.range(0) == 1 || state.range(0) == 2) {
-        if (!referenceDesc(desc, /*modernLook=*/state.range(0) == 1)) {
+    const int64_t which = state.range(0);
+    const bool referenceData = which == 1 || which == 2 || which == 7 || which == 8;
+    if (referenceData) {
+        if (!referenceDesc(desc, /*modernLook=*/which != 2)) {
             state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
             return;
         }
         desc = allFeatures(desc);
     }
-    if (state.range(0) == 3) {
+    if (which == 3) {
         desc.weather.fogDownsample = 1;
     }
-    if (state.range(0) == 4 || state.range(0) == 6) {
+    const bool noRain = which == 4 || which == 6 || which == 8;
+    const bool noPuffs = which == 4 || which == 5 || which == 7;
+    if (noRain) {
         desc.weather.rain.count = 1;
     }
-    if (state.range(0) == 4 || state.range(0) == 5) {
+    if (noPuffs) {
         desc.weather.fog.spawnRate = 0.0f;
         desc.weather.fog.prewarm = false;
     }
@@ -354,6 +358,8 @@ BENCHMARK(BM_FrameWeatherBudget)
     ->Arg(4)
     ->Arg(5)
     ->Arg(6)
+    ->Arg(7)
+    ->Arg(8)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5.0);
