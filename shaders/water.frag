@@ -9,7 +9,6 @@ in vec3 vWorld;
 in vec4 vLightClip;
 in vec3 vNormal;
 in vec2 vUv;
-in vec4 vClip;
 in float vJacobian;
 in vec4 vAtmosphere; // atmosphere.glsl's haze and fog: colour * a + rgb
 
@@ -57,7 +56,7 @@ void main() {
     Behind behind;
     float depth = 1e4;
     if (uRefraction) {
-        behind = sceneBehind(n, vClip.w, length(toEye));
+        behind = sceneBehind(n, 1.0 / gl_FragCoord.w, length(toEye));
         depth = behind.path * max(v.y, 0.0);
     } else if (uDepthEffects) {
         depth = depthBelow(vWorld.xz);
@@ -95,7 +94,7 @@ void main() {
     vec3 sky = texture(uSky, reflect(-v, n)).rgb;
     vec3 reflected = sky;
     if (uHaveReflection) {
-        vec2 screen = vClip.xy / vClip.w * 0.5 + 0.5;
+        vec2 screen = gl_FragCoord.xy / uViewport;
         vec2 lookup = clamp(vec2(screen.x, 1.0 - screen.y) + n.xz * uDistortion, 0.001, 0.999);
         vec4 terrain = texture(uReflection, lookup);
         reflected = mix(sky, terrain.rgb, terrain.a * uTerrainReflection);

@@ -14,7 +14,6 @@ uniform vec2 uScroll;         // texture offset, speed * t
 out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;
-out vec4 vClip;
 out float vJacobian; // gerstnerEvaluate's: below 1 where crests bunch up
 out vec4 vAtmosphere; // atmosphereAt: the haze and the fog here
 
@@ -29,9 +28,8 @@ void main() {
     vNormal = normal;
     // The texture follows the rest position, so it scrolls but does not swim with the waves.
     vUv = (aRest / uExtent + 0.5) * uTextureRepeat + uScroll;
-    vClip = uViewProjection * vec4(vWorld, 1.0);
     passLightClip(vWorld);
     vAtmosphere = atmosphereAt(vWorld);
     gl_ClipDistance[0] = dot(vec4(vWorld, 1.0), uClipPlane);
-    gl_Position = vClip;
+    gl_Position = uViewProjection * vec4(vWorld, 1.0);
 }
