@@ -1,6 +1,7 @@
 // Aerial perspective and the distance fog, worked out per vertex (atmosphereAt, in the vertex
-// stage) and applied per fragment (applyAtmosphere): both change slowly over a triangle, and per
-// fragment their sky tap and exponentials were 7% of a frame on a software rasteriser.
+// stage) and applied per fragment as `colour * a + rgb` of the interpolated result: both change
+// slowly over a triangle, and per fragment their sky tap and exponentials were 7% of a frame on a
+// software rasteriser.
 //
 // Aerial perspective: the air between the eye and a surface scatters the sky's light toward the
 // eye and hides the surface behind it, the more the longer the path. The light it scatters is

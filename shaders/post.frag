@@ -4,7 +4,8 @@
 // tone-mapped values: where the local contrast of luma is high, blend along the edge found from
 // the four diagonal neighbours. One pass, no intermediate target: each tap is tone mapped as it
 // is read (a few multiply-adds, the neighbours' luminance alone; a second full-screen pass costs
-// far more on a software rasteriser). Writes linear colour; the output encodes it as sRGB (GL_FRAMEBUFFER_SRGB).
+// more on a software rasteriser than the tone mapping it saves). Writes linear colour; the output
+// encodes it as sRGB (GL_FRAMEBUFFER_SRGB).
 uniform sampler2D uHdr; // bilinear: FXAA samples between pixels along an edge
 uniform float uExposure;
 uniform bool uAces;
