@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <filesystem>
+#include <utility>
 
 namespace terrain::test {
 namespace {
@@ -71,7 +72,10 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     others.shadow.enabled = false;
     SceneDesc kernel;
     kernel.shadow.pcfRadius = 1;
-    for (const SceneDesc& desc : {modern, others, kernel}) {
+    const std::pair<const char*, const SceneDesc*> cases[] = {
+        {"modern", &modern}, {"others", &others}, {"kernel", &kernel}};
+    for (const auto& [name, descPtr] : cases) {
+        const SceneDesc& desc = *descPtr;
         Scene scene(*context, desc);
         Camera camera(desc.cameraDesc());
         context->setShaderVariants(false);
@@ -80,10 +84,8 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
         EXPECT_TRUE(context->shaderVariants());
         const Image fixed = render(scene, camera);
         const ImageDifference d = compareImages(branched, fixed, 2);
-        EXPECT_LE(d.maxDifference, 2) << (&desc == &modern   ? "modern"
-                                          : &desc == &others ? "others"
-                                                             : "kernel");
-        EXPECT_EQ(d.outlierFraction, 0.0);
+        EXPECT_LE(d.maxDifference, 2) << name;
+        EXPECT_EQ(d.outlierFraction, 0.0) << name;
     }
 }
 
