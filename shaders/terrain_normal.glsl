@@ -1,16 +1,25 @@
 // The terrain's normal at any world (x, z), from its heights at sample resolution: central
 // differences one sample apart on the bilinear heights, as terrain_patch.glsl does per vertex,
 // here per fragment so a coarse LOD triangle still shades with the finest level's detail.
+// Those differences are the bilinear interpolation of each sample's own (the weights do not
+// change under a shift of one sample, nor does the clamp at the edges), so with
+// uDifferenceTexture they come from one tap of a texture of them (core/HeightDifferences), not
+// four of the heights.
 #include "terrain_field.glsl"
+uniform bool uDifferenceTexture;      // TerrainDesc::fragmentNormalTexture
+uniform sampler2D uHeightDifferences; // RG16_SNORM (left - right, down - up) / uDifferenceScale
+uniform float uDifferenceScale;
 
 vec3 fieldNormalAt(vec2 xz) {
     vec2 texel = 1.0 / (uFieldMax + 1.0);
     vec2 g = clamp((xz - uOrigin) / uSpacing, vec2(0.0), uFieldMax);
     vec2 at = (g + 0.5) * texel;
-    float left = texture(uHeights, at - vec2(texel.x, 0.0)).r;
-    float right = texture(uHeights, at + vec2(texel.x, 0.0)).r;
-    float down = texture(uHeights, at - vec2(0.0, texel.y)).r;
-    float up = texture(uHeights, at + vec2(0.0, texel.y)).r;
-    return normalize(vec3((left - right) * uSpacing.y, 2.0 * uSpacing.x * uSpacing.y,
-                          (down - up) * uSpacing.x));
+    vec2 d;
+    if (uDifferenceTexture) {
+        d = texture(uHeightDifferences, at).rg * uDifferenceScale;
+    } else {
+        d.x = texture(uHeights, at - vec2(texel.x, 0.0)).r - texture(uHeights, at + vec2(texel.x, 0.0)).r;
+        d.y = texture(uHeights, at - vec2(0.0, texel.y)).r - texture(uHeights, at + vec2(0.0, texel.y)).r;
+    }
+    return normalize(vec3(d.x * uSpacing.y, 2.0 * uSpacing.x * uSpacing.y, d.y * uSpacing.x));
 }

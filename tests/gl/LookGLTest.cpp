@@ -204,6 +204,28 @@ TEST_F(LookGLTest, FragmentNormalsShadeCoarseLodLikeTheFinest) {
     EXPECT_LT(perFragment, perVertex / 2.0);
 }
 
+// The fragment normals' texture of height differences gives the normals four height taps give:
+// close over the island's slopes at a coarse LOD, where the fragment normals are all the detail
+// there is, the two frames match to a level or two (16-bit rounding), and a frame whose normals
+// were wrong (those of the per-vertex path) would not.
+TEST_F(LookGLTest, FragmentNormalsFromTheDifferenceTextureMatchTheFourTaps) {
+    SceneDesc desc;
+    desc.post.fxaa = false;
+    desc.terrain.lod.vertexSpacingPixels = 40.0f;
+    const Camera camera = cameraAt({4.0f, 3.2f, 4.0f}, 45.0f, -50.0f);
+    const Image oneTap = render(desc, camera);
+    desc.terrain.fragmentNormalTexture = false;
+    const Image fourTaps = render(desc, camera);
+    desc.terrain.fragmentNormals = false;
+    const Image perVertex = render(desc, camera);
+    const ImageDifference same = compareImages(oneTap, fourTaps, 2);
+    EXPECT_LT(same.outlierFraction, 0.001)
+        << writeTestOutput(same.diff, "normal_texture." + tag() + ".diff.png");
+    EXPECT_LE(same.maxDifference, 4);
+    EXPECT_GT(compareImages(oneTap, perVertex, 2).outlierFraction, 0.05)
+        << "the view must depend on the fragment normals";
+}
+
 // The layered material replaces the bands: close over the slopes it draws both grass (green
 // over red and blue) and rock (grey) in the same view, and the frame is another one than the
 // bands'.

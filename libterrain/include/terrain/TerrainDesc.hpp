@@ -41,9 +41,16 @@ struct TerrainDesc {
     // world-space noise, with height-based transitions and per-layer colour variation (the
     // default); false: the reference look's smooth height/slope bands.
     bool layeredMaterial = true;
-    // Normals from the heights at sample resolution in the fragment shader (four taps), so coarse
-    // LOD levels shade as finely as the finest; false: per vertex, interpolated.
+    // Normals from the heights at sample resolution in the fragment shader, so coarse LOD levels
+    // shade as finely as the finest; false: per vertex, interpolated. A streamed terrain has
+    // them per vertex whatever this says.
     bool fragmentNormals = true;
+    // With fragmentNormals: the fragments read each sample's height differences from a texture
+    // of their own, one tap instead of four of the heights for the same normals (about 4% of a
+    // frame on a software rasteriser), at the price of as much GPU memory again as the height
+    // texture (4 bytes a sample) and of making and uploading it at start (0.2-0.4 s for 4097^2
+    // samples there); false: four taps.
+    bool fragmentNormalTexture = true;
     // For the layered material, a splat map stretched once over the terrain (as colourTexture):
     // its red, green, blue and alpha are the weights of sand, grass, rock and snow (an RGB map
     // has no snow), replacing the height, slope and noise rules; the height-based transitions

@@ -227,6 +227,8 @@ void describe(V& v, TerrainDesc& d) {
             "sand, grass, rock, snow as noise-blended layers (false: smooth bands)");
     v.field("fragmentNormals", d.fragmentNormals,
             "normals at sample resolution per fragment (false: per vertex)");
+    v.field("fragmentNormalTexture", d.fragmentNormalTexture,
+            "fragment normals from a texture of height differences, 1 tap (false: 4 of heights)");
     v.field("splatMap", d.splatMap,
             "RGBA weights of sand, grass, rock, snow stretched over the terrain; \"\": rules");
     v.field("layerMaps", d.layerMaps,

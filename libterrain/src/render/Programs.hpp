@@ -112,6 +112,9 @@ struct TerrainProgram {
     gl::Sampler sky; // aerial perspective's colour
     gl::Uniform<bool> layered;
     gl::Uniform<bool> fragmentNormals;
+    gl::Uniform<bool> differenceTexture;
+    gl::Sampler heightDifferences;
+    gl::Uniform<float> differenceScale;
     gl::Uniform<bool> splat;
     gl::Sampler splatMap;
     gl::Uniform<bool> layerMaps;

@@ -6,6 +6,7 @@
 
 #include "core/CoarseHeightfield.hpp"
 #include "core/GridMesh.hpp"
+#include "core/HeightDifferences.hpp"
 #include "core/ProceduralTextures.hpp"
 #include "core/SplatMap.hpp"
 #include "core/TerrainLayerMaps.hpp"
@@ -21,6 +22,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <future>
 #include <limits>
 #include <optional>
 
@@ -123,6 +125,19 @@ gl::Texture floatTexture(int width, int height, const float* data, GLenum filter
     return texture;
 }
 
+// detail::HeightDifferences as an RG16_SNORM texture, filtered and clamped as the heights are.
+gl::Texture differenceTexture(int width, int height, const std::int16_t* texels) {
+    gl::Texture texture =
+        gl::Texture::createStorage2D(width, height, GL_RG16_SNORM, GL_RG, GL_SHORT,
+                                     {.mipmaps = false,
+                                      .wrap = GL_CLAMP_TO_EDGE,
+                                      .minFilter = GL_LINEAR,
+                                      .magFilter = GL_LINEAR});
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RG, GL_SHORT, texels);
+    return texture;
+}
+
 // One byte per cell (the quad between four samples), 1 where any corner is a hole: a fragment
 // finds its cell with one fetch, at every LOD.
 gl::Texture cellHoleTexture(const Heightfield& field) {
@@ -187,6 +202,10 @@ struct Terrain::Impl {
     std::optional<detail::StreamedHeights> streamed;
     std::optional<LodQuadtree> tree;
     gl::Texture heights;
+    // The fragment normals' one-tap differences (detail::HeightDifferences); only when the
+    // fragments take their normals from the field (TerrainDesc::fragmentNormals, in memory).
+    gl::Texture differences;
+    float differenceScale = 1.0f;
     gl::Texture lodHeights; // the LOD distance reference, LodQuadtree::lodGrid()
     gl::Texture cellHoles;  // R8UI per cell, 1 where a corner is a hole; only with holes
     gl::Texture colour;
@@ -304,6 +323,9 @@ struct Terrain::Impl {
         }
     }
 
+    // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
+    bool usesFragmentNormals() const { return desc.fragmentNormals && !streamed; }
+
     // A streamed terrain draws the skirts too: in memory neighbouring patches meet exactly.
     GLsizei indexCount(const PatchGrid& grid) const {
         return grid.indexCount + (streamed ? grid.skirtIndexCount : 0);
@@ -337,6 +359,11 @@ struct Terrain::Impl {
                             std::to_string(field.height()) +
                             " exceeds the GL texture size limit of " + std::to_string(maxSize));
         }
+        // Made on another thread while this one builds the tree and uploads the heights.
+        std::future<detail::HeightDifferences> made;
+        if (usesFragmentNormals() && desc.fragmentNormalTexture) {
+            made = std::async(std::launch::async, detail::heightDifferences, std::cref(field));
+        }
         if (streamed) {
             const HeightTileSourceInfo& info = streamed->info();
             tree.emplace(info.width, info.height, info.spacing, field, desc.lodTree);
@@ -351,6 +378,17 @@ struct Terrain::Impl {
                                 std::uint64_t(field.width()) * std::uint64_t(field.height()) * 4,
                                 "stream it instead (terrain.streaming.enabled)");
         heights.setLabel("terrain heights");
+        if (made.valid()) {
+            const detail::HeightDifferences d = made.get();
+            differences = differenceTexture(field.width(), field.height(), d.texels.get());
+            differenceScale = d.scale;
+            context.checkAllocation(
+                "the terrain's " + std::to_string(field.width()) + "x" +
+                    std::to_string(field.height()) + " RG16 height-difference texture",
+                std::uint64_t(field.width()) * std::uint64_t(field.height()) * 4,
+                "read the normals from the heights (terrain.fragmentNormalTexture = false)");
+            differences.setLabel("terrain height differences");
+        }
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
         lodHeights.setLabel("terrain LOD heights");
@@ -457,8 +495,7 @@ void Terrain::draw(const FrameInputs& frame) {
     s.signature = signatureOf(s.selection);
     s.resolveTiles(s.selection, s.tiles);
     const std::size_t fullCount = s.uploadPatches(s.selection, s.tiles);
-    // A streamed terrain has no full-resolution texture for the fragments: its vertices' normals.
-    const bool fragmentNormals = d.fragmentNormals && !s.streamed;
+    const bool fragmentNormals = s.usesFragmentNormals();
     const bool debugLevels = s.debugView == TerrainDebugView::LodLevels;
     const detail::TerrainProgram& p =
         s.programs.get({{"uStreamed", bool(s.streamed)},
@@ -466,6 +503,7 @@ void Terrain::draw(const FrameInputs& frame) {
                         {"uTextured", bool(s.colour)},
                         {"uLayered", d.layeredMaterial},
                         {"uFragmentNormals", fragmentNormals},
+                        {"uDifferenceTexture", bool(s.differences)},
                         {"uSplat", bool(s.splat)},
                         {"uLayerMaps", bool(s.layerMaps)},
                         {"uDebugLevels", debugLevels},
@@ -489,6 +527,12 @@ void Terrain::draw(const FrameInputs& frame) {
     p.debugLevels.set(debugLevels);
     p.layered.set(d.layeredMaterial);
     p.fragmentNormals.set(fragmentNormals);
+    p.differenceTexture.set(bool(s.differences));
+    p.heightDifferences.set(detail::units::kHeightDifferences);
+    p.differenceScale.set(s.differenceScale);
+    if (s.differences) {
+        s.differences.bind(detail::units::kHeightDifferences);
+    }
     p.splat.set(bool(s.splat));
     p.splatMap.set(detail::units::kSplat);
     if (s.splat) {

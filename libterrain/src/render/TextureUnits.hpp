@@ -26,7 +26,8 @@ inline constexpr gl::TextureUnit kParticleLayer{15}; // low-resolution fog puffs
 // Past the 16 units one stage may sample in GL 3.3, which is allowed: that limit counts the
 // samplers a stage uses (the terrain's vertex stage uses four), and binding points go up to
 // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (at least 48).
-inline constexpr gl::TextureUnit kHeightTileHoles{16}; // a streamed terrain's hole masks (array)
+inline constexpr gl::TextureUnit kHeightTileHoles{16};   // a streamed terrain's hole masks (array)
+inline constexpr gl::TextureUnit kHeightDifferences{17}; // the terrain's RG16 height differences
 } // namespace units
 
 } // namespace terrain::detail
