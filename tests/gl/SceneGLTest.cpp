@@ -135,6 +135,48 @@ TEST_F(SceneGLTest, CalmWaterReflectsTheIsland) {
     EXPECT_GT(d.outlierFraction, 0.02) << "the planar reflection must show in the water";
 }
 
+// The planar reflection shows the terrain's shadows, as the main view does: it draws the
+// terrain with the main pass's program (one compile fewer in the first frame), shadow lookup
+// included. Turning the shadows off brightens part of it (the reflected terrain is dark, and
+// small at half resolution, so a few dozen pixels by a few levels) and darkens none.
+TEST_F(SceneGLTest, TheReflectionShowsTheTerrainsShadows) {
+    SceneDesc desc;
+    desc.weather.enabled = false;
+    ASSERT_TRUE(desc.shadow.enabled);
+    // Low over the water north-east of the island, facing the slopes its peaks shade.
+    const Camera camera = cameraAt({16.0f, 0.5f, 16.0f}, -135.0f, 0.0f);
+    auto reflection = [&](const SceneDesc& d) {
+        Scene scene(*context, d);
+        Camera c = camera;
+        render(scene, c);
+        return scene.reflection().readColour();
+    };
+    const Image shadowed = reflection(desc);
+    desc.shadow.enabled = false;
+    const Image lit = reflection(desc);
+    ASSERT_EQ(shadowed.width(), lit.width());
+    ASSERT_EQ(shadowed.height(), lit.height());
+    const auto a = shadowed.u8();
+    const auto b = lit.u8();
+    const int channels = shadowed.channels();
+    std::size_t darker = 0;
+    std::size_t brighter = 0;
+    const std::size_t pixels = std::size_t(shadowed.width()) * std::size_t(shadowed.height());
+    for (std::size_t p = 0; p < pixels; ++p) {
+        int difference = 0;
+        for (int c = 0; c < 3; ++c) {
+            difference += int(b[p * channels + c]) - int(a[p * channels + c]);
+        }
+        darker += difference > 2 ? 1 : 0;
+        brighter += difference < -2 ? 1 : 0;
+    }
+    // 37 of its 80x60 pixels here; none when the reflection drew without the shadow map.
+    EXPECT_GT(darker, 15u) << "shadows must darken the reflected terrain "
+                           << writeTestOutput(shadowed, "reflection_shadowed.png") << " "
+                           << writeTestOutput(lit, "reflection_lit.png");
+    EXPECT_EQ(brighter, 0u);
+}
+
 TEST_F(SceneGLTest, WavesAtAFixedTimeMatchGolden) {
     SceneDesc desc;
     desc.water.waves = GerstnerWaves::referencePreset(0.3f);

@@ -97,10 +97,11 @@ struct Scene::Impl {
 
     // Everything that shows in the water's planar reflection (the terrain, once it exists).
     void drawReflected(const RenderView& view) {
-        FrameInputs frame = frameFor(view);
-        // Shadows in a rippled half-resolution reflection are not worth their cost.
-        frame.shadow = nullptr;
-        terrain.draw(frame);
+        // With the shadows, as the main view: the reflection then draws with the main pass's
+        // terrain program, not one of its own, which a software rasteriser compiles in the first
+        // frame (0.06-0.12 s of 1.7 s cold); the shadow taps of a half-resolution reflection
+        // cost a frame about 0.3 ms there.
+        terrain.draw(frameFor(view));
     }
 };
 
