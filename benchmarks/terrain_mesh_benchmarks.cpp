@@ -6,6 +6,7 @@
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/TerrainMesh.hpp>
 
+#include "core/HeightDifferences.hpp"
 #include "core/MeshKernels.hpp"
 
 #include <benchmark/benchmark.h>
@@ -110,6 +111,36 @@ void BM_Normals(benchmark::State& state) {
     state.SetBytesProcessed(state.iterations() * std::int64_t(normals.size() * sizeof(float)));
 }
 BENCHMARK(BM_Normals)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The fragment normals' height differences (core/HeightDifferences), made at start while the
+// GL thread uploads the heights: output into fresh memory each time, as at start.
+void BM_HeightDifferences(benchmark::State& state) {
+    const int size = int(state.range(0));
+    const Heightfield& field = fieldOfSize(size);
+    for (auto _ : state) {
+        detail::HeightDifferences d = detail::heightDifferences(field);
+        benchmark::DoNotOptimize(d.texels.get());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(size) * size);
+}
+BENCHMARK(BM_HeightDifferences)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Its floor: writing as many bytes (4 a sample) into fresh memory, page faults included.
+void BM_FreshWriteOfHeightDifferenceBytes(benchmark::State& state) {
+    const std::size_t count = std::size_t(state.range(0)) * std::size_t(state.range(0)) * 2;
+    for (auto _ : state) {
+        std::unique_ptr<std::int16_t[]> texels(new std::int16_t[count]);
+        std::memset(texels.get(), 1, count * sizeof(std::int16_t));
+        benchmark::DoNotOptimize(texels.get());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0));
+}
+BENCHMARK(BM_FreshWriteOfHeightDifferenceBytes)
+    ->Arg(4097)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The reference engine's build: 6 vertices per quad (no index buffer), position + normal + uv,
 // appended with push_back into vectors that start empty, a face normal per triangle.
