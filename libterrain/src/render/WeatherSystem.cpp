@@ -33,8 +33,9 @@ struct Layer {
 };
 
 // `srgb`: the sprite's colour is sRGB-encoded (an image file). The procedural sprites are white,
-// the same either way, and a linear texture samples faster on software rasterisers.
-Layer makeLayer(const gl::Buffer& corners, Image sprite, bool srgb) {
+// the same either way, and a linear texture samples faster on software rasterisers. An empty
+// `sprite` makes no texture: the procedural drop is a formula (particle.frag's uRainProfile).
+Layer makeLayer(const gl::Buffer& corners, const Image& sprite, bool srgb) {
     Layer layer;
     layer.vao = gl::VertexArray::create();
     layer.vao.bind();
@@ -44,7 +45,9 @@ Layer makeLayer(const gl::Buffer& corners, Image sprite, bool srgb) {
     glBindBuffer(GL_ARRAY_BUFFER, layer.instances.id());
     layer.vao.floatAttribute(1, 4, sizeof(ParticleInstance), 0, 1);
     glBindVertexArray(0);
-    layer.sprite = gl::Texture::create2D(sprite, {.srgb = srgb, .wrap = GL_CLAMP_TO_EDGE});
+    if (!sprite.empty()) {
+        layer.sprite = gl::Texture::create2D(sprite, {.srgb = srgb, .wrap = GL_CLAMP_TO_EDGE});
+    }
     return layer;
 }
 
@@ -132,12 +135,11 @@ struct WeatherSystem::Impl {
         programFor(true, desc.softParticles);
         const float quad[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
         corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(quad));
-        rainLayer = makeLayer(corners, rainImage.empty() ? detail::rainSprite(64) : rainImage,
-                              !rainImage.empty());
+        rainLayer = makeLayer(corners, rainImage, true);
         const bool fogFromFile = !fogImage.empty();
-        Image fogSprite = fogFromFile ? std::move(fogImage) : detail::fogSprite(128, 11);
+        const Image fogSprite = fogFromFile ? std::move(fogImage) : detail::fogSprite(128, 11);
         fogWhite = isWhite(fogSprite);
-        fogLayer = makeLayer(corners, std::move(fogSprite), fogFromFile);
+        fogLayer = makeLayer(corners, fogSprite, fogFromFile);
         rainImage = Image();
         fogImage = Image();
         glMade = true;
@@ -178,7 +180,9 @@ struct WeatherSystem::Impl {
         }
         // Streamed each frame: the simulation moved every particle.
         layer.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span(visible)), GL_STREAM_DRAW);
-        layer.sprite.bind(detail::units::kColour);
+        if (layer.sprite) {
+            layer.sprite.bind(detail::units::kColour);
+        }
         layer.vao.bind();
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(visible.size()));
         glBindVertexArray(0);
