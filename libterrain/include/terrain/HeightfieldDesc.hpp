@@ -49,6 +49,8 @@ struct HeightfieldDesc {
 
     // Default of maxBytes.
     static constexpr std::size_t kDefaultMaxBytes = std::size_t(4) << 30;
+    // The limit maxBytes sets: itself, or its default where it is 0.
+    std::size_t byteLimit() const { return maxBytes == 0 ? kDefaultMaxBytes : maxBytes; }
     // Default of horizontalScale.
     static constexpr float kDefaultHorizontalScale = 0.05f;
     // Where maxBytes is set, named by errors that refuse a size.

@@ -107,8 +107,7 @@ void checkBlockSize(GDALDataset& ds, GDALRasterBand& band, const HeightfieldDesc
     const std::uint64_t bytes = std::uint64_t(std::max(bx, 0)) * std::uint64_t(std::max(by, 0)) *
                                 std::uint64_t(GDALGetDataTypeSizeBytes(band.GetRasterDataType())) *
                                 std::uint64_t(bands);
-    const std::size_t limit =
-        desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
+    const std::size_t limit = desc.byteLimit();
     // A raster over the limit is refused in memory by its size, with that message, and streamed
     // a tile at a time, which the limit does not bound; this is for the raster within it.
     const std::uint64_t raster =

@@ -30,7 +30,7 @@ std::string sizeText(long long w, long long h) {
 }
 
 // Refuses sizes before anything of that size is allocated.
-void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view name) {
+void checkSize(long long w, long long h, std::size_t limit, std::string_view name) {
     if (w <= 0 || h <= 0) {
         throw Error(ErrorCode::BadData, "heightfield " + inQuotes(name) + ": size " +
                                             sizeText(w, h) +
@@ -41,7 +41,6 @@ void checkSize(long long w, long long h, std::size_t maxBytes, std::string_view 
                     "heightfield " + inQuotes(name) + ": size " + sizeText(w, h) +
                         " is too small; a heightfield needs at least 2 samples along each side");
     }
-    const std::size_t limit = maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : maxBytes;
     const auto samples = static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h);
     if (samples > limit / sizeof(float)) {
         throw Error(ErrorCode::LimitExceeded,
@@ -169,7 +168,7 @@ Heightfield Heightfield::load(const std::filesystem::path& path, const Heightfie
 Heightfield Heightfield::fromSource(HeightfieldSource& source, const HeightfieldDesc& desc) {
     desc.validate();
     const HeightfieldSourceInfo& info = source.info();
-    checkSize(info.width, info.height, desc.maxBytes, info.name);
+    checkSize(info.width, info.height, desc.byteLimit(), info.name);
     const auto w = std::size_t(info.width);
     std::vector<float> raw(w * std::size_t(info.height));
     // Bands of rows, each scanned while it is still in the cache: one sweep over memory for
@@ -197,7 +196,7 @@ Heightfield Heightfield::fromImage(const Image& image, const HeightfieldDesc& de
 Heightfield Heightfield::fromSamples(int width, int height, std::span<const float> samples,
                                      const HeightfieldDesc& desc, std::string_view sourceName) {
     desc.validate();
-    checkSize(width, height, desc.maxBytes, sourceName);
+    checkSize(width, height, desc.byteLimit(), sourceName);
     return fromSamples(width, height, std::vector<float>(samples.begin(), samples.end()), desc,
                        sourceName);
 }
@@ -205,7 +204,7 @@ Heightfield Heightfield::fromSamples(int width, int height, std::span<const floa
 Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&& samples,
                                      const HeightfieldDesc& desc, std::string_view sourceName) {
     desc.validate();
-    checkSize(width, height, desc.maxBytes, sourceName);
+    checkSize(width, height, desc.byteLimit(), sourceName);
     const std::size_t count = std::size_t(width) * std::size_t(height);
     if (samples.size() != count) {
         throw Error(ErrorCode::BadData, "heightfield " + inQuotes(sourceName) + ": " +

@@ -23,8 +23,7 @@ std::unique_ptr<HeightfieldSource> HeightfieldSource::open(const std::filesystem
     // decode 4x the height limit. The pixel limit is the heights' own: an 8-bit grey header that
     // claims 100000x100000 is 10 GB decoded but 40 GB of heights, and must be refused before the
     // decode allocates anything.
-    const std::size_t limit =
-        desc.maxBytes == 0 ? HeightfieldDesc::kDefaultMaxBytes : desc.maxBytes;
+    const std::size_t limit = desc.byteLimit();
     const std::size_t imageLimit =
         limit > std::numeric_limits<std::size_t>::max() / 4 ? limit : limit * 4;
     Image image =
