@@ -25,7 +25,25 @@
 namespace terrain {
 namespace {
 
-using namespace detail;
+// The pieces of the export this file puts together (export/Tile*.hpp, core/Tile*.hpp).
+using detail::FieldFrame;
+using detail::GridPoint;
+using detail::inShard;
+using detail::placeTileGrid;
+using detail::SampleRegion;
+using detail::sampleTileHeights;
+using detail::TileContent;
+using detail::TileFile;
+using detail::TileFormat;
+using detail::TileGrid;
+using detail::TileId;
+using detail::TileIndexInputs;
+using detail::TileMesh;
+using detail::TileOutput;
+using detail::TilePyramidPlan;
+using detail::TileSamples;
+using detail::TileScheme;
+
 namespace fs = std::filesystem;
 
 // The desc's sample rectangle, checked against the field.
