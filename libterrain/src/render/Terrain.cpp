@@ -114,28 +114,27 @@ std::uint64_t signatureOf(const LodSelection& selection) {
     return hash;
 }
 
-// A one-channel float texture straight from `data` (width * height floats, row 0 first), clamped
-// at the edges, without mipmaps.
-gl::Texture floatTexture(int width, int height, const float* data, GLenum filter) {
+// A texture without mipmaps, clamped at the edges, straight from `data` (row 0 first, rows
+// `alignment`-byte aligned).
+gl::Texture clampedTexture(int width, int height, GLenum internalFormat, GLenum format, GLenum type,
+                           GLenum filter, const void* data, int alignment = 4) {
     gl::Texture texture = gl::Texture::createStorage2D(
-        width, height, GL_R32F, GL_RED, GL_FLOAT,
+        width, height, internalFormat, format, type,
         {.mipmaps = false, .wrap = GL_CLAMP_TO_EDGE, .minFilter = filter, .magFilter = filter});
+    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, format, type, data);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RED, GL_FLOAT, data);
     return texture;
 }
 
-// detail::HeightDifferences as an RG16_SNORM texture, filtered and clamped as the heights are.
+// A one-channel float texture of width * height floats.
+gl::Texture floatTexture(int width, int height, const float* data, GLenum filter) {
+    return clampedTexture(width, height, GL_R32F, GL_RED, GL_FLOAT, filter, data);
+}
+
+// detail::HeightDifferences as an RG16_SNORM texture, filtered as the heights are.
 gl::Texture differenceTexture(int width, int height, const std::int16_t* texels) {
-    gl::Texture texture =
-        gl::Texture::createStorage2D(width, height, GL_RG16_SNORM, GL_RG, GL_SHORT,
-                                     {.mipmaps = false,
-                                      .wrap = GL_CLAMP_TO_EDGE,
-                                      .minFilter = GL_LINEAR,
-                                      .magFilter = GL_LINEAR});
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RG, GL_SHORT, texels);
-    return texture;
+    return clampedTexture(width, height, GL_RG16_SNORM, GL_RG, GL_SHORT, GL_LINEAR, texels);
 }
 
 // One byte per cell (the quad between four samples), 1 where any corner is a hole: a fragment
@@ -150,16 +149,8 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
                 field.cellIsHole(i, j) ? 1 : 0;
         }
     }
-    gl::Texture texture =
-        gl::Texture::createStorage2D(w, h, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
-                                     {.mipmaps = false,
-                                      .wrap = GL_CLAMP_TO_EDGE,
-                                      .minFilter = GL_NEAREST,
-                                      .magFilter = GL_NEAREST});
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, cells.data());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    return texture;
+    return clampedTexture(w, h, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, GL_NEAREST, cells.data(),
+                          1);
 }
 
 std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
