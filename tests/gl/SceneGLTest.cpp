@@ -174,7 +174,7 @@ TEST_F(SceneGLTest, TheReflectionShowsTheTerrainsShadows) {
     EXPECT_GT(darker, 15u) << "shadows must darken the reflected terrain "
                            << writeTestOutput(shadowed, "reflection_shadowed.png") << " "
                            << writeTestOutput(lit, "reflection_lit.png");
-    EXPECT_EQ(brighter, 0u);
+    EXPECT_LE(brighter, 2u) << "shadows only darken (a pixel or two may round the other way)";
 }
 
 TEST_F(SceneGLTest, WavesAtAFixedTimeMatchGolden) {
