@@ -18,8 +18,10 @@ vec3 fieldNormalAt(vec2 xz) {
     if (uDifferenceTexture) {
         d = texture(uHeightDifferences, at).rg * uDifferenceScale;
     } else {
-        d.x = texture(uHeights, at - vec2(texel.x, 0.0)).r - texture(uHeights, at + vec2(texel.x, 0.0)).r;
-        d.y = texture(uHeights, at - vec2(0.0, texel.y)).r - texture(uHeights, at + vec2(0.0, texel.y)).r;
+        vec2 dx = vec2(texel.x, 0.0);
+        vec2 dz = vec2(0.0, texel.y);
+        d.x = texture(uHeights, at - dx).r - texture(uHeights, at + dx).r;
+        d.y = texture(uHeights, at - dz).r - texture(uHeights, at + dz).r;
     }
     return normalize(vec3(d.x * uSpacing.y, 2.0 * uSpacing.x * uSpacing.y, d.y * uSpacing.x));
 }

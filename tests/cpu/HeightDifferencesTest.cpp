@@ -52,9 +52,10 @@ TEST(HeightDifferences, TheirBilinearTapIsTheFourTapCentralDifferenceEverywhere)
     const int h = 23;
     const Heightfield field = randomField(w, h, 7);
     const std::vector<float> heights(field.heights().begin(), field.heights().end());
-    const std::vector<std::int16_t> texels = texelsOf(detail::heightDifferences(field));
+    const detail::HeightDifferences d = detail::heightDifferences(field);
+    const std::vector<std::int16_t> texels = texelsOf(d);
     ASSERT_EQ(texels.size(), heights.size() * 2);
-    const double unit = detail::heightDifferences(field).scale / 32767.0;
+    const double unit = d.scale / 32767.0;
     std::mt19937 random(11);
     // Over the whole field, borders included, where the clamp decides the outer neighbours.
     std::uniform_real_distribution<double> u(0.0, w - 1.0);

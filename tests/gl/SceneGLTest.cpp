@@ -138,7 +138,8 @@ TEST_F(SceneGLTest, CalmWaterReflectsTheIsland) {
 // The planar reflection shows the terrain's shadows, as the main view does: it draws the
 // terrain with the main pass's program (one compile fewer in the first frame), shadow lookup
 // included. Turning the shadows off brightens part of it (the reflected terrain is dark, and
-// small at half resolution, so a few dozen pixels by a few levels) and darkens none.
+// small at half resolution, so a few dozen pixels by a few levels) and darkens at most a pixel
+// or two, by rounding.
 TEST_F(SceneGLTest, TheReflectionShowsTheTerrainsShadows) {
     SceneDesc desc;
     desc.weather.enabled = false;

@@ -48,7 +48,7 @@ struct TerrainDesc {
     // With fragmentNormals: the fragments read each sample's height differences from a texture
     // of their own, one tap instead of four of the heights for the same normals (about 4% of a
     // frame on a software rasteriser), at the price of as much GPU memory again as the height
-    // texture (4 bytes a sample) and of making and uploading it at start (0.2-0.4 s for 4097^2
+    // texture (4 bytes a sample) and of making and uploading it at start (about 0.2 s for 4097^2
     // samples there); false: four taps.
     bool fragmentNormalTexture = true;
     // For the layered material, a splat map stretched once over the terrain (as colourTexture):
