@@ -534,6 +534,58 @@ TEST(LodTest, OrthographicScreenDrawsOneUniformLevelWhateverTheEye) {
     EXPECT_EQ(tree.uniformLevel({.vertexSpacingPixels = 1e6f}, screen), tree.levels() - 1);
 }
 
+// A low sun's shadow map sees the ground at a slant, foreshortened along the map's y: its level
+// follows the pixels a step across the ground spans, not the view's y scale (which chose a level
+// whose vertices were half or a third as far apart as asked).
+TEST(LodTest, ASlantedOrthographicViewSpacesVerticesAcrossTheGroundAsAsked) {
+    const Heightfield field = generateIsland({.seed = 3, .width = 2049});
+    const LodQuadtree tree(field, {.patchSize = 16});
+    const glm::vec3 lo = field.worldMin();
+    const glm::vec3 hi = field.worldMax();
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const glm::vec3 toSun = glm::normalize(glm::vec3(-9.0f, 4.5f, 9.0f)); // 19.5 degrees up
+    const glm::mat4 view = glm::lookAt(centre + toSun * 40.0f, centre, glm::vec3(0, 1, 0));
+    glm::vec3 mn(1e30f);
+    glm::vec3 mx(-1e30f);
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+        const glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
+        mn = glm::min(mn, p);
+        mx = glm::max(mx, p);
+    }
+    const glm::mat4 viewProjection =
+        glm::ortho(mn.x, mx.x, mn.y, mx.y, -mx.z - 0.5f, -mn.z + 0.5f) * view;
+    const Extent map{1024, 1024};
+    const LodSettings settings{.vertexSpacingPixels = 8.0f};
+    const LodScreen screen = LodScreen::fromOrthographicView(viewProjection, map);
+    ASSERT_TRUE(screen.orthographic);
+    // The pixels between neighbouring vertices of level L, along x and along z.
+    auto apart = [&](int level) {
+        auto pixels = [&](glm::vec3 step) {
+            const glm::vec4 a = viewProjection * glm::vec4(centre, 1.0f);
+            const glm::vec4 b = viewProjection * glm::vec4(centre + step, 1.0f);
+            return glm::length(glm::vec2(b - a) * glm::vec2(map.width, map.height) * 0.5f);
+        };
+        const float s = float(1 << level);
+        return std::max(pixels({s * field.spacing().x, 0, 0}),
+                        pixels({0, 0, s * field.spacing().y}));
+    };
+    const int level = tree.uniformLevel(settings, screen);
+    ASSERT_GT(level, 0);
+    EXPECT_GE(apart(level), 8.0f * 0.999f);
+    EXPECT_LT(apart(level - 1), 8.0f) << "the level before is fine enough too";
+    // The view's y scale alone asks for a finer level than that.
+    EXPECT_LT(tree.uniformLevel(
+                  settings,
+                  LodScreen::fromProjection(glm::ortho(mn.x, mx.x, mn.y, mx.y, 0.1f, 1.0f), 1024)),
+              level);
+    // Looking straight down, the two agree.
+    const glm::mat4 down = glm::lookAt(centre + glm::vec3(0, 40, 0), centre, glm::vec3(0, 0, 1));
+    const glm::mat4 square = glm::ortho(-6.4f, 6.4f, -6.4f, 6.4f, 0.1f, 80.0f);
+    EXPECT_NEAR(LodScreen::fromOrthographicView(square * down, map).pixelsPerUnit,
+                LodScreen::fromProjection(square, 1024).pixelsPerUnit, 1e-3f);
+}
+
 TEST(LodTest, InvalidDescAndSettingsAreErrors) {
     const Heightfield field = generateIsland({.width = 65});
     EXPECT_THROW(LodQuadtree(field, {.patchSize = 48}), Error);

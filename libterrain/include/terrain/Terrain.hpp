@@ -51,12 +51,13 @@ public:
     // Shadow casting, in two steps so a caller can skip unchanged frames: choose the patches for
     // `view` (the light's orthographic view, its viewport the shadow map's size) and return a
     // signature of that choice; then draw that choice depth-only. The casters are one uniform
-    // level whose vertices are kShadowCasterTexels apart in the map or more: finer geometry
-    // would not change the map, and it does not depend on the camera, so a moving camera
-    // keeps a cached shadow map valid.
+    // level whose vertices are kShadowCasterTexels apart across the map or more (a step across
+    // the ground, whatever the sun's slant): finer geometry would hardly change the map (at 8
+    // texels the island's peaks cast visibly less shadow), and it does not depend on the camera,
+    // so a moving camera keeps a cached shadow map valid.
     std::uint64_t selectForDepth(const RenderView& view);
     void drawDepth(const RenderView& view);
-    static constexpr float kShadowCasterTexels = 8.0f;
+    static constexpr float kShadowCasterTexels = 4.0f;
     // A number that changes whenever the heightfield or its upload changes, unique among the
     // process's terrains.
     std::uint64_t contentVersion() const;

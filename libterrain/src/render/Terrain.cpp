@@ -153,6 +153,17 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
                           1);
 }
 
+// How `view` shows world lengths, for the levels' screen-space spacing. An orthographic view (the
+// shadow casters' light) by its steps across the ground: a low sun foreshortens the ground along
+// the map's y, and a level chosen by that axis's scale drew the casters twice as fine as asked
+// under a sun 30 degrees up.
+LodScreen screenOf(const RenderView& view) {
+    const LodScreen screen = LodScreen::fromProjection(view.projection, view.viewport.height);
+    return screen.orthographic
+               ? LodScreen::fromOrthographicView(view.viewProjection(), view.viewport)
+               : screen;
+}
+
 std::shared_ptr<const HeightTileSource> streamedSourceFor(const TerrainDesc& desc) {
     desc.validate();
     const int tile = desc.streaming.tileSize;
@@ -487,7 +498,7 @@ void Terrain::draw(const FrameInputs& frame) {
         s.streamed->beginFrame();
     }
     s.tree->select(frame.view.viewProjection(), frame.view.eye, d.lod, s.selection,
-                   LodScreen::fromProjection(frame.view.projection, frame.view.viewport.height));
+                   screenOf(frame.view));
     s.signature = signatureOf(s.selection);
     s.resolveTiles(s.selection, s.tiles);
     const std::size_t fullCount = s.uploadPatches(s.selection, s.tiles);
@@ -560,8 +571,7 @@ std::uint64_t Terrain::selectForDepth(const RenderView& view) {
     LodSettings casters = s.desc.lod;
     casters.finestRange = 0.0f; // the map's texels decide, not a world distance
     casters.vertexSpacingPixels = kShadowCasterTexels;
-    s.tree->select(view.viewProjection(), view.eye, casters, s.depthSelection,
-                   LodScreen::fromProjection(view.projection, view.viewport.height));
+    s.tree->select(view.viewProjection(), view.eye, casters, s.depthSelection, screenOf(view));
     s.depthEye = view.eye;
     std::uint64_t signature = signatureOf(s.depthSelection);
     // The casters change as their tiles arrive: which tile each patch reads is part of what the
