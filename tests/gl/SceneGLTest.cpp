@@ -269,6 +269,26 @@ TEST_F(SceneGLTest, DestroyingASceneFreesEveryGlObject) {
     EXPECT_EQ(liveGlObjectCount(), before);
 }
 
+// The passes that need no terrain are drawn once while the field loads (a driver compiling at
+// the first draw does it then): the water's program, its reflection's target and the copy of the
+// scene it refracts all exist when the Scene is built, so the first frame of a scene with water
+// makes no more GL objects than one without (the terrain's programs, in both).
+TEST_F(SceneGLTest, TheWaterIsReadyBeforeTheFirstFrame) {
+    SceneDesc desc;
+    ASSERT_TRUE(desc.water.enabled && desc.reflection.enabled && desc.water.refraction);
+    auto madeByTheFirstFrame = [&](bool water) {
+        desc.water.enabled = water;
+        Scene scene(*context, desc);
+        const std::int64_t built = liveGlObjectCount();
+        Camera camera(scene.desc().cameraDesc());
+        scene.render(camera);
+        return liveGlObjectCount() - built;
+    };
+    const std::int64_t withoutWater = madeByTheFirstFrame(false);
+    EXPECT_GT(withoutWater, 0) << "the terrain's programs are made at its first draw";
+    EXPECT_EQ(madeByTheFirstFrame(true), withoutWater);
+}
+
 TEST_F(SceneGLTest, BadDescIsAnErrorNamingTheField) {
     SceneDesc desc;
     desc.water.grid = 0;

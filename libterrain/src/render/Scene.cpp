@@ -1,3 +1,5 @@
+#include <terrain/Error.hpp>
+#include <terrain/Log.hpp>
 #include <terrain/Scene.hpp>
 #include <terrain/ShadowPass.hpp>
 #include <terrain/Skybox.hpp>
@@ -8,12 +10,14 @@
 #include "gl/Query.hpp"
 #include "render/GpuPassTimer.hpp"
 #include "render/LightMarker.hpp"
+#include "render/PassWarmUp.hpp"
 #include "render/PostProcess.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <future>
 #include <optional>
+#include <string>
 
 namespace terrain {
 
@@ -32,8 +36,10 @@ WeatherDesc weatherFor(const SceneDesc& d) {
 struct Scene::Impl {
     GlContext& context;
     // The heightfield loads (or is generated) on a worker thread while this thread builds the
-    // GL passes whose settings do not follow the terrain and compiles their shaders: for a large
-    // field the two take about as long, so the first frame comes up to twice as soon.
+    // GL passes whose settings do not follow the terrain and draws them once
+    // (detail::warmUpPassesWithoutTheTerrain), so that a driver that compiles at the first draw
+    // does it meanwhile: for a large field the two take about as long, so the first frame comes
+    // up to twice as soon.
     std::future<Heightfield> field;
     Skybox skybox;
     ReflectionPass reflection;
@@ -41,6 +47,7 @@ struct Scene::Impl {
     // Built from the unfitted desc, its settings that follow the terrain (level, extent, depth
     // colours) set again once it is known: they are uniforms, so its shader compiles meanwhile.
     Water water;
+    detail::PostProcess post;
     // The loaded field, until the terrain takes it; the desc fitted to it (SceneDesc::fittedTo)
     // is what every pass below is built from and what desc() returns.
     Heightfield loaded;
@@ -48,7 +55,6 @@ struct Scene::Impl {
     Terrain terrain;
     WeatherSystem weather;
     detail::LightMarker marker;
-    detail::PostProcess post;
     double time = 0.0;
     bool lighting = true;
     bool timing = false;
@@ -66,16 +72,27 @@ struct Scene::Impl {
         , reflection(c, d.reflection)
         , shadow(c, d.shadow)
         , water(c, d.water)
-        , loaded(field.get())
+        , post(c, d.post) // the fit leaves the post pass as it is
+        , loaded(warmUpThenWaitForTheField(d))
         , desc(d.fittedTo(loaded))
         // A streamed terrain reads its tiles itself; `loaded` is its coarse copy, for the fit.
         , terrain(desc.terrain.streaming.enabled ? Terrain(c, desc.terrain)
                                                  : Terrain(c, std::move(loaded), desc.terrain))
         , weather(c, weatherFor(desc), desc.camera.position,
                   [this](float x, float z) { return terrain.heightAt(x, z); })
-        , marker(desc.light)
-        , post(c, desc.post) {
+        , marker(desc.light) {
         water.setDesc(desc.water);
+    }
+
+    Heightfield warmUpThenWaitForTheField(const SceneDesc& d) {
+        try {
+            detail::warmUpPassesWithoutTheTerrain(context, d, skybox, reflection, shadow, water,
+                                                  post);
+        } catch (const Error& e) {
+            // Only time is at stake: the first frame makes the same targets and says what fails.
+            log(LogLevel::Debug, std::string("scene: warming up the passes: ") + e.what());
+        }
+        return field.get();
     }
 
     FrameInputs frameFor(const RenderView& view) const {
