@@ -23,7 +23,12 @@ void gerstnerEvaluate(vec2 xz, out vec3 position, out vec3 normal, out float jac
     float sumXZ = 0.0; // sum Q A k Dx Dz sin
     float sumZZ = 0.0; // sum Q A k Dz Dz sin
     vec2 slope = vec2(0.0); // sum A k D cos = (dy/dx, dy/dz)
-    for (int i = 0; i < uGerstnerCount; ++i) {
+    for (int wave = 0; wave < uGerstnerCount; ++wave) {
+        // The mask changes nothing (the count is at most GERSTNER_MAX_WAVES, a power of two) but
+        // hides the arrays' size from Mesa's loop analysis, which takes it for the trip count and
+        // unrolls the loop GERSTNER_MAX_WAVES times: 0.11 s of llvmpipe's compile of the water,
+        // for a loop whose count is a uniform and gains nothing by being unrolled.
+        int i = wave & (GERSTNER_MAX_WAVES - 1);
         vec2 d = uGerstnerDirection[i];
         float k = uGerstnerWaveNumber[i];
         float a = uGerstnerAmplitude[i];

@@ -14,6 +14,8 @@
 #include "../../../shaders/gerstner_limits.glsl"
 static_assert(GERSTNER_MAX_WAVES == terrain::kMaxGerstnerWaves,
               "shaders/gerstner_limits.glsl and kMaxGerstnerWaves must agree");
+static_assert((GERSTNER_MAX_WAVES & (GERSTNER_MAX_WAVES - 1)) == 0,
+              "shaders/gerstner.glsl masks a wave's index with GERSTNER_MAX_WAVES - 1");
 #undef GERSTNER_MAX_WAVES
 
 namespace terrain {
