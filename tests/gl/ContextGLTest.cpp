@@ -39,7 +39,7 @@ TEST_F(ContextGLTest, ADriverLackingARequiredEntryPointIsRefusedByName) {
         EXPECT_NE(std::string(e.what()).find("glGenBuffers"), std::string::npos) << e.what();
     }
     // An entry point the library never calls is optional: its absence is no reason to refuse.
-    HidingContext unused(*context, "glScissor");
+    HidingContext unused(*context, "glColorMask");
     EXPECT_NO_THROW(unused.create());
     context->makeCurrent();
     EXPECT_GE(gl::functionsOf(*context).majorVersion * 10 + gl::functionsOf(*context).minorVersion,

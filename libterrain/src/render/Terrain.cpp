@@ -561,7 +561,16 @@ void Terrain::draw(const FrameInputs& frame) {
     if (s.debugView == TerrainDebugView::Wireframe) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
+    // The clip distance the program writes is on in every view (one without a clip plane gets
+    // (0, 0, 0, 1), which clips nothing): a driver that keys its vertex code on the clip distances
+    // enabled (llvmpipe) then compiles one for the reflection and the main view, not two
+    // (0.06 s of the first frame there).
+    const bool clipping = glIsEnabled(GL_CLIP_DISTANCE0) == GL_TRUE;
+    glEnable(GL_CLIP_DISTANCE0);
     s.drawPatches(fullCount);
+    if (!clipping) {
+        glDisable(GL_CLIP_DISTANCE0);
+    }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDisable(GL_CULL_FACE);
 }
