@@ -25,7 +25,7 @@ Terrain standInTerrain(GlContext& context) {
 
 } // namespace
 
-void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, Skybox& skybox,
+void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, const Skybox& skybox,
                                    ReflectionPass& reflection, const ShadowPass& shadow,
                                    const Water& water, PostProcess& post) {
     const Extent size = context.framebufferSize();

@@ -155,8 +155,8 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
 
 // How `view` shows world lengths, for the levels' screen-space spacing. An orthographic view (the
 // shadow casters' light) by its steps across the ground: a low sun foreshortens the ground along
-// the map's y, and a level chosen by that axis's scale drew the casters twice as fine as asked
-// under a sun 30 degrees up.
+// the map's y, and a level chosen by that axis's scale drew the casters two or three times as
+// fine as asked under the default sun, 19.5 degrees up.
 LodScreen screenOf(const RenderView& view) {
     const LodScreen screen = LodScreen::fromProjection(view.projection, view.viewport.height);
     return screen.orthographic
