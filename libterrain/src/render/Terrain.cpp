@@ -1,4 +1,5 @@
 #include <terrain/Error.hpp>
+#include <terrain/Image.hpp>
 #include <terrain/IslandGenerator.hpp>
 #include <terrain/LodQuadtree.hpp>
 #include <terrain/Skybox.hpp>
@@ -22,9 +23,11 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <future>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace terrain {
 
@@ -151,6 +154,16 @@ gl::Texture cellHoleTexture(const Heightfield& field) {
     }
     return clampedTexture(w, h, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, GL_NEAREST, cells.data(),
                           1);
+}
+
+// Sets `promise` to what `make` returns, or to the exception it throws.
+template <class T, class Make>
+void fulfil(std::promise<T>& promise, Make make) {
+    try {
+        promise.set_value(make());
+    } catch (...) {
+        promise.set_exception(std::current_exception());
+    }
 }
 
 // How `view` shows world lengths, for the levels' screen-space spacing. An orthographic view (the
@@ -361,17 +374,41 @@ struct Terrain::Impl {
                             std::to_string(field.height()) +
                             " exceeds the GL texture size limit of " + std::to_string(maxSize));
         }
-        // Made on another thread while this one builds the tree and uploads the heights.
-        std::future<detail::HeightDifferences> made;
-        if (usesFragmentNormals() && desc.fragmentNormalTexture) {
-            made = std::async(std::launch::async, detail::heightDifferences, std::cref(field));
-        }
-        if (streamed) {
-            const HeightTileSourceInfo& info = streamed->info();
-            tree.emplace(info.width, info.height, info.spacing, field, desc.lodTree);
-        } else {
-            tree.emplace(field, desc.lodTree);
-        }
+        // The build's CPU work, on one worker thread in the order this one needs its results
+        // while it uploads the heights and then the differences: the fragment normals' height
+        // differences, the LOD tree, the layer maps. Made one after another rather than at once,
+        // so the first is ready when the heights' upload ends (two cores: the uploads here, the
+        // rest there). The promises outlive the worker, which is joined first.
+        const bool wantDifferences = usesFragmentNormals() && desc.fragmentNormalTexture;
+        const bool wantLayerMaps =
+            desc.layerMaps && desc.layeredMaterial && desc.colourTexture.empty();
+        std::promise<detail::HeightDifferences> differencesMade;
+        std::promise<LodQuadtree> treeMade;
+        std::promise<std::vector<Image>> layerMapsMade;
+        std::future<detail::HeightDifferences> differencesReady = differencesMade.get_future();
+        std::future<LodQuadtree> treeReady = treeMade.get_future();
+        std::future<std::vector<Image>> layerMapsReady = layerMapsMade.get_future();
+        const std::future<void> worker = std::async(std::launch::async, [&] {
+            if (wantDifferences) {
+                fulfil(differencesMade, [&] { return detail::heightDifferences(field); });
+            }
+            fulfil(treeMade, [&] {
+                if (streamed) {
+                    const HeightTileSourceInfo& info = streamed->info();
+                    return LodQuadtree(info.width, info.height, info.spacing, field, desc.lodTree);
+                }
+                return LodQuadtree(field, desc.lodTree);
+            });
+            if (wantLayerMaps) {
+                // 256^2 texels a tile: finer than the eye resolves at the tile sizes that suit
+                // the layers, and 1 MiB with its mipmaps for all four.
+                fulfil(layerMapsMade, [&] {
+                    return desc.layerMapFolder.empty()
+                               ? detail::proceduralTerrainLayerMaps(256)
+                               : detail::loadTerrainLayerMaps(desc.layerMapFolder);
+                });
+            }
+        });
         // Straight from the field's samples: a copy into an Image first would cost a second
         // 268 MB at 8193^2.
         heights = floatTexture(field.width(), field.height(), field.heights().data(), GL_LINEAR);
@@ -380,8 +417,8 @@ struct Terrain::Impl {
                                 std::uint64_t(field.width()) * std::uint64_t(field.height()) * 4,
                                 "stream it instead (terrain.streaming.enabled)");
         heights.setLabel("terrain heights");
-        if (made.valid()) {
-            const detail::HeightDifferences d = made.get();
+        if (wantDifferences) {
+            const detail::HeightDifferences d = differencesReady.get();
             differences = differenceTexture(field.width(), field.height(), d.texels.get());
             differenceScale = d.scale;
             context.checkAllocation(
@@ -391,6 +428,7 @@ struct Terrain::Impl {
                 "read the normals from the heights (terrain.fragmentNormalTexture = false)");
             differences.setLabel("terrain height differences");
         }
+        tree.emplace(treeReady.get());
         lodHeights =
             floatTexture(tree->lodGridX(), tree->lodGridZ(), tree->lodGrid().data(), GL_NEAREST);
         lodHeights.setLabel("terrain LOD heights");
@@ -419,16 +457,13 @@ struct Terrain::Impl {
                                           {.srgb = false, .wrap = GL_CLAMP_TO_EDGE});
             splat.setLabel("terrain splat map");
         }
-        if (desc.layerMaps && desc.layeredMaterial && desc.colourTexture.empty()) {
-            // 256^2 texels a tile: finer than the eye resolves at the tile sizes that suit the
-            // layers, and 1 MiB with its mipmaps for all four. Filtered within the nearest mipmap
-            // level: blending two levels made each of the fragment's three taps cost a software
-            // rasteriser about twice as much (5% of a frame), and in these busy detail maps the
-            // step between levels does not show (docs/picture.md).
-            const std::vector<Image> maps = desc.layerMapFolder.empty()
-                                                ? detail::proceduralTerrainLayerMaps(256)
-                                                : detail::loadTerrainLayerMaps(desc.layerMapFolder);
-            layerMaps = gl::Texture::create2DArray(maps, {.minFilter = GL_LINEAR_MIPMAP_NEAREST});
+        if (wantLayerMaps) {
+            // Filtered within the nearest mipmap level: blending two levels made each of the
+            // fragment's three taps cost a software rasteriser about twice as much (5% of a
+            // frame), and in these busy detail maps the step between levels does not show
+            // (docs/picture.md).
+            layerMaps = gl::Texture::create2DArray(layerMapsReady.get(),
+                                                   {.minFilter = GL_LINEAR_MIPMAP_NEAREST});
             layerMaps.setLabel("terrain layer maps");
         }
         instances = gl::Buffer::create();
