@@ -45,14 +45,12 @@ struct PatchInstance {
 };
 
 // The per-patch attributes of the bound vertex array, from the instance buffer bound to
-// GL_ARRAY_BUFFER, starting `offset` bytes in.
-void instanceAttributes(const gl::VertexArray& vao, std::size_t offset) {
-    vao.floatAttribute(1, 4, sizeof(PatchInstance), offset, 1);
-    vao.floatAttribute(2, 2, sizeof(PatchInstance), offset + offsetof(PatchInstance, morphStart),
-                       1);
-    vao.floatAttribute(3, 4, sizeof(PatchInstance), offset + offsetof(PatchInstance, tileLayer), 1);
-    vao.floatAttribute(4, 2, sizeof(PatchInstance), offset + offsetof(PatchInstance, skirtBottom),
-                       1);
+// GL_ARRAY_BUFFER (each grid has one of its own, read from its start).
+void instanceAttributes(const gl::VertexArray& vao) {
+    vao.floatAttribute(1, 4, sizeof(PatchInstance), 0, 1);
+    vao.floatAttribute(2, 2, sizeof(PatchInstance), offsetof(PatchInstance, morphStart), 1);
+    vao.floatAttribute(3, 4, sizeof(PatchInstance), offsetof(PatchInstance, tileLayer), 1);
+    vao.floatAttribute(4, 2, sizeof(PatchInstance), offsetof(PatchInstance, skirtBottom), 1);
 }
 
 // A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices, then
@@ -96,7 +94,7 @@ PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     grid.indices =
         gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint16_t>(index));
     glBindBuffer(GL_ARRAY_BUFFER, instances.id());
-    instanceAttributes(grid.vao, 0);
+    instanceAttributes(grid.vao);
     glBindVertexArray(0);
     return grid;
 }
@@ -230,7 +228,13 @@ struct Terrain::Impl {
     detail::ProgramVariants<detail::TerrainProgram> programs;
     detail::ProgramVariants<detail::TerrainDepthProgram> depthPrograms;
     detail::FrameBlock frameBlock;
+    // The full grid's instances and the quarter grid's, each in a buffer of its own that its
+    // vertex array reads from offset 0: the quarter instances following the full ones in one
+    // buffer moved the quarter array's attribute offsets with every selection, and llvmpipe keys
+    // its vertex code on those offsets, so a new count of full patches (a moving camera, the
+    // reflection's view against the main one) compiled it again (0.06-0.15 s each time).
     gl::Buffer instances;
+    gl::Buffer quarterInstances;
     PatchGrid full;
     PatchGrid quarter;
     LodSelection selection;
@@ -276,8 +280,10 @@ struct Terrain::Impl {
         for (const LodPatch& p : chosen.patches) {
             fullCount += p.quads == full.quads ? 1 : 0;
         }
-        instances.upload(GL_ARRAY_BUFFER, std::as_bytes(std::span<const PatchInstance>(upload)),
-                         GL_STREAM_DRAW);
+        const std::span<const PatchInstance> all(upload);
+        instances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.first(fullCount)), GL_STREAM_DRAW);
+        quarterInstances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.subspan(fullCount)),
+                                GL_STREAM_DRAW);
         return fullCount;
     }
 
@@ -354,10 +360,7 @@ struct Terrain::Impl {
                                     GLsizei(fullCount));
         }
         if (quarterCount > 0) {
-            // The quarter grid's instances follow the full ones in the same buffer.
             quarter.vao.bind();
-            glBindBuffer(GL_ARRAY_BUFFER, instances.id());
-            instanceAttributes(quarter.vao, fullCount * sizeof(PatchInstance));
             glDrawElementsInstanced(GL_TRIANGLES, indexCount(quarter), GL_UNSIGNED_SHORT, nullptr,
                                     GLsizei(quarterCount));
         }
@@ -468,8 +471,10 @@ struct Terrain::Impl {
         }
         instances = gl::Buffer::create();
         instances.setLabel("terrain patch instances");
+        quarterInstances = gl::Buffer::create();
+        quarterInstances.setLabel("terrain quarter patch instances");
         full = makeGrid(tree->patchSize(), instances);
-        quarter = makeGrid(tree->patchSize() / 2, instances);
+        quarter = makeGrid(tree->patchSize() / 2, quarterInstances);
     }
 
     static std::unique_ptr<Impl> inMemory(GlContext& context, Heightfield field,
