@@ -7,6 +7,7 @@
 
 #include "gl/Gl.hpp"
 #include "render/GlStateGuard.hpp"
+#include "render/MainPass.hpp"
 
 #include <vector>
 
@@ -40,39 +41,22 @@ void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, co
     if (reflecting) {
         reflection.render(camera, desc.water.level, size, [](const RenderView&) {});
     }
-    if (post.enabled()) {
-        post.begin(size);
-    } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, context.defaultFramebuffer());
-        glViewport(0, 0, size.width, size.height);
-    }
+    const RenderView view = mainViewOf(camera, size);
+    beginMainPass(context, post, size);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, 1, 1);
-    glEnable(GL_FRAMEBUFFER_SRGB);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
 
     FrameInputs frame;
-    frame.view.view = camera.viewMatrix();
-    frame.view.projection = camera.projectionMatrix(float(size.width) / float(size.height));
-    frame.view.eye = camera.position();
-    frame.view.viewport = size;
+    frame.view = view;
     frame.light = desc.light;
     frame.sky = &skybox;
     frame.shadow = desc.shadow.enabled ? &shadow : nullptr;
     frame.reflection = reflecting ? &reflection : nullptr;
     frame.terrain = &standIn;
     if (desc.water.enabled) {
-        FrameInputs w = frame;
-        if (post.enabled() && water.desc().refraction) {
-            post.copyScene();
-            w.sceneColour = post.sceneColour();
-            w.sceneDepth = post.sceneDepth();
-        }
-        water.draw(w);
+        drawWater(water, post, frame);
     }
-    skybox.draw(frame.view.view, frame.view.projection, frame.fog, 0.0);
+    skybox.draw(view.view, view.projection, frame.fog, 0.0);
     if (post.enabled()) {
         post.finish(context.defaultFramebuffer());
     }

@@ -10,6 +10,7 @@
 #include "gl/Query.hpp"
 #include "render/GpuPassTimer.hpp"
 #include "render/LightMarker.hpp"
+#include "render/MainPass.hpp"
 #include "render/PassWarmUp.hpp"
 #include "render/PostProcess.hpp"
 
@@ -183,14 +184,7 @@ void Scene::render(const Camera& camera) {
     const Clock::time_point frameStart = start;
 
     const Extent size = s.context.framebufferSize();
-    const float aspect = size.height > 0 ? float(size.width) / float(size.height) : 1.0f;
-    const glm::mat4 view = camera.viewMatrix();
-    const glm::mat4 projection = camera.projectionMatrix(aspect);
-    RenderView mainView;
-    mainView.view = view;
-    mainView.projection = projection;
-    mainView.eye = camera.position();
-    mainView.viewport = size;
+    const RenderView mainView = detail::mainViewOf(camera, size);
 
     if (s.desc.shadow.enabled) {
         t.shadowRendered = s.shadow.update(s.terrain, s.desc.light);
@@ -204,18 +198,7 @@ void Scene::render(const Camera& camera) {
     }
     mark(&t.reflection, start, "the reflection pass", Pass::Terrain);
 
-    // Shading is in linear light, into the HDR target or straight into the output, which stores
-    // sRGB.
-    if (s.post.enabled()) {
-        s.post.begin(size);
-    } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, s.context.defaultFramebuffer());
-        glViewport(0, 0, size.width, size.height);
-    }
-    glEnable(GL_FRAMEBUFFER_SRGB);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
+    detail::beginMainPass(s.context, s.post, size);
     glClearColor(s.desc.clearColour.r, s.desc.clearColour.g, s.desc.clearColour.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -224,21 +207,13 @@ void Scene::render(const Camera& camera) {
     s.terrain.draw(frame);
     mark(&t.terrain, start, "the terrain", Pass::Water);
     if (s.desc.water.enabled) {
-        FrameInputs water = frame;
-        // The water's own desc decides (Scene::water().setDesc may have changed it).
-        if (s.post.enabled() && s.water.desc().refraction) {
-            // The water refracts the frame drawn so far; it cannot sample the target it draws in.
-            s.post.copyScene();
-            water.sceneColour = s.post.sceneColour();
-            water.sceneDepth = s.post.sceneDepth();
-        }
-        s.water.draw(water);
+        detail::drawWater(s.water, s.post, frame);
     }
     mark(&t.water, start, "the water", Pass::Sky);
     if (s.lightMarker) {
-        s.marker.draw(projection * view);
+        s.marker.draw(mainView.viewProjection());
     }
-    s.skybox.draw(view, projection, frame.fog, s.time);
+    s.skybox.draw(mainView.view, mainView.projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky", Pass::Particles);
     GLuint fogLayer = 0;
     if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {

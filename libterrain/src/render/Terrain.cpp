@@ -56,16 +56,23 @@ void instanceAttributes(const gl::VertexArray& vao) {
 // A patch grid of `quads` x `quads` quads: vertex positions 0..quads and triangle indices, then
 // a skirt round it (drawn by a streamed terrain only, whose neighbouring patches can read tiles
 // of different levels while one is on its way).
+//
+// Each grid has its patch instances in a buffer of its own, which its vertex array reads from
+// offset 0: with the quarter grid's instances after the full grid's in one buffer, the quarter
+// array's attribute offsets moved with the count of full patches (the reflection's view and the
+// main one differ), and llvmpipe, which keys its vertex code on those offsets, compiled the
+// vertex program again (60-90 ms in the third frame, cold).
 struct PatchGrid {
     gl::Buffer vertices;
     gl::Buffer indices;
+    gl::Buffer instances;
     gl::VertexArray vao;
     GLsizei indexCount = 0;      // the surface
     GLsizei skirtIndexCount = 0; // the skirt, after the surface's
     int quads = 0;
 };
 
-PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
+PatchGrid makeGrid(int quads, const char* label) {
     PatchGrid grid;
     grid.quads = quads;
     // The patch's local sample offsets 0..quads and 1 for a skirt vertex, 0 for the surface's;
@@ -93,7 +100,9 @@ PatchGrid makeGrid(int quads, const gl::Buffer& instances) {
     grid.vao.floatAttribute(0, 3, 3 * sizeof(float), 0);
     grid.indices =
         gl::Buffer::create(GL_ELEMENT_ARRAY_BUFFER, std::span<const std::uint16_t>(index));
-    glBindBuffer(GL_ARRAY_BUFFER, instances.id());
+    grid.instances = gl::Buffer::create();
+    grid.instances.setLabel(label);
+    glBindBuffer(GL_ARRAY_BUFFER, grid.instances.id());
     instanceAttributes(grid.vao);
     glBindVertexArray(0);
     return grid;
@@ -228,13 +237,6 @@ struct Terrain::Impl {
     detail::ProgramVariants<detail::TerrainProgram> programs;
     detail::ProgramVariants<detail::TerrainDepthProgram> depthPrograms;
     detail::FrameBlock frameBlock;
-    // The full grid's instances and the quarter grid's, each in a buffer of its own that its
-    // vertex array reads from offset 0: the quarter instances following the full ones in one
-    // buffer moved the quarter array's attribute offsets with every selection, and llvmpipe keys
-    // its vertex code on those offsets, so a new count of full patches (a moving camera, the
-    // reflection's view against the main one) compiled it again (0.06-0.15 s each time).
-    gl::Buffer instances;
-    gl::Buffer quarterInstances;
     PatchGrid full;
     PatchGrid quarter;
     LodSelection selection;
@@ -281,9 +283,9 @@ struct Terrain::Impl {
             fullCount += p.quads == full.quads ? 1 : 0;
         }
         const std::span<const PatchInstance> all(upload);
-        instances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.first(fullCount)), GL_STREAM_DRAW);
-        quarterInstances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.subspan(fullCount)),
-                                GL_STREAM_DRAW);
+        full.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.first(fullCount)), GL_STREAM_DRAW);
+        quarter.instances.upload(GL_ARRAY_BUFFER, std::as_bytes(all.subspan(fullCount)),
+                                 GL_STREAM_DRAW);
         return fullCount;
     }
 
@@ -469,12 +471,8 @@ struct Terrain::Impl {
                                                    {.minFilter = GL_LINEAR_MIPMAP_NEAREST});
             layerMaps.setLabel("terrain layer maps");
         }
-        instances = gl::Buffer::create();
-        instances.setLabel("terrain patch instances");
-        quarterInstances = gl::Buffer::create();
-        quarterInstances.setLabel("terrain quarter patch instances");
-        full = makeGrid(tree->patchSize(), instances);
-        quarter = makeGrid(tree->patchSize() / 2, quarterInstances);
+        full = makeGrid(tree->patchSize(), "terrain patch instances");
+        quarter = makeGrid(tree->patchSize() / 2, "terrain quarter patch instances");
     }
 
     static std::unique_ptr<Impl> inMemory(GlContext& context, Heightfield field,
