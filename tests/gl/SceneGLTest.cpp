@@ -4,6 +4,11 @@
 #include <terrain/Error.hpp>
 #include <terrain/GlObjectCount.hpp>
 #include <terrain/Scene.hpp>
+#include <terrain/WeatherSystem.hpp>
+
+#include "render/MainPass.hpp"
+#include "render/PassWarmUp.hpp"
+#include "render/PostProcess.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -287,6 +292,41 @@ TEST_F(SceneGLTest, TheWaterIsReadyBeforeTheFirstFrame) {
     const std::int64_t withoutWater = madeByTheFirstFrame(false);
     EXPECT_GT(withoutWater, 0) << "the terrain's programs are made at its first draw";
     EXPECT_EQ(madeByTheFirstFrame(true), withoutWater);
+}
+
+// The warm-up draws the post pass in the variant the first frame draws: over the fog puffs'
+// layer, as the weather leaves it, when the weather starts with puffs alive; without one when it
+// starts without them. A second variant would be compiled in the first frame.
+TEST_F(SceneGLTest, ThePostPassIsWarmedUpAsTheFirstFrameDrawsIt) {
+    for (const bool prewarm : {true, false}) {
+        SCOPED_TRACE(prewarm ? "prewarmed fog" : "no puffs yet");
+        SceneDesc desc;
+        desc.weather.enabled = true;
+        desc.weather.fog.prewarm = prewarm;
+        Skybox sky(*context, desc.skybox, desc.light.toLight());
+        ReflectionPass reflection(*context, desc.reflection);
+        ShadowPass shadow(*context, desc.shadow);
+        Water water(*context, desc.water);
+        detail::PostProcess post(*context, desc.post);
+        detail::warmUpPassesWithoutTheTerrain(*context, desc, sky, reflection, shadow, water, post);
+        ASSERT_EQ(post.variantCount(), 1u);
+
+        // The first frame's particles and post pass, as Scene::render draws them.
+        WeatherSystem weather(*context, desc.weather, desc.camera.position,
+                              [](float, float) { return -100.0f; });
+        const Camera camera(desc.cameraDesc());
+        const Extent size = context->framebufferSize();
+        detail::beginMainPass(*context, post, size);
+        FrameInputs frame;
+        frame.view = detail::mainViewOf(camera, size);
+        frame.sceneDepth = post.frameDepth();
+        frame.sceneFramebuffer = post.frameFramebuffer();
+        post.bindColourOnly();
+        const std::uint32_t layer = weather.drawLeavingFogLayer(frame);
+        EXPECT_EQ(layer != 0, prewarm) << weather.drawnFogPuffs() << " puffs drawn";
+        post.finish(context->defaultFramebuffer(), layer, weather.fogLayerTint());
+        EXPECT_EQ(post.variantCount(), 1u);
+    }
 }
 
 TEST_F(SceneGLTest, BadDescIsAnErrorNamingTheField) {

@@ -7,6 +7,7 @@
 
 #include "gl/Gl.hpp"
 #include "render/GlStateGuard.hpp"
+#include "render/LowResolutionLayer.hpp"
 #include "render/MainPass.hpp"
 
 #include <vector>
@@ -14,6 +15,16 @@
 namespace terrain::detail {
 
 namespace {
+
+// Whether the first frame's post pass blends the fog puffs' low-resolution layer over the frame:
+// the weather is on from the start, its puffs soft and drawn into a layer, and some alive already
+// (fog.prewarm). As Scene::render decides, less the puffs in view, which prewarmed fog around the
+// camera has.
+bool fogLayerInTheFirstFrame(const SceneDesc& desc, const PostProcess& post) {
+    const WeatherDesc& w = desc.weather;
+    return post.enabled() && w.enabled && w.softParticles && w.fogDownsample > 1 && w.fog.prewarm &&
+           w.fog.spawnRate > 0.0f && w.fog.maxAlive > 0;
+}
 
 // A terrain with a height texture like any field's and nothing else worth making.
 Terrain standInTerrain(GlContext& context) {
@@ -58,7 +69,14 @@ void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, co
     }
     skybox.draw(view.view, view.projection, frame.fog, 0.0);
     if (post.enabled()) {
-        post.finish(context.defaultFramebuffer());
+        // In the variant the first frame draws: with a layer of the weather's kind where it has
+        // one (its format keys the variant too; the procedural puff is white, so its layer holds
+        // coverage alone), not a second compile in the first frame (0.09 s of it, cold).
+        LowResolutionLayer fogLayer(context);
+        const bool layered =
+            fogLayerInTheFirstFrame(desc, post) &&
+            fogLayer.resize(size, desc.weather.fogDownsample, desc.weather.fogTexture.empty());
+        post.finish(context.defaultFramebuffer(), layered ? fogLayer.texture() : 0);
     }
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB);

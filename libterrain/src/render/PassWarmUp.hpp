@@ -21,6 +21,9 @@ namespace terrain::detail {
 // The water's depth effects read a terrain's height texture: a 3x3 stand-in terrain gives one
 // of the field's format and sampling (a driver may key a variant on a texture's size being a
 // power of two; a 3x3 one is not, as the 2^n + 1 and DEM sizes of most fields are not).
+//
+// The post pass is drawn as the first frame will draw it: over a stand-in of the fog puffs'
+// low-resolution layer when the weather starts with puffs alive (fog.prewarm), else without one.
 void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, const Skybox& skybox,
                                    ReflectionPass& reflection, const ShadowPass& shadow,
                                    const Water& water, PostProcess& post);

@@ -43,6 +43,10 @@ public:
     void finish(GLuint output, GLuint particleLayer = 0,
                 const glm::vec4& layerTint = glm::vec4(1.0f));
 
+    // The pass's programs made so far: one per combination of features drawn (with or without a
+    // particle layer, FXAA, ACES), each compiled at its first draw.
+    std::size_t variantCount() const { return m_programs.size(); }
+
 private:
     GlContext& m_context;
     PostDesc m_desc;
