@@ -61,7 +61,8 @@ TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
 // Programs compiled for the features each draw uses (GlContext::setShaderVariants, the default)
 // draw what the programs that branch on uniforms draw: the default scene with the weather on
 // (the post pass composes the particle layer), one with the alternatives of each program
-// switched the other way, and one with a shadow PCF kernel.
+// switched the other way (the gradient sky among them), and one with a shadow PCF kernel (and a
+// Preetham sky without clouds).
 TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     SceneDesc modern;
     modern.weather.enabled = true;
@@ -75,8 +76,10 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     others.post.fxaa = false;
     others.post.toneMapping = ToneMapping::None;
     others.shadow.enabled = false;
+    others.skybox.model = SkyModel::Gradient; // no sun disc, no clouds drawn over the cube
     SceneDesc kernel;
     kernel.shadow.pcfRadius = 1;
+    kernel.skybox.clouds = false; // Preetham's sun disc alone
     const std::pair<const char*, const SceneDesc*> cases[] = {
         {"modern", &modern}, {"others", &others}, {"kernel", &kernel}};
     for (const auto& [name, descPtr] : cases) {

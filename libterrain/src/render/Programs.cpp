@@ -191,8 +191,8 @@ ParticleCompositeProgram::ParticleCompositeProgram()
     checkComplete(program, false);
 }
 
-SkyDrawProgram::SkyDrawProgram()
-    : program(gl::Program::fromFiles("skybox.vert", "skybox.frag"))
+SkyDrawProgram::SkyDrawProgram(const std::vector<gl::FixedBool>& fixed)
+    : program(gl::Program::create({{"skybox.vert", {}}, {"skybox.frag", {}}}, {}, fixed))
     , viewRotation(program["uViewRotation"])
     , projection(program["uProjection"])
     , scaleRatio(program["uScaleRatio"])

@@ -198,9 +198,11 @@ struct ParticleCompositeProgram {
 };
 
 // skybox.vert + skybox.frag: the sky cube around the eye, with the Preetham sky's sun disc and
-// clouds over it.
+// clouds over it. Variants by uSunDisc and uClouds: a sky without them (the gradient, faces and
+// panoramas) compiles out the clouds' noise, which a software rasteriser otherwise runs for every
+// sky pixel.
 struct SkyDrawProgram {
-    SkyDrawProgram();
+    explicit SkyDrawProgram(const std::vector<gl::FixedBool>& fixed = {});
     gl::Program program;
     gl::Uniform<glm::mat4> viewRotation;
     gl::Uniform<glm::mat4> projection;

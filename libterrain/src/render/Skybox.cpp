@@ -7,6 +7,7 @@
 #include "gl/Texture.hpp"
 #include "gl/VertexArray.hpp"
 #include "render/GlStateGuard.hpp"
+#include "render/ProgramVariants.hpp"
 #include "render/Programs.hpp"
 #include "render/TextureUnits.hpp"
 
@@ -87,13 +88,18 @@ struct Skybox::Impl {
     detail::SkyIrradiance irradiance; // the sky's light on the ground, made at each bake
     gl::Texture cube;
     gl::Texture panorama;
-    std::optional<detail::SkyDrawProgram> drawProgram;
+    detail::ProgramVariants<detail::SkyDrawProgram> drawPrograms;
     std::optional<detail::SkyProceduralBakeProgram> proceduralBake;
     std::optional<detail::SkyPreethamBakeProgram> preethamBake;
     std::optional<detail::SkyPanoramaBakeProgram> panoramaBake;
     gl::Buffer vertices;
     gl::VertexArray vao;
     gl::VertexArray emptyVao; // for the fullscreen triangle
+
+    // The draw's program for this sky: the sun disc and clouds compiled in for Preetham's alone.
+    const detail::SkyDrawProgram& drawProgram() {
+        return drawPrograms.get({{"uSunDisc", preetham}, {"uClouds", preetham && desc.clouds}});
+    }
 
     void bake(glm::vec3 toSun) {
         detail::GlStateGuard guard;
@@ -216,7 +222,7 @@ Skybox::Skybox(GlContext& context, const SkyboxDesc& desc, glm::vec3 toSun)
         s.emptyVao = gl::VertexArray::create();
         s.bake(toSun);
     }
-    s.drawProgram.emplace();
+    s.drawProgram(); // made here, so a shader error is the constructor's
     const auto cube = cubeVertices();
     s.vertices =
         gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(cube.data(), cube.size()));
@@ -234,14 +240,14 @@ void Skybox::setSunDirection(glm::vec3 toSun) {
 
 void Skybox::draw(const glm::mat4& view, const glm::mat4& projection, const FogState& fog,
                   double time) const {
-    const Impl& s = *m_impl;
+    Impl& s = *m_impl;
     GLint depthFunc = GL_LESS;
     glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL); // the sky's depth is exactly 1.0: pass where nothing was drawn
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
-    const detail::SkyDrawProgram& p = *s.drawProgram;
+    const detail::SkyDrawProgram& p = s.drawProgram();
     p.program.use();
     p.viewRotation.set(glm::mat4(glm::mat3(view)));
     p.projection.set(projection);
