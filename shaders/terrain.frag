@@ -24,6 +24,9 @@ uniform float uSnowHeight;
 uniform float uAmbient;
 uniform float uDiffuse;
 uniform float uSpecular;
+// uSpecular > 0 (TerrainDesc::specular): without it the highlight's pow is compiled out, which a
+// software rasteriser would run for every fragment of the default terrain, whose specular is 0.
+uniform bool uSpecularHighlight;
 uniform float uShininess;
 uniform bool uDebugLevels;      // tint by LOD level
 uniform bool uLayered;          // TerrainDesc::layeredMaterial (without a colour texture)
@@ -80,7 +83,7 @@ void main() {
         vec3 toLight = toLightAt(vWorld);
         float shadow = shadowAmount(vLightClip, n, toLight);
         colour = base * phong(n, toLight, toEye, uLightColour, skyAmbient(n, uAmbient), uDiffuse,
-                              uSpecular, uShininess, shadow);
+                              uSpecularHighlight ? uSpecular : 0.0, uShininess, shadow);
     }
     fragColour = vec4(colour * vAtmosphere.a + vAtmosphere.rgb, 1.0);
 }

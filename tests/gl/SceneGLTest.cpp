@@ -62,7 +62,7 @@ TEST_F(SceneGLTest, WireframeOffKeepsTheLodColours) {
 // draw what the programs that branch on uniforms draw: the default scene with the weather on
 // (the post pass composes the particle layer), one with the alternatives of each program
 // switched the other way (the gradient sky among them), and one with a shadow PCF kernel (and a
-// Preetham sky without clouds).
+// Preetham sky without clouds, a terrain with a specular highlight).
 TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     SceneDesc modern;
     modern.weather.enabled = true;
@@ -79,7 +79,8 @@ TEST_F(SceneGLTest, ShaderVariantsDrawWhatTheUniformBranchesDraw) {
     others.skybox.model = SkyModel::Gradient; // no sun disc, no clouds drawn over the cube
     SceneDesc kernel;
     kernel.shadow.pcfRadius = 1;
-    kernel.skybox.clouds = false; // Preetham's sun disc alone
+    kernel.skybox.clouds = false;   // Preetham's sun disc alone
+    kernel.terrain.specular = 0.5f; // the terrain's highlight compiled in
     const std::pair<const char*, const SceneDesc*> cases[] = {
         {"modern", &modern}, {"others", &others}, {"kernel", &kernel}};
     for (const auto& [name, descPtr] : cases) {

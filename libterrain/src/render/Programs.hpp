@@ -108,6 +108,7 @@ struct TerrainProgram {
     gl::Uniform<float> coastHeight;
     gl::Uniform<float> snowHeight;
     PhongUniforms material;
+    gl::Uniform<bool> specularHighlight; // material's specular > 0
     gl::Uniform<bool> debugLevels;
     gl::Sampler sky; // aerial perspective's colour
     gl::Uniform<bool> layered;

@@ -552,6 +552,7 @@ void Terrain::draw(const FrameInputs& frame) {
                         {"uSplat", bool(s.splat)},
                         {"uLayerMaps", bool(s.layerMaps)},
                         {"uDebugLevels", debugLevels},
+                        {"uSpecularHighlight", d.specular > 0.0f},
                         {"uShadowEnabled", frame.shadow != nullptr},
                         {"uShadowPcf", detail::ShadowUniforms::usesPcfKernel(frame.shadow)}});
     p.program.use();
@@ -569,6 +570,7 @@ void Terrain::draw(const FrameInputs& frame) {
     p.coastHeight.set(d.coastHeight);
     p.snowHeight.set(d.snowHeight);
     p.material.set(d.ambient, d.diffuse, d.specular, d.shininess);
+    p.specularHighlight.set(d.specular > 0.0f);
     p.debugLevels.set(debugLevels);
     p.layered.set(d.layeredMaterial);
     p.fragmentNormals.set(fragmentNormals);
