@@ -13,8 +13,9 @@ uniform vec3 uPerezB;
 uniform vec3 uPerezC;
 uniform vec3 uPerezD;
 uniform vec3 uPerezE;
-uniform vec3 uZenith;     // (Y, x, y) at the zenith, Y in kcd/m^2
-uniform float uSunZenith; // radians
+// PreethamSky::zenithScale: (Y, x, y) at the zenith (Y in kcd/m^2) over Perez's value there, one
+// value per sky, made on the CPU rather than a second Perez evaluation per texel.
+uniform vec3 uZenithScale;
 uniform float uBrightness; // kcd/m^2 to linear colour
 uniform vec3 uGround;     // below the horizon, as a fraction of the horizon's colour
 uniform vec3 uWhiteBalance; // equal-energy white to (1, 1, 1) (core/PreethamSky.hpp)
@@ -39,7 +40,7 @@ void main() {
     // the ground colour.
     vec3 seen = normalize(vec3(world.x, max(world.y, 0.0), world.z) + vec3(0.0, 1e-4, 0.0));
     float gamma = acos(clamp(dot(seen, uToSun), -1.0, 1.0));
-    vec3 yxy = uZenith * perez(seen.y, gamma) / perez(1.0, uSunZenith);
+    vec3 yxy = uZenithScale * perez(seen.y, gamma);
     vec3 sky = max(yxyToLinearRgb(yxy) * uWhiteBalance, vec3(0.0)) * uBrightness;
     if (world.y < 0.0) {
         sky *= mix(vec3(1.0), uGround, clamp(-world.y * 4.0, 0.0, 1.0));

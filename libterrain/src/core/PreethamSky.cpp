@@ -73,8 +73,11 @@ PreethamSky PreethamSky::make(glm::vec3 toSun, float t) {
 glm::vec3 PreethamSky::yxy(glm::vec3 direction) const {
     const glm::vec3 v = glm::normalize(direction);
     const float gamma = std::acos(std::clamp(glm::dot(v, toSun), -1.0f, 1.0f));
-    const glm::vec3 ratio = perez(*this, v.y, gamma) / perez(*this, 1.0f, sunZenith);
-    return zenith * ratio;
+    return zenithScale() * perez(*this, v.y, gamma);
+}
+
+glm::vec3 PreethamSky::zenithScale() const {
+    return zenith / perez(*this, 1.0f, sunZenith);
 }
 
 glm::vec3 PreethamSky::linearRgb(glm::vec3 direction) const {

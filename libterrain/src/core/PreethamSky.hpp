@@ -24,6 +24,9 @@ struct PreethamSky {
 
     // (Y, x, y) seen along unit `direction` (held at the horizon below it).
     glm::vec3 yxy(glm::vec3 direction) const;
+    // What scales Perez's distribution to the zenith's value: zenith / perez(zenith direction),
+    // one value per sky, so yxy(v) = zenithScale() * perez(v).
+    glm::vec3 zenithScale() const;
     // Linear sRGB (Rec. 709 primaries), white-balanced (kSkyWhiteBalance), seen along
     // `direction`, in kcd/m^2.
     glm::vec3 linearRgb(glm::vec3 direction) const;

@@ -247,8 +247,7 @@ struct SkyPreethamBakeProgram {
     gl::Uniform<glm::vec3> perezC;
     gl::Uniform<glm::vec3> perezD;
     gl::Uniform<glm::vec3> perezE;
-    gl::Uniform<glm::vec3> zenith;
-    gl::Uniform<float> sunZenith;
+    gl::Uniform<glm::vec3> zenithScale;
     gl::Uniform<float> brightness;
     gl::Uniform<glm::vec3> ground;
     gl::Uniform<glm::vec3> whiteBalance;

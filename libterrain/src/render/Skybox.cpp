@@ -131,8 +131,7 @@ struct Skybox::Impl {
             p.perezC.set(model.c);
             p.perezD.set(model.d);
             p.perezE.set(model.e);
-            p.zenith.set(model.zenith);
-            p.sunZenith.set(model.sunZenith);
+            p.zenithScale.set(model.zenithScale());
             p.brightness.set(desc.skyBrightness);
             p.whiteBalance.set(detail::kSkyWhiteBalance);
             p.ground.set(desc.groundColour / glm::max(desc.horizonColour, glm::vec3(1e-3f)));
