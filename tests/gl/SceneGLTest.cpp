@@ -6,6 +6,7 @@
 #include <terrain/Scene.hpp>
 #include <terrain/WeatherSystem.hpp>
 
+#include "gl/Framebuffer.hpp"
 #include "render/MainPass.hpp"
 #include "render/PassWarmUp.hpp"
 #include "render/PostProcess.hpp"
@@ -331,6 +332,30 @@ TEST_F(SceneGLTest, ThePostPassIsWarmedUpAsTheFirstFrameDrawsIt) {
         post.finish(context->defaultFramebuffer(), layer, weather.fogLayerTint());
         EXPECT_EQ(post.variantCount(), 1u);
     }
+}
+
+// The copy of the frame under the water is of the whole frame, whatever scissor is on (the
+// warm-up draws scissored to a pixel), and leaves the scissor as it was.
+TEST_F(SceneGLTest, TheSceneCopyIsOfTheWholeFrameWhateverTheScissor) {
+    detail::PostProcess post(*context, PostDesc{});
+    const Extent size = context->framebufferSize();
+    post.begin(size);
+    glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    post.copyScene();
+    EXPECT_EQ(glIsEnabled(GL_SCISSOR_TEST), GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    const gl::Framebuffer reader = gl::Framebuffer::create();
+    reader.bind();
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, post.sceneColour(),
+                           0);
+    float far[4] = {0.0f, 0.0f, 0.0f, 0.0f}; // the corner away from the scissor's pixel
+    glReadPixels(size.width - 1, size.height - 1, 1, 1, GL_RGBA, GL_FLOAT, far);
+    EXPECT_FLOAT_EQ(far[0], 0.25f);
+    EXPECT_FLOAT_EQ(far[1], 0.5f);
+    EXPECT_FLOAT_EQ(far[2], 0.75f);
 }
 
 TEST_F(SceneGLTest, BadDescIsAnErrorNamingTheField) {

@@ -26,8 +26,9 @@ public:
     // Binds the HDR target, sized `size` (made or remade to fit), for the frame's passes. Throws
     // Error when the driver cannot make a target of that size (the old one stays).
     void begin(Extent size);
-    // Copies the frame drawn so far, colour and depth, into textures a pass may sample while it
-    // draws into the target (the water's refraction); sceneColour/sceneDepth name them.
+    // Copies the whole frame drawn so far, colour and depth, into textures a pass may sample
+    // while it draws into the target (the water's refraction); sceneColour/sceneDepth name them.
+    // A scissor the caller has on does not clip the copy (and stays on).
     void copyScene();
     GLuint sceneColour() const { return m_copyColour.id(); }
     GLuint sceneDepth() const { return m_copyDepth.id(); }
