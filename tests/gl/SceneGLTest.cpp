@@ -316,7 +316,7 @@ TEST_F(SceneGLTest, ThePostPassIsWarmedUpAsTheFirstFrameDrawsIt) {
         detail::warmUpPassesWithoutTheTerrain(*context, desc, sky, reflection, shadow, water, post);
         ASSERT_EQ(post.variantCount(), 1u);
 
-        // The first frame's particles and post pass, as Scene::render draws them.
+        // The first frame's particles and post pass, drawn by the steps Scene::render takes.
         WeatherSystem weather(*context, desc.weather, desc.camera.position,
                               [](float, float) { return -100.0f; });
         const Camera camera(desc.cameraDesc());
@@ -324,10 +324,7 @@ TEST_F(SceneGLTest, ThePostPassIsWarmedUpAsTheFirstFrameDrawsIt) {
         detail::beginMainPass(*context, post, size);
         FrameInputs frame;
         frame.view = detail::mainViewOf(camera, size);
-        frame.sceneDepth = post.frameDepth();
-        frame.sceneFramebuffer = post.frameFramebuffer();
-        post.bindColourOnly();
-        const std::uint32_t layer = weather.drawLeavingFogLayer(frame);
+        const GLuint layer = detail::drawWeather(weather, post, frame);
         EXPECT_EQ(layer != 0, prewarm) << weather.drawnFogPuffs() << " puffs drawn";
         post.finish(context->defaultFramebuffer(), layer, weather.fogLayerTint());
         EXPECT_EQ(post.variantCount(), 1u);

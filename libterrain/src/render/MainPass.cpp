@@ -36,4 +36,18 @@ void drawWater(const Water& water, PostProcess& post, FrameInputs frame) {
     water.draw(frame);
 }
 
+GLuint drawWeather(const WeatherSystem& weather, PostProcess& post, FrameInputs frame) {
+    if (!(post.enabled() && weather.desc().softParticles && weather.enabled())) {
+        weather.draw(frame);
+        return 0;
+    }
+    // The fog puffs read the frame's depth, so they draw into its colour alone (the rain into
+    // the frame itself, depth-tested); the post pass blends their low-resolution layer over the
+    // frame as it tone maps it.
+    post.bindColourOnly();
+    frame.sceneDepth = post.frameDepth();
+    frame.sceneFramebuffer = post.frameFramebuffer();
+    return weather.drawLeavingFogLayer(frame);
+}
+
 } // namespace terrain::detail

@@ -215,19 +215,7 @@ void Scene::render(const Camera& camera) {
     }
     s.skybox.draw(mainView.view, mainView.projection, frame.fog, s.time);
     mark(&t.sky, start, "the sky", Pass::Particles);
-    GLuint fogLayer = 0;
-    if (s.post.enabled() && s.weather.desc().softParticles && s.weather.enabled()) {
-        // The fog puffs read the frame's depth, so they draw into its colour alone (the rain
-        // into the frame itself, depth-tested); the post pass blends their low-resolution layer
-        // over the frame as it tone maps it.
-        s.post.bindColourOnly();
-        FrameInputs particles = frame;
-        particles.sceneDepth = s.post.frameDepth();
-        particles.sceneFramebuffer = s.post.frameFramebuffer();
-        fogLayer = s.weather.drawLeavingFogLayer(particles);
-    } else {
-        s.weather.draw(frame);
-    }
+    const GLuint fogLayer = detail::drawWeather(s.weather, s.post, frame);
     mark(&t.particles, start, "the particles", Pass::Post);
     if (s.post.enabled()) {
         s.post.finish(s.context.defaultFramebuffer(), fogLayer, s.weather.fogLayerTint());
