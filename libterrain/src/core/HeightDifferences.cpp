@@ -1,5 +1,7 @@
 #include "core/HeightDifferences.hpp"
 
+#include "core/HugePages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -47,6 +49,7 @@ HeightDifferences heightDifferences(const Heightfield& field) {
     const float toTexel = 32767.0f / out.scale;
     out.count = field.heights().size() * 2;
     out.texels.reset(new std::int16_t[out.count]);
+    adviseHugePages(out.texels.get(), out.count * sizeof(std::int16_t)); // before the writes
     std::int16_t* texels = out.texels.get();
     forEachDifference(field, [&](std::size_t k, float x, float z) {
         texels[2 * k] = nearest(x * toTexel);

@@ -7,6 +7,7 @@
 #include "core/GridNormal.hpp"
 #include "core/HeightMapping.hpp"
 #include "core/HoleFill.hpp"
+#include "core/HugePages.hpp"
 #include "core/ImageHeightSource.hpp"
 
 #include <glm/geometric.hpp>
@@ -152,7 +153,7 @@ Heightfield Heightfield::build(std::vector<float> raw, const HeightfieldSourceIn
     field.m_maxHeight = hi;
     field.m_holeCount = scan.holes;
     if (scan.holes > 0) {
-        field.m_holes.assign(raw.size(), 0);
+        field.m_holes = detail::hugePageVector<std::uint8_t>(raw.size());
         detail::fillHoles(raw, info.width, info.height, field.m_holes);
     }
     field.m_heights = std::move(raw);
@@ -170,7 +171,9 @@ Heightfield Heightfield::fromSource(HeightfieldSource& source, const Heightfield
     const HeightfieldSourceInfo& info = source.info();
     checkSize(info.width, info.height, desc.byteLimit(), info.name);
     const auto w = std::size_t(info.width);
-    std::vector<float> raw(w * std::size_t(info.height));
+    // The field's own samples in the end (build moves them in): on huge pages, which take most
+    // of the cost of first writing them away (core/HugePages.hpp).
+    std::vector<float> raw = detail::hugePageVector<float>(w * std::size_t(info.height));
     // Bands of rows, each scanned while it is still in the cache: one sweep over memory for
     // reading and checking instead of two.
     constexpr int kBandRows = 64;

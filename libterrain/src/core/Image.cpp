@@ -5,6 +5,7 @@
 #include "core/BmpStructure.hpp"
 #include "core/ByteReader.hpp"
 #include "core/ExrStructure.hpp"
+#include "core/HugePages.hpp"
 #include "core/MemoryReadProxy.hpp"
 #include "core/PngStructure.hpp"
 #include "core/TiffStructure.hpp"
@@ -126,8 +127,9 @@ Image::Image(int width, int height, int channels, PixelType type)
         throw Error(ErrorCode::BadData, "Image: " + std::to_string(channels) +
                                             " channels requested; 1 to 4 are supported");
     }
-    m_data.resize(std::size_t(width) * std::size_t(height) * std::size_t(channels) *
-                  bytesPerChannel(type));
+    // On huge pages where large (a decoded 4097^2 16-bit heightmap: 32 MiB, written once).
+    m_data = detail::hugePageVector<std::byte>(std::size_t(width) * std::size_t(height) *
+                                               std::size_t(channels) * bytesPerChannel(type));
 }
 
 Image Image::load(const std::filesystem::path& path, const ImageLoadOptions& options) {
