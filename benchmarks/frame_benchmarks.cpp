@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -193,6 +194,7 @@ void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
             sum.water += t.water;
             sum.sky += t.sky;
             sum.particles += t.particles;
+            sum.post += t.post;
             shadowRenders += t.shadowRendered ? 1 : 0;
             if (t.gpu.valid && t.gpu.frame != lastGpuFrame) {
                 lastGpuFrame = t.gpu.frame;
@@ -228,6 +230,7 @@ void runFrames(benchmark::State& state, Scene& scene, bool perPass) {
         state.counters["water_ms"] = sum.water / n;
         state.counters["sky_ms"] = sum.sky / n;
         state.counters["particles_ms"] = sum.particles / n;
+        state.counters["post_ms"] = sum.post / n;
         state.counters["shadow_renders"] = shadowRenders;
     }
     state.counters["triangles"] =
@@ -255,6 +258,23 @@ void BM_FrameReferenceScene(benchmark::State& state) {
     runFrames(state, scene, state.range(0) != 0);
 }
 BENCHMARK(BM_FrameReferenceScene)
+    ->ArgName("perPass")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The frame: the reference engine's data in the modern look, every feature on.
+void BM_FrameReferenceData(benchmark::State& state) {
+    SceneDesc desc;
+    if (!referenceDesc(desc, /*modernLook=*/true)) {
+        state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
+        return;
+    }
+    Scene scene(context(), allFeatures(desc));
+    runFrames(state, scene, state.range(0) != 0);
+}
+BENCHMARK(BM_FrameReferenceData)
     ->ArgName("perPass")
     ->Arg(0)
     ->Arg(1)
@@ -524,13 +544,22 @@ void BM_FirstFrame4097PngU16(benchmark::State& state) {
     }
     SceneDesc desc = allFeatures(SceneDesc());
     desc.terrain.heightmap = path;
+    using Clock = std::chrono::steady_clock;
+    double teardown = 0.0;
     for (auto _ : state) {
-        Scene scene(context(), desc);
+        const Clock::time_point start = Clock::now();
+        std::optional<Scene> scene(std::in_place, context(), desc);
         Camera camera(desc.cameraDesc());
-        scene.render(camera);
+        scene->render(camera);
         context().finish();
+        const Clock::time_point shown = Clock::now();
+        state.SetIterationTime(std::chrono::duration<double>(shown - start).count());
+        scene.reset();
+        context().finish();
+        teardown += std::chrono::duration<double, std::milli>(Clock::now() - shown).count();
     }
+    state.counters["teardown_ms"] = teardown / double(state.iterations());
 }
-BENCHMARK(BM_FirstFrame4097PngU16)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_FirstFrame4097PngU16)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 
 } // namespace
