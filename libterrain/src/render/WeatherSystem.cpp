@@ -130,9 +130,13 @@ struct WeatherSystem::Impl {
     }
 
     void makeGlObjects() {
-        // The programs a frame will most likely use, so a shader error is found here.
+        // The programs a frame will most likely use, so a shader error is found here: the puffs'
+        // as the desc has them, and depth-tested rain, which soft particles draw too wherever
+        // the frame's framebuffer comes with its depth (a Scene's; render()). Soft rain (a depth
+        // texture and no such framebuffer) compiles at its first draw rather than in every
+        // scene that never draws it.
         programFor(false, desc.softParticles);
-        programFor(true, desc.softParticles);
+        programFor(true, false);
         const float quad[8] = {-0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f};
         corners = gl::Buffer::create(GL_ARRAY_BUFFER, std::span<const float>(quad));
         rainLayer = makeLayer(corners, rainImage, true);
