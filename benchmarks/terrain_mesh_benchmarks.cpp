@@ -15,8 +15,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstring>
+#include <malloc.h>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -68,6 +70,29 @@ BENCHMARK_CAPTURE(BM_MeshBuild, auto_threads, 0)
     ->Arg(4097)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// A fresh mesh each time (what terrain-export does once): its storage is new memory, so the cost
+// of first writing it (page faults) counts; the heap is trimmed first, as a fresh process has it.
+void BM_MeshFirstBuild(benchmark::State& state) {
+    const int size = int(state.range(0));
+    const Heightfield& field = fieldOfSize(size);
+    std::optional<TerrainMesh> mesh;
+    for (auto _ : state) {
+        state.PauseTiming();
+        mesh.reset();
+        malloc_trim(0);
+        state.ResumeTiming();
+        mesh.emplace(field);
+        benchmark::DoNotOptimize(mesh->vertices().data());
+    }
+    state.SetItemsProcessed(state.iterations() *
+                            std::int64_t(std::size_t(size) * std::size_t(size)));
+}
+BENCHMARK(BM_MeshFirstBuild)
+    ->Arg(4097)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+
 BENCHMARK_CAPTURE(BM_MeshBuild, one_thread, 1)
     ->Arg(257)
     ->Arg(1025)

@@ -1,8 +1,9 @@
 // Large buffers the library writes once from end to end (decoded images, a heightfield's
-// samples, its height differences) sit on transparent huge pages where Linux offers them, so that
-// first writing them faults 2 MiB at a time rather than 4 KiB (core/HugePages.hpp).
+// samples, its height differences, a terrain mesh) sit on transparent huge pages where Linux offers
+// them, so that first writing them faults 2 MiB at a time rather than 4 KiB (core/HugePages.hpp).
 #include <terrain/Heightfield.hpp>
 #include <terrain/Image.hpp>
+#include <terrain/TerrainMesh.hpp>
 
 #include "core/HeightDifferences.hpp"
 
@@ -82,6 +83,14 @@ TEST_F(HugePagesTest, ALargeHeightfieldAndItsDifferencesAreOnHugePages) {
               0); // 16 MiB of samples
     const detail::HeightDifferences d = detail::heightDifferences(field);
     EXPECT_GT(hugePageKilobytesAt(d.texels.get(), d.count * sizeof(std::int16_t)), 0);
+}
+
+TEST_F(HugePagesTest, ALargeTerrainMeshIsOnHugePages) {
+    const Heightfield field = Heightfield::fromSamples(
+        1025, 1025, std::vector<float>(std::size_t(1025) * 1025, 1.0f), HeightfieldDesc{});
+    const TerrainMesh mesh(field); // 32 MiB of vertices, 24 MiB of indices
+    EXPECT_GT(hugePageKilobytesAt(mesh.vertices().data(), mesh.vertices().size_bytes()), 0);
+    EXPECT_GT(hugePageKilobytesAt(mesh.indices().data(), mesh.indices().size_bytes()), 0);
 }
 
 // What the advice changes: in "madvise" mode, a buffer as large allocated without it stays on

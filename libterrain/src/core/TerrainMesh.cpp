@@ -2,6 +2,7 @@
 #include <terrain/Heightfield.hpp>
 #include <terrain/TerrainMesh.hpp>
 
+#include "core/HugePages.hpp"
 #include "core/MeshKernels.hpp"
 
 #include <algorithm>
@@ -58,13 +59,16 @@ void TerrainMesh::rebuild(const Heightfield& field, const TerrainMeshDesc& desc)
     }
     const std::size_t indexCount = std::size_t(rows - 1) * std::size_t(columns - 1) * 6;
 
-    // Storage is default-initialised (not zero-filled): every element is written below.
+    // Storage is default-initialised (not zero-filled): every element is written below, the
+    // first time on huge pages (a 4097^2 mesh is 0.9 GB: 230k faults of 4 KiB pages otherwise).
     if (vertexCount > m_vertexCapacity) {
         m_vertices = std::make_unique_for_overwrite<TerrainVertex[]>(vertexCount);
+        detail::adviseHugePages(m_vertices.get(), vertexCount * sizeof(TerrainVertex));
         m_vertexCapacity = vertexCount;
     }
     if (indexCount > m_indexCapacity) {
         m_indices = std::make_unique_for_overwrite<std::uint32_t[]>(indexCount);
+        detail::adviseHugePages(m_indices.get(), indexCount * sizeof(std::uint32_t));
         m_indexCapacity = indexCount;
     }
     m_rows = rows;
