@@ -200,8 +200,9 @@ Heightfield Heightfield::fromSamples(int width, int height, std::span<const floa
                                      const HeightfieldDesc& desc, std::string_view sourceName) {
     desc.validate();
     checkSize(width, height, desc.byteLimit(), sourceName);
-    return fromSamples(width, height, std::vector<float>(samples.begin(), samples.end()), desc,
-                       sourceName);
+    std::vector<float> copy = detail::hugePageVector<float>(samples.size());
+    std::copy(samples.begin(), samples.end(), copy.begin());
+    return fromSamples(width, height, std::move(copy), desc, sourceName);
 }
 
 Heightfield Heightfield::fromSamples(int width, int height, std::vector<float>&& samples,

@@ -1,6 +1,7 @@
 #include <terrain/Error.hpp>
 #include <terrain/IslandGenerator.hpp>
 
+#include "core/HugePages.hpp"
 #include "core/IslandShape.hpp"
 
 #include <cmath>
@@ -50,7 +51,7 @@ Heightfield generateIsland(const IslandDesc& desc) {
                         " exceeds the heightfield memory limit of " +
                         std::to_string(HeightfieldDesc::kDefaultMaxBytes) + " bytes");
     }
-    std::vector<float> samples(std::size_t(w) * std::size_t(h));
+    std::vector<float> samples = detail::hugePageVector<float>(std::size_t(w) * std::size_t(h));
     shape.fillRows(0, h, samples);
     return Heightfield::fromSamples(w, h, std::move(samples), fieldDesc, "generated island");
 }
