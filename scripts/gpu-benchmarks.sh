@@ -12,7 +12,7 @@ export TERRAIN_GL_BACKEND=egl
 export TERRAIN_EGL_PLATFORM=device
 export TERRAIN_BENCHMARK_SIZE=${TERRAIN_BENCHMARK_SIZE:-1920x1080}
 build/release/benchmarks/terrain_benchmarks \
-    --benchmark_filter='BM_Frame(DefaultScene|ReferenceScene)/' --benchmark_min_time=2 \
+    --benchmark_filter='BM_Frame(DefaultScene|ReferenceScene|ReferenceData)/' --benchmark_min_time=2 \
     --benchmark_out=build/gpu-benchmarks.json --benchmark_out_format=json "$@"
 python3 scripts/gpu_benchmark_table.py build/gpu-benchmarks.json > build/gpu-benchmarks.md
 cat build/gpu-benchmarks.md
