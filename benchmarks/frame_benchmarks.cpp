@@ -248,14 +248,23 @@ BENCHMARK(BM_FrameDefaultScene)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_FrameReferenceScene(benchmark::State& state) {
+// The reference engine's scene, every feature on: in its own look, or its data in the modern look.
+void referenceFrames(benchmark::State& state, bool modernLook) {
     SceneDesc desc;
-    if (!referenceDesc(desc)) {
+    if (!referenceDesc(desc, modernLook)) {
         state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
         return;
     }
     Scene scene(context(), allFeatures(desc));
     runFrames(state, scene, state.range(0) != 0);
+}
+
+void BM_FrameReferenceScene(benchmark::State& state) {
+    referenceFrames(state, /*modernLook=*/false);
+}
+// The speed issue's frame: the reference engine's data in the modern look.
+void BM_FrameReferenceData(benchmark::State& state) {
+    referenceFrames(state, /*modernLook=*/true);
 }
 BENCHMARK(BM_FrameReferenceScene)
     ->ArgName("perPass")
@@ -263,17 +272,6 @@ BENCHMARK(BM_FrameReferenceScene)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-
-// The frame: the reference engine's data in the modern look, every feature on.
-void BM_FrameReferenceData(benchmark::State& state) {
-    SceneDesc desc;
-    if (!referenceDesc(desc, /*modernLook=*/true)) {
-        state.SkipWithError("the reference assets (../shared/seed/assets) are not here");
-        return;
-    }
-    Scene scene(context(), allFeatures(desc));
-    runFrames(state, scene, state.range(0) != 0);
-}
 BENCHMARK(BM_FrameReferenceData)
     ->ArgName("perPass")
     ->Arg(0)
