@@ -10,8 +10,8 @@ namespace terrain::detail {
 // page at a time as it is first written: 16k faults for 64 MiB of 4 KiB pages, which on a
 // virtual machine cost ~10 us each (0.15 s for one 4097^2 float field on the 2-core test
 // machine). Asked to, Linux backs the range with 2 MiB pages (transparent huge pages in their
-// "madvise" mode, the default of Debian and others), 512 times fewer faults. Elsewhere, or with
-// THP off, this does nothing.
+// "madvise" mode, as on that machine and many distributions' kernels), 512 times fewer faults.
+// In "always" mode large buffers get them unasked; elsewhere, or with THP off, this does nothing.
 //
 // Advises the 2 MiB-aligned part of [data, data + bytes); call it before the memory is first
 // written (pages already there stay as they are).
