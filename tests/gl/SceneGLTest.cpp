@@ -7,6 +7,7 @@
 #include <terrain/WeatherSystem.hpp>
 
 #include "gl/Framebuffer.hpp"
+#include "render/LowResolutionLayer.hpp"
 #include "render/MainPass.hpp"
 #include "render/PassWarmUp.hpp"
 #include "render/PostProcess.hpp"
@@ -353,6 +354,25 @@ TEST_F(SceneGLTest, TheSceneCopyIsOfTheWholeFrameWhateverTheScissor) {
     EXPECT_FLOAT_EQ(far[0], 0.25f);
     EXPECT_FLOAT_EQ(far[1], 0.5f);
     EXPECT_FLOAT_EQ(far[2], 0.75f);
+}
+
+// Binding the fog puffs' layer clears all of it, whatever scissor is on, and leaves the scissor on.
+TEST_F(SceneGLTest, BindingTheParticleLayerClearsAllOfItWhateverTheScissor) {
+    detail::LowResolutionLayer layer(*context);
+    ASSERT_TRUE(layer.resize(context->framebufferSize(), 4, /*coverageOnly=*/true));
+    layer.bind();
+    const float covered[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glClearBufferfv(GL_COLOR, 0, covered);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    layer.bind();
+    EXPECT_EQ(glIsEnabled(GL_SCISSOR_TEST), GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    float far = -1.0f; // the texel away from the scissor's pixel
+    glReadPixels(viewport[2] - 1, viewport[3] - 1, 1, 1, GL_RED, GL_FLOAT, &far);
+    EXPECT_EQ(far, 0.0f);
 }
 
 TEST_F(SceneGLTest, BadDescIsAnErrorNamingTheField) {

@@ -1,6 +1,7 @@
 #include "render/LowResolutionLayer.hpp"
 
 #include "render/GlStateGuard.hpp"
+#include "render/ScissorOff.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <terrain/Error.hpp>
@@ -61,6 +62,7 @@ bool LowResolutionLayer::resize(Extent frame, int divisor, bool coverageOnly) {
 void LowResolutionLayer::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
     glViewport(0, 0, m_size.width, m_size.height);
+    const ScissorOff wholeLayer;
     const float transparent[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 0, transparent);
 }

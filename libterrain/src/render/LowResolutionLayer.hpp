@@ -36,7 +36,8 @@ public:
     // of that size: it says why once (a warning) and is not tried again until the size changes.
     // Never throws.
     bool resize(Extent frame, int divisor, bool coverageOnly);
-    // Binds the layer (as resized) for drawing, cleared to transparent, its viewport set.
+    // Binds the layer (as resized) for drawing, all of it cleared to transparent whatever scissor
+    // is on (which stays on), its viewport set.
     void bind() const;
     // Frame pixels per layer pixel on each axis (about the divisor; exact, for depth lookups).
     glm::vec2 framePixelsPerTexel() const;

@@ -77,11 +77,7 @@ void warmUpPassesWithoutTheTerrain(GlContext& context, const SceneDesc& desc, co
             fogLayerInTheFirstFrame(desc, post) &&
             fogLayer.resize(size, desc.weather.fogDownsample, desc.weather.fogTexture.empty());
         if (layered) {
-            // Cleared, so that no texel is read before it is written; unscissored, since Mesa
-            // clears a part of a target by drawing, with programs it would compile for this alone.
-            glDisable(GL_SCISSOR_TEST);
-            fogLayer.bind();
-            glEnable(GL_SCISSOR_TEST);
+            fogLayer.bind(); // cleared: no texel is read before it is written
         }
         post.finish(context.defaultFramebuffer(), layered ? fogLayer.texture() : 0);
     }

@@ -1,5 +1,6 @@
 #include "render/PostProcess.hpp"
 
+#include "render/ScissorOff.hpp"
 #include "render/TextureUnits.hpp"
 
 #include <cstdint>
@@ -77,16 +78,11 @@ void PostProcess::copyScene() {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_hdrTarget.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_copyTarget.id());
-    // The whole frame, whatever scissor the caller has on (the warm-up draws scissored to a
-    // pixel): besides, a scissored blit is a draw with the driver's blit programs, which llvmpipe
-    // compiles at their first use (0.03-0.04 s cold), and an unscissored one of the same format
-    // and size a copy of memory.
-    const bool scissored = glIsEnabled(GL_SCISSOR_TEST) == GL_TRUE;
-    glDisable(GL_SCISSOR_TEST);
-    glBlitFramebuffer(0, 0, m_size.width, m_size.height, 0, 0, m_size.width, m_size.height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    if (scissored) {
-        glEnable(GL_SCISSOR_TEST);
+    {
+        // The whole frame (a scissored blit compiled Mesa's blit programs: 0.03-0.04 s cold).
+        const ScissorOff wholeFrame;
+        glBlitFramebuffer(0, 0, m_size.width, m_size.height, 0, 0, m_size.width, m_size.height,
+                          GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     }
     m_hdrTarget.bind();
 }
